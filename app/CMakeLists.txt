@@ -1,0 +1,11 @@
+# Thin executables: argument parsing and wiring only; the work lives in core/ and ui/.
+file(GLOB chaoreo_cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(chaoreo-cli ${chaoreo_cli_sources})
+target_link_libraries(chaoreo-cli PRIVATE chaoreo_core CLI11::CLI11 chaoreo_warnings)
+install(TARGETS chaoreo-cli RUNTIME DESTINATION bin)
+
+if(CHAOREO_BUILD_GUI)
+  add_executable(chaoreo gui/main.cpp)
+  target_link_libraries(chaoreo PRIVATE chaoreo_ui chaoreo_warnings)
+  install(TARGETS chaoreo RUNTIME DESTINATION bin)
+endif()

@@ -1,0 +1,22 @@
+#pragma once
+// Each chaoreo-cli subcommand lives in its own file and registers itself here.
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "core/motion/skeleton.h"
+
+namespace chaoreo::cli {
+
+void addInfoCommand(CLI::App& app);
+void addFkCommand(CLI::App& app);
+
+// The --positions option shared by every command that reads BVH: auto|additive|replace.
+struct PositionOption {
+  std::string value = "auto";
+  void addTo(CLI::App& command);
+  std::optional<PositionConvention> convention() const;
+};
+
+}  // namespace chaoreo::cli

@@ -1,0 +1,143 @@
+#include "core/io/bvh_import.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "core/io/bvh_reader.h"
+
+namespace chaoreo {
+
+namespace {
+
+// Where each joint's values sit in a frame row.
+struct JointColumns {
+  int rotationAxes[3];
+  int rotationColumns[3];
+  int rotationCount = 0;
+  int positionColumn[3] = {-1, -1, -1};  // per axis X, Y, Z
+};
+
+std::vector<JointColumns> columnsOf(const Skeleton& skeleton) {
+  std::vector<JointColumns> result(skeleton.joints.size());
+  int column = 0;
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    JointColumns& c = result[j];
+    for (Channel ch : skeleton.joints[j].channels) {
+      if (isRotation(ch)) {
+        c.rotationAxes[c.rotationCount] = axisOf(ch);
+        c.rotationColumns[c.rotationCount] = column;
+        ++c.rotationCount;
+      } else {
+        c.positionColumn[axisOf(ch)] = column;
+      }
+      ++column;
+    }
+  }
+  return result;
+}
+
+Eigen::Vector3d positionChannels(const JointColumns& c, const double* row,
+                                 const Eigen::Vector3d& fallback) {
+  Eigen::Vector3d p = fallback;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (c.positionColumn[axis] >= 0) p[axis] = row[c.positionColumn[axis]];
+  }
+  return p;
+}
+
+}  // namespace
+
+PositionConventionGuess detectPositionConvention(const BvhDocument& doc) {
+  const Skeleton& skeleton = doc.skeleton;
+  const auto columns = columnsOf(skeleton);
+  const int stride = skeleton.channelCount();
+  int replaceVotes = 0, additiveVotes = 0;
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    if (!skeleton.hasPositionChannels(j)) continue;
+    const Eigen::Vector3d offset = skeleton.joints[j].offset;
+    if (offset.norm() <= 1e-9) continue;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int f = 0; f < doc.frameCount; ++f) {
+      // Axes without a channel count as "at the offset" under replace and 0 under additive:
+      // they cannot tell the two apart, so they are left out of the comparison.
+      mean += positionChannels(columns[j], doc.values.data() + static_cast<std::size_t>(f) * stride,
+                               Eigen::Vector3d::Zero());
+    }
+    if (doc.frameCount > 0) mean /= doc.frameCount;
+    Eigen::Vector3d masked = offset;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (columns[j].positionColumn[axis] < 0) masked[axis] = 0.0;
+    }
+    ((mean - masked).norm() < mean.norm() ? replaceVotes : additiveVotes)++;
+  }
+  PositionConventionGuess guess;
+  if (replaceVotes + additiveVotes == 0) {
+    guess.conventionsAgree = true;
+    guess.reason = "every joint with position channels has a zero OFFSET, so both conventions agree";
+  } else if (replaceVotes > additiveVotes) {
+    guess.convention = PositionConvention::Replace;
+    guess.reason = fmt::format(
+        "position channels repeat the OFFSET ({} of {} translated joints): they replace it",
+        replaceVotes, replaceVotes + additiveVotes);
+  } else {
+    guess.reason = fmt::format(
+        "position channels are deltas around zero ({} of {} translated joints): added to OFFSET",
+        additiveVotes, replaceVotes + additiveVotes);
+  }
+  return guess;
+}
+
+Clip clipFromBvh(const BvhDocument& doc, const BvhImportOptions& options) {
+  Clip clip;
+  clip.skeleton = doc.skeleton;
+  clip.warnings = doc.warnings;
+  clip.skeleton.positionConvention =
+      options.positionConvention.value_or(detectPositionConvention(doc).convention);
+  const bool additive = clip.skeleton.positionConvention == PositionConvention::Additive;
+
+  const Skeleton& skeleton = clip.skeleton;
+  clip.motion = Motion(skeleton, doc.frameCount, doc.frameTime);
+  Motion& motion = clip.motion;
+  const auto columns = columnsOf(skeleton);
+  const std::size_t stride = static_cast<std::size_t>(skeleton.channelCount());
+  constexpr double kHalfDegToRad = M_PI / 360.0;
+
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    const JointColumns& c = columns[j];
+    auto rotations = motion.rotations(j);
+    const double* row = doc.values.data();
+    Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
+    for (int f = 0; f < doc.frameCount; ++f, row += stride) {
+      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+      for (int k = 0; k < c.rotationCount; ++k) {
+        const double half = row[c.rotationColumns[k]] * kHalfDegToRad;
+        Eigen::Quaterniond r(std::cos(half), 0, 0, 0);
+        r.coeffs()[c.rotationAxes[k]] = std::sin(half);
+        q = q * r;
+      }
+      if (f > 0 && previous.dot(q) < 0.0) q.coeffs() = -q.coeffs();
+      rotations[f] = q;
+      previous = q;
+    }
+    if (motion.hasTranslation(j)) {
+      const Eigen::Vector3d offset = skeleton.joints[j].offset;
+      auto translations = motion.translations(j);
+      row = doc.values.data();
+      for (int f = 0; f < doc.frameCount; ++f, row += stride) {
+        translations[f] = additive ? Eigen::Vector3d(offset + positionChannels(c, row, Eigen::Vector3d::Zero()))
+                                   : positionChannels(c, row, offset);
+      }
+    }
+  }
+  return clip;
+}
+
+Clip loadBvh(const std::filesystem::path& path, const BvhImportOptions& options) {
+  Clip clip = clipFromBvh(readBvhDocument(path), options);
+  clip.name = path.stem().string();
+  clip.sourcePath = path.string();
+  return clip;
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,325 @@
+#include "core/io/bvh_reader.h"
+
+#include <fast_float/fast_float.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+#include "core/io/file_error.h"
+#include "core/io/text_file.h"
+
+namespace chaoreo {
+
+namespace {
+
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// A cursor over the text that knows its line number.
+class Lexer {
+ public:
+  Lexer(std::string_view text, std::string_view source)
+      : p_(text.data()), end_(text.data() + text.size()), source_(source) {}
+
+  [[noreturn]] void fail(const std::string& problem) const { failAt(line_, problem); }
+  [[noreturn]] void failAt(int line, const std::string& problem) const {
+    throw FileError(std::string(source_), line, problem);
+  }
+
+  int line() const { return line_; }
+  bool atEnd() { skipSpace(); return p_ == end_; }
+
+  // Next whitespace-separated token, or empty at end of input.
+  std::string_view token() {
+    skipSpace();
+    const char* start = p_;
+    while (p_ != end_ && !isBlank(*p_) && *p_ != '\n') ++p_;
+    return {start, static_cast<std::size_t>(p_ - start)};
+  }
+
+  std::string_view peekToken() {
+    const char* saveP = p_;
+    const int saveLine = line_;
+    const std::string_view t = token();
+    p_ = saveP;
+    line_ = saveLine;
+    return t;
+  }
+
+  // The rest of the current line, trimmed (joint names may contain spaces).
+  std::string_view restOfLine() {
+    while (p_ != end_ && isBlank(*p_)) ++p_;
+    const char* start = p_;
+    while (p_ != end_ && *p_ != '\n') ++p_;
+    const char* stop = p_;
+    while (stop > start && isBlank(stop[-1])) --stop;
+    return {start, static_cast<std::size_t>(stop - start)};
+  }
+
+  void expect(std::string_view word) {
+    const std::string_view t = token();
+    if (t != word) fail(t.empty() ? fmt::format("expected '{}', found end of file", word)
+                                  : fmt::format("expected '{}', found '{}'", word, printable(t)));
+  }
+
+  double number(std::string_view what) {
+    const std::string_view t = token();
+    if (t.empty()) fail(fmt::format("expected {} (a number), found end of file", what));
+    double v = 0.0;
+    const char* first = t.data();
+    if (*first == '+') ++first;
+    const auto r = fast_float::from_chars(first, t.data() + t.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v)) {
+      fail(fmt::format("expected {} (a number), found '{}'", what, printable(t)));
+    }
+    return v;
+  }
+
+  // Non-negative integer with an upper bound, checked before anything is sized by it.
+  int count(std::string_view what, long long maxValue) {
+    const std::string_view t = token();
+    long long v = 0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || v < 0) {
+      fail(fmt::format("expected {} (a whole number), found '{}'", what, printable(t)));
+    }
+    if (v > maxValue) fail(fmt::format("{} is {}, over the limit of {}", what, v, maxValue));
+    return static_cast<int>(v);
+  }
+
+  const char*& cursor() { return p_; }
+  const char* end() const { return end_; }
+  void countLine() { ++line_; }
+
+  static std::string printable(std::string_view t) {
+    std::string s(t.substr(0, 40));
+    for (char& c : s) {
+      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+    }
+    return t.size() > 40 ? s + "..." : s;
+  }
+
+ private:
+  void skipSpace() {
+    while (p_ != end_) {
+      if (*p_ == '\n') ++line_;
+      else if (!isBlank(*p_)) break;
+      ++p_;
+    }
+  }
+
+  const char* p_;
+  const char* end_;
+  std::string_view source_;
+  int line_ = 1;
+};
+
+void parseChannels(Lexer& lex, Joint& joint) {
+  const int line = lex.line();
+  const int n = lex.count("channel count", 6);
+  for (int i = 0; i < n; ++i) {
+    const std::string_view name = lex.token();
+    const auto channel = parseChannel(name);
+    if (!channel) {
+      lex.fail(name.empty()
+                   ? fmt::format("end of file in the CHANNELS list of joint '{}'", joint.name)
+               : name == "}" || name == "JOINT" || name == "End" || name == "OFFSET"
+                   ? fmt::format("joint '{}' declares {} channels but lists {}", joint.name, n, i)
+                   : fmt::format("unknown channel '{}' (expected Xposition ... Zrotation)",
+                                 Lexer::printable(name)));
+    }
+    if (std::find(joint.channels.begin(), joint.channels.end(), *channel) != joint.channels.end()) {
+      lex.failAt(line, fmt::format("joint '{}' lists channel {} twice", joint.name, name));
+    }
+    joint.channels.push_back(*channel);
+  }
+}
+
+Eigen::Vector3d parseOffset(Lexer& lex) {
+  Eigen::Vector3d o;
+  for (int i = 0; i < 3; ++i) o[i] = lex.number("an OFFSET coordinate");
+  return o;
+}
+
+// Parses one "ROOT/JOINT name { ... }" block (the keyword already consumed), iteratively
+// so that deep or malicious nesting cannot overflow the stack.
+void parseJointTree(Lexer& lex, Skeleton& skeleton, int parentOfFirst) {
+  struct Open {
+    int joint;
+  };
+  std::vector<Open> stack;
+  auto beginJoint = [&](int parent) {
+    const int line = lex.line();
+    const std::string_view name = lex.restOfLine();
+    if (name.empty() || name == "{") lex.fail("joint without a name");
+    if (skeleton.jointCount() >= kMaxBvhJoints) {
+      lex.fail(fmt::format("more than {} joints", kMaxBvhJoints));
+    }
+    if (skeleton.findJoint(name)) {
+      lex.failAt(line, fmt::format("duplicate joint name '{}'", Lexer::printable(name)));
+    }
+    if (static_cast<int>(stack.size()) >= kMaxBvhDepth) {
+      lex.fail(fmt::format("hierarchy nested deeper than {} levels", kMaxBvhDepth));
+    }
+    Joint joint;
+    joint.name = std::string(name);
+    joint.parent = parent;
+    skeleton.joints.push_back(std::move(joint));
+    stack.push_back({skeleton.jointCount() - 1});
+    lex.expect("{");
+  };
+
+  beginJoint(parentOfFirst);
+  while (!stack.empty()) {
+    const int current = stack.back().joint;
+    const int line = lex.line();
+    const std::string_view t = lex.token();
+    if (t == "OFFSET") {
+      skeleton.joints[current].offset = parseOffset(lex);
+    } else if (t == "CHANNELS") {
+      if (!skeleton.joints[current].channels.empty()) {
+        lex.fail(fmt::format("joint '{}' has two CHANNELS lines", skeleton.joints[current].name));
+      }
+      parseChannels(lex, skeleton.joints[current]);
+    } else if (t == "JOINT") {
+      beginJoint(current);
+    } else if (t == "End") {
+      lex.expect("Site");
+      lex.expect("{");
+      lex.expect("OFFSET");
+      skeleton.endSites.push_back({current, parseOffset(lex)});
+      lex.expect("}");
+    } else if (t == "}") {
+      stack.pop_back();
+    } else if (t.empty()) {
+      lex.failAt(line, fmt::format("end of file inside joint '{}' (missing '}}')",
+                                   skeleton.joints[current].name));
+    } else if (t == "MOTION" || t == "ROOT") {
+      lex.fail(fmt::format("'{}' inside joint '{}' (missing '}}')", t, skeleton.joints[current].name));
+    } else {
+      lex.fail(fmt::format("unexpected '{}' in joint '{}'", Lexer::printable(t),
+                           skeleton.joints[current].name));
+    }
+  }
+}
+
+void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
+  const int channels = doc.skeleton.channelCount();
+  // Never trust the header's count for an allocation: a row needs at least 2 bytes per value.
+  const std::size_t bytesLeft = static_cast<std::size_t>(lex.end() - lex.cursor());
+  const std::size_t plausibleRows = channels > 0 ? bytesLeft / (2 * static_cast<std::size_t>(channels)) + 1 : 0;
+  doc.values.reserve(std::min<std::size_t>(static_cast<std::size_t>(doc.frameCount), plausibleRows) *
+                     static_cast<std::size_t>(channels));
+
+  const char*& p = lex.cursor();
+  const char* const end = lex.end();
+  // Skip the rest of the Frame Time line.
+  while (p != end && *p != '\n') {
+    if (!isBlank(*p)) lex.fail(fmt::format("unexpected text after Frame Time"));
+    ++p;
+  }
+  int rows = 0;
+  while (p != end) {
+    ++p;  // the '\n'
+    lex.countLine();
+    const int line = lex.line();
+    int found = 0;
+    while (true) {
+      while (p != end && isBlank(*p)) ++p;
+      if (p == end || *p == '\n') break;
+      double v;
+      const char* first = (*p == '+') ? p + 1 : p;
+      const auto r = fast_float::from_chars(first, end, v);
+      if (r.ec != std::errc() || (r.ptr != end && !isBlank(*r.ptr) && *r.ptr != '\n') ||
+          !std::isfinite(v)) {
+        const char* stop = p;
+        while (stop != end && !isBlank(*stop) && *stop != '\n') ++stop;
+        throw FileError(std::string(source), line,
+                        fmt::format("motion value {} is not a number: '{}'", found + 1,
+                                    Lexer::printable({p, static_cast<std::size_t>(stop - p)})));
+      }
+      if (found == channels) {
+        throw FileError(std::string(source), line,
+                        fmt::format("motion row has more than the {} values the hierarchy declares",
+                                    channels));
+      }
+      doc.values.push_back(v);
+      ++found;
+      p = r.ptr;
+    }
+    if (found == 0) continue;  // blank line (typically at the end)
+    if (found != channels) {
+      throw FileError(std::string(source), line,
+                      fmt::format("motion row has {} values, the hierarchy declares {}", found,
+                                  channels));
+    }
+    if (++rows > kMaxBvhFrames) {
+      throw FileError(std::string(source), line, fmt::format("more than {} frames", kMaxBvhFrames));
+    }
+  }
+  if (rows != doc.frameCount) {
+    doc.warnings.push_back(fmt::format("{}: header says Frames: {} but the file holds {} motion rows; "
+                                       "all {} rows were loaded",
+                                       source, doc.frameCount, rows, rows));
+    doc.frameCount = rows;
+  }
+}
+
+}  // namespace
+
+BvhDocument parseBvh(std::string_view text, std::string_view source) {
+  if (text.empty()) throw FileError(std::string(source), 0, "empty file");
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte-order mark
+  const std::size_t nul = text.substr(0, 1 << 16).find('\0');
+  if (nul != std::string_view::npos) {
+    throw FileError(std::string(source), 0,
+                    fmt::format("binary data (a NUL byte at offset {}): not a BVH text file", nul));
+  }
+
+  Lexer lex(text, source);
+  BvhDocument doc;
+  const std::string_view first = lex.token();
+  if (first.empty()) lex.fail("file holds only whitespace");
+  if (first != "HIERARCHY") {
+    lex.fail(fmt::format("expected 'HIERARCHY' at the start of a BVH file, found '{}'",
+                         Lexer::printable(first)));
+  }
+  while (true) {
+    const std::string_view t = lex.token();
+    if (t == "ROOT") {
+      parseJointTree(lex, doc.skeleton, -1);
+    } else if (t == "MOTION") {
+      break;
+    } else if (t.empty()) {
+      lex.fail("end of file before MOTION");
+    } else if (t == "}") {
+      lex.fail("unmatched '}'");
+    } else {
+      lex.fail(fmt::format("expected ROOT or MOTION, found '{}'", Lexer::printable(t)));
+    }
+  }
+  if (doc.skeleton.joints.empty()) lex.fail("no ROOT joint in HIERARCHY");
+  if (doc.skeleton.channelCount() == 0) lex.fail("no joint has CHANNELS");
+
+  lex.expect("Frames:");
+  doc.frameCount = lex.count("Frames", kMaxBvhFrames);
+  lex.expect("Frame");
+  lex.expect("Time:");
+  doc.frameTime = lex.number("Frame Time");
+  if (doc.frameTime <= 0.0) {
+    doc.warnings.push_back(fmt::format("{}:{}: Frame Time {} is not positive; using 1/30 s",
+                                       source, lex.line(), doc.frameTime));
+    doc.frameTime = 1.0 / 30.0;
+  }
+  parseMotionRows(lex, doc, source);
+  return doc;
+}
+
+BvhDocument readBvhDocument(const std::filesystem::path& path) {
+  const std::string text = readWholeFile(path);
+  return parseBvh(text, path.string());
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,1 @@
+# Packaging (desktop entry, metainfo, CPack) is filled in by the packaging issue.

@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Finds ../shared/corpus (or $CHAOREO_CORPUS) for tests and benchmarks alike.
+add_library(chaoreo_test_support STATIC support/corpus.cpp)
+target_include_directories(chaoreo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(chaoreo_test_support PRIVATE CHAOREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core PRIVATE chaoreo_warnings)
+
+# Core unit tests mirror core/: tests/core/<module>/<file>_test.cpp.
+file(GLOB_RECURSE core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(chaoreo_core_tests ${core_test_sources})
+target_link_libraries(chaoreo_core_tests PRIVATE chaoreo_core chaoreo_test_support GTest::gtest_main
+                      GTest::gmock chaoreo_warnings)
+gtest_discover_tests(chaoreo_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# CLI tests run the real chaoreo-cli binary.
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+if(cli_test_sources)
+  add_executable(chaoreo_cli_tests ${cli_test_sources})
+  target_link_libraries(chaoreo_cli_tests PRIVATE chaoreo_core chaoreo_test_support GTest::gtest_main chaoreo_warnings)
+  target_compile_definitions(chaoreo_cli_tests PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>")
+  add_dependencies(chaoreo_cli_tests chaoreo-cli)
+  gtest_discover_tests(chaoreo_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+endif()
+
+if(CHAOREO_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+if(CHAOREO_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(CHAOREO_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
