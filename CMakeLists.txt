@@ -21,6 +21,11 @@ target_compile_options(chaoreo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsha
 if(CHAOREO_WERROR)
   target_compile_options(chaoreo_warnings INTERFACE -Werror)
 endif()
+if(CHAOREO_BUILD_FUZZERS)
+  # Instrument every library for coverage so libFuzzer can see inside core/.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(CHAOREO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)

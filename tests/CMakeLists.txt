@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Finds ../shared/corpus (or $CHAOREO_CORPUS) for tests and benchmarks alike.
-add_library(chaoreo_test_support STATIC support/corpus.cpp)
+add_library(chaoreo_test_support STATIC support/corpus.cpp support/run_command.cpp)
 target_include_directories(chaoreo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(chaoreo_test_support PRIVATE CHAOREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core PRIVATE chaoreo_warnings)
@@ -30,6 +30,5 @@ endif()
 if(CHAOREO_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
-if(CHAOREO_BUILD_FUZZERS)
-  add_subdirectory(fuzz)
-endif()
+# Fuzz targets always build as replay tests; libFuzzer binaries only with clang (preset fuzz).
+add_subdirectory(fuzz)
