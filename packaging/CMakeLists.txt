@@ -1,1 +1,23 @@
-# Packaging (desktop entry, metainfo, CPack) is filled in by the packaging issue.
+# Desktop integration and the Debian package: `cpack -G DEB` in the build directory.
+include(GNUInstallDirs)
+
+configure_file(io.github.chaoreo.Chaoreo.metainfo.xml ${CMAKE_CURRENT_BINARY_DIR}/io.github.chaoreo.Chaoreo.metainfo.xml @ONLY)
+install(FILES io.github.chaoreo.Chaoreo.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/io.github.chaoreo.Chaoreo.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+install(FILES chaoreo.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES chaoreo-mime.xml RENAME chaoreo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
+install(FILES chaoreo-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
+set(CPACK_PACKAGE_NAME chaoreo)
+set(CPACK_PACKAGE_VENDOR "Chaoreo developers")
+set(CPACK_PACKAGE_CONTACT "Chaoreo developers <chaoreo@example.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+# dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, ...) from the binaries.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The OpenGL driver and the demo's BVH captures are not linked libraries.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "assimp-testmodels")
+include(CPack)
