@@ -11,6 +11,7 @@ namespace chaoreo::cli {
 
 void addInfoCommand(CLI::App& app);
 void addFkCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
 
 // The --positions option shared by every command that reads BVH: auto|additive|replace.
 struct PositionOption {

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   chaoreo::cli::addInfoCommand(app);
   chaoreo::cli::addFkCommand(app);
+  chaoreo::cli::addExportCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

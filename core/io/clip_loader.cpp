@@ -1,0 +1,47 @@
+#include "core/io/clip_loader.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <string>
+
+#include "core/io/assimp_import.h"
+#include "core/io/bvh_import.h"
+#include "core/io/file_error.h"
+
+namespace chaoreo {
+
+namespace {
+
+constexpr std::array<std::string_view, 5> kExtensions{".bvh", ".gltf", ".glb", ".fbx", ".dae"};
+
+std::string lowerExtension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+}  // namespace
+
+std::span<const std::string_view> loadableClipExtensions() {
+  return kExtensions;
+}
+
+bool isLoadableClip(const std::filesystem::path& path) {
+  const std::string ext = lowerExtension(path);
+  return std::find(kExtensions.begin(), kExtensions.end(), ext) != kExtensions.end();
+}
+
+Clip loadClip(const std::filesystem::path& path, const ClipLoadOptions& options) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".bvh") return loadBvh(path, {.positionConvention = options.positionConvention});
+  if (!isLoadableClip(path)) {
+    throw FileError(
+        path.string(), 0,
+        "unsupported file type '" + ext + "' (supported: .bvh, .gltf, .glb, .fbx, .dae)");
+  }
+  return loadWithAssimp(path, {.framesPerSecond = options.framesPerSecond, .animation = 0});
+}
+
+}  // namespace chaoreo
