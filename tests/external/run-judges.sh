@@ -40,13 +40,7 @@ compare() {
 # disagree JUDGE_JSON FILE LABEL [options]: a control that must fail, so a judge that agrees with
 # anything (wrong frames, wrong file, a broken comparison) is caught.
 disagree() {
-  local judge="$1" file="$2" label="$3"
-  shift 3
-  python3 "$compare" "$judge" --cli "$cli" --file "$file" --label "$label" "$@"
-  case $? in
-    1) echo "  (control: the disagreement above is expected)"; pass ;;
-    *) fail "$label: the control was expected to disagree" ;;
-  esac
+  compare "$@" --expect-disagreement
 }
 
 salsa="$corpus/cmu-salsa-beemsoft/60_10_scaled.bvh"
@@ -80,6 +74,20 @@ if command -v blender >/dev/null; then
     disagree "$out/blender_005_11.json" "$modern" "blender bvh 005_11 vs --positions additive" \
       --positions additive
   else fail "blender import of $modern"; fi
+  # Studio-style file made for the purpose: 6 channels at every joint repeating OFFSET (replace),
+  # all six rotation orders in one file.
+  studio="$out/studio_six_channels.bvh"
+  python3 "$here/blender/make_studio_bvh.py" "$studio"
+  if blender_fk "$studio" "$out/blender_studio.json"; then
+    compare "$out/blender_studio.json" "$studio" "blender bvh studio_six_channels (auto)"
+    disagree "$out/blender_studio.json" "$studio" "blender bvh studio_six_channels vs --positions additive" \
+      --positions additive
+  else fail "blender import of $studio"; fi
+  # Position channels on some axes only: Blender takes the missing axes as 0 (not the OFFSET).
+  partial="$here/blender/cases/partial_position.bvh"
+  if blender_fk "$partial" "$out/blender_partial_position.json"; then
+    compare "$out/blender_partial_position.json" "$partial" "blender bvh partial_position (auto)"
+  else fail "blender import of $partial"; fi
 else
   skip "Blender checks: blender is not installed (apt-get install blender python3-numpy)"
 fi
@@ -103,6 +111,20 @@ if three_ready; then
   done
   disagree "$out/three_005_11.json" "$modern" "three.js bvh 005_11 vs --positions replace" \
     --positions replace
+  studio="$out/studio_six_channels.bvh"
+  [ -f "$studio" ] || python3 "$here/blender/make_studio_bvh.py" "$studio"
+  if three_fk "$studio" "$out/three_studio.json"; then
+    compare "$out/three_studio.json" "$studio" "three.js bvh studio_six_channels vs --positions additive" \
+      --positions additive
+  else fail "three.js parse of $studio"; fi
+  # Fewer than 3 rotation channels at a joint (Blender 3.4's importer cannot load this file).
+  for case in partial_rotation partial_position; do
+    file="$here/blender/cases/$case.bvh"
+    if three_fk "$file" "$out/three_$case.json"; then
+      compare "$out/three_$case.json" "$file" "three.js bvh $case vs --positions additive" \
+        --positions additive
+    else fail "three.js parse of $file"; fi
+  done
 else
   skip "three.js checks: node/npm or the three package is missing (cd tests/external/three && npm ci)"
 fi

@@ -2,7 +2,8 @@
 """Compares an external tool's joint world positions with `chaoreo-cli fk`.
 
     compare_fk.py JUDGE.json --cli chaoreo-cli --file FILE [--positions auto|additive|replace]
-                  [--tolerance 1e-3] [--label TEXT]
+                  [--tolerance 1e-3] [--label TEXT] [--expect-disagreement]
+                  [--allow-missing-end-sites]
 
 JUDGE.json is what tests/external/blender/import_fk.py or tests/external/three/bvh_fk.mjs wrote:
     {"tool", "file", "frames", "samples": [{"frame", "joints": {name: xyz},
@@ -20,7 +21,8 @@ bones by global_scale / 10 along Y (import_bvh.py), so their tails are not the f
 The error is the largest distance between the two positions of one point, over all points and
 sampled frames, divided by the skeleton's height: the extent of the rest pose (joints placed by
 their OFFSETs, from `chaoreo-cli info --json`) along its axis of greatest extent. Exit status 1
-when that ratio exceeds the tolerance, 2 on a usage or mapping error.
+when that ratio exceeds the tolerance (with --expect-disagreement, a control: when it does not),
+2 on a usage or mapping error.
 
 Prints one line starting "RESULT" that tests/external/run-judges.sh collects.
 """
@@ -65,6 +67,8 @@ def main():
     parser.add_argument("--positions", default="auto", choices=["auto", "additive", "replace"])
     parser.add_argument("--tolerance", type=float, default=1e-3)
     parser.add_argument("--label", default="")
+    parser.add_argument("--expect-disagreement", action="store_true",
+                        help="a control: pass only when the error exceeds the tolerance")
     parser.add_argument("--allow-missing-end-sites", action="store_true",
                         help="for files (glTF) that may hold no node for an end site")
     args = parser.parse_args()
@@ -119,7 +123,10 @@ def main():
                 worst = (d, name, frame)
 
     relative = worst[0] / height
-    verdict = "PASS" if relative <= args.tolerance else "FAIL"
+    agrees = relative <= args.tolerance
+    verdict = "PASS" if agrees != args.expect_disagreement else "FAIL"
+    if args.expect_disagreement:
+        verdict += " (control, disagreement expected)" if not agrees else " (control agreed)"
     frames = ",".join(str(s["frame"]) for s in judge["samples"])
     skipped_text = f"; {len(set(skipped))} zero-length end sites not compared" if skipped else ""
     if missing:
@@ -128,7 +135,7 @@ def main():
           f"(positions {fk['position_convention']}), frames {frames}: max |d| = {worst[0]:.3g} "
           f"at {worst[1]} frame {worst[2]}, height {height:.4g}, relative {relative:.2e} "
           f"(tolerance {args.tolerance:g}); {compared} points{skipped_text}")
-    return 0 if verdict == "PASS" else 1
+    return 0 if verdict.startswith("PASS") else 1
 
 
 if __name__ == "__main__":
