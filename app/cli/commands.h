@@ -11,7 +11,11 @@ namespace chaoreo::cli {
 
 void addInfoCommand(CLI::App& app);
 void addFkCommand(CLI::App& app);
+void addTrainCommand(CLI::App& app);
+void addGraphCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
+void addInterpolateCommand(CLI::App& app);
+void addEvalInbetweenCommand(CLI::App& app);
 
 // The --positions option shared by every command that reads BVH: auto|additive|replace.
 struct PositionOption {

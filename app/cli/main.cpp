@@ -13,7 +13,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   chaoreo::cli::addInfoCommand(app);
   chaoreo::cli::addFkCommand(app);
+  chaoreo::cli::addTrainCommand(app);
+  chaoreo::cli::addGraphCommand(app);
   chaoreo::cli::addExportCommand(app);
+  chaoreo::cli::addInterpolateCommand(app);
+  chaoreo::cli::addEvalInbetweenCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

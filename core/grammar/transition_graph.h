@@ -21,7 +21,7 @@ enum class SelfLoopPolicy {
   // self-loop weights reflect how long the joint dwells, moving edges how it leaves.
   Counted,
   // Runs of one state collapse to a single visit before counting, so C(q, r) counts only
-  // changes; every visited state then gets a self-loop of weight `selfLoopWeight`
+  // changes; every state then gets a self-loop of weight `selfLoopWeight` (count 0)
   // (staying is allowed and priced by the caller's choice, not by the frame rate).
   Collapsed,
   // As Collapsed, but no self-loops at all: the joint must move at every step.

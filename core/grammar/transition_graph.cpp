@@ -1,0 +1,239 @@
+#include "core/grammar/transition_graph.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <queue>
+#include <stdexcept>
+
+namespace chaoreo {
+
+std::string_view selfLoopPolicyName(SelfLoopPolicy policy) {
+  switch (policy) {
+    case SelfLoopPolicy::Counted: return "counted";
+    case SelfLoopPolicy::Collapsed: return "collapsed";
+    case SelfLoopPolicy::Excluded: return "excluded";
+  }
+  return "counted";
+}
+
+std::optional<SelfLoopPolicy> parseSelfLoopPolicy(std::string_view name) {
+  for (SelfLoopPolicy p : {SelfLoopPolicy::Counted, SelfLoopPolicy::Collapsed,
+                           SelfLoopPolicy::Excluded}) {
+    if (selfLoopPolicyName(p) == name) return p;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+void validatePolicy(const TransitionPolicy& policy) {
+  if (!(policy.smoothing >= 0) || !std::isfinite(policy.smoothing)) {
+    throw std::invalid_argument(fmt::format("smoothing must be finite and >= 0, got {}",
+                                            policy.smoothing));
+  }
+  if (!(policy.selfLoopWeight >= 0) || !std::isfinite(policy.selfLoopWeight)) {
+    throw std::invalid_argument(fmt::format("self-loop weight must be finite and >= 0, got {}",
+                                            policy.selfLoopWeight));
+  }
+}
+
+void checkState(int state, int stateCount) {
+  if (state < 0 || state >= stateCount) {
+    throw std::invalid_argument(
+        fmt::format("state {} is outside the vocabulary of {} states", state, stateCount));
+  }
+}
+
+}  // namespace
+
+TransitionGraph TransitionGraph::fromSequences(int stateCount,
+                                               std::span<const std::vector<int>> sequences,
+                                               const TransitionPolicy& policy) {
+  std::vector<Transition> counts;
+  const bool countStays = policy.selfLoops == SelfLoopPolicy::Counted;
+  std::map<std::pair<int, int>, std::int64_t> pairs;
+  for (const std::vector<int>& sequence : sequences) {
+    for (int s : sequence) checkState(s, stateCount);
+    for (std::size_t t = 1; t < sequence.size(); ++t) {
+      const int from = sequence[t - 1];
+      const int to = sequence[t];
+      if (from == to && !countStays) continue;  // a run collapses to one visit
+      ++pairs[{from, to}];
+    }
+  }
+  counts.reserve(pairs.size());
+  for (const auto& [pair, n] : pairs) counts.push_back({pair.first, pair.second, n, 0});
+  return fromCounts(stateCount, counts, policy);
+}
+
+TransitionGraph TransitionGraph::fromCounts(int stateCount, std::span<const Transition> counts,
+                                            const TransitionPolicy& policy) {
+  if (stateCount < 0) throw std::invalid_argument("negative state count");
+  validatePolicy(policy);
+  TransitionGraph graph;
+  graph.stateCount_ = stateCount;
+  graph.policy_ = policy;
+  std::map<std::pair<int, int>, std::int64_t> pairs;
+  for (const Transition& t : counts) {
+    checkState(t.from, stateCount);
+    checkState(t.to, stateCount);
+    if (t.from == t.to && policy.selfLoops != SelfLoopPolicy::Counted) continue;
+    if (t.count <= 0) {
+      throw std::invalid_argument(
+          fmt::format("transition {} -> {} has count {}, must be > 0", t.from, t.to, t.count));
+    }
+    pairs[{t.from, t.to}] += t.count;
+  }
+  graph.outCounts_.assign(stateCount, 0);
+  std::vector<int> degree(stateCount, 0);
+  for (const auto& [pair, n] : pairs) {
+    graph.outCounts_[pair.first] += n;
+    ++degree[pair.first];
+  }
+  const double alpha = policy.smoothing;
+  for (const auto& [pair, n] : pairs) {
+    const double numerator = static_cast<double>(n) + alpha;
+    const double denominator =
+        static_cast<double>(graph.outCounts_[pair.first]) + alpha * degree[pair.first];
+    // log C(q) - log C(q, r), exactly 0 when q has a single successor.
+    const double weight = std::max(0.0, std::log(denominator) - std::log(numerator));
+    graph.edges_.push_back({pair.first, pair.second, n, weight});
+  }
+  if (policy.selfLoops == SelfLoopPolicy::Collapsed) {
+    // Staying is allowed everywhere at a fixed price; unvisited states are unreachable anyway,
+    // and giving every state the loop keeps a saved-and-reloaded graph identical.
+    for (int s = 0; s < stateCount; ++s) graph.edges_.push_back({s, s, 0, policy.selfLoopWeight});
+  }
+  graph.index();
+  return graph;
+}
+
+void TransitionGraph::index() {
+  const auto byFromTo = [](const Transition& a, const Transition& b) {
+    return std::tie(a.from, a.to) < std::tie(b.from, b.to);
+  };
+  std::sort(edges_.begin(), edges_.end(), byFromTo);
+  edges_.erase(std::unique(edges_.begin(), edges_.end(),
+                           [](const Transition& a, const Transition& b) {
+                             return a.from == b.from && a.to == b.to;
+                           }),
+               edges_.end());
+  reversed_ = edges_;
+  std::sort(reversed_.begin(), reversed_.end(), [](const Transition& a, const Transition& b) {
+    return std::tie(a.to, a.from) < std::tie(b.to, b.from);
+  });
+  outOffsets_.assign(stateCount_ + 1, 0);
+  inOffsets_.assign(stateCount_ + 1, 0);
+  for (const Transition& t : edges_) {
+    ++outOffsets_[t.from + 1];
+    ++inOffsets_[t.to + 1];
+  }
+  for (int s = 0; s < stateCount_; ++s) {
+    outOffsets_[s + 1] += outOffsets_[s];
+    inOffsets_[s + 1] += inOffsets_[s];
+  }
+  if (outCounts_.size() != static_cast<std::size_t>(stateCount_)) outCounts_.assign(stateCount_, 0);
+}
+
+std::span<const Transition> TransitionGraph::successors(int state) const {
+  if (state < 0 || state >= stateCount_) throw std::out_of_range("state out of range");
+  return std::span(edges_).subspan(outOffsets_[state], outOffsets_[state + 1] - outOffsets_[state]);
+}
+
+std::span<const Transition> TransitionGraph::predecessors(int state) const {
+  if (state < 0 || state >= stateCount_) throw std::out_of_range("state out of range");
+  return std::span(reversed_).subspan(inOffsets_[state], inOffsets_[state + 1] - inOffsets_[state]);
+}
+
+std::int64_t TransitionGraph::outCount(int state) const {
+  if (state < 0 || state >= stateCount_) throw std::out_of_range("state out of range");
+  return outCounts_[state];
+}
+
+namespace {
+const Transition* findEdge(std::span<const Transition> out, int to) {
+  const auto it = std::lower_bound(out.begin(), out.end(), to,
+                                   [](const Transition& t, int target) { return t.to < target; });
+  return it != out.end() && it->to == to ? &*it : nullptr;
+}
+}  // namespace
+
+std::int64_t TransitionGraph::count(int from, int to) const {
+  const Transition* t = findEdge(successors(from), to);
+  return t ? t->count : 0;
+}
+
+double TransitionGraph::weight(int from, int to) const {
+  const Transition* t = findEdge(successors(from), to);
+  return t ? t->weight : kNoEdge;
+}
+
+double TransitionGraph::probability(int from, int to) const {
+  const Transition* t = findEdge(successors(from), to);
+  return t ? std::exp(-t->weight) : 0.0;
+}
+
+namespace {
+
+// Dijkstra over one direction of the graph; `previous` (optional) receives the tree.
+std::vector<double> dijkstra(int stateCount, int source,
+                             const std::function<std::span<const Transition>(int)>& neighbours,
+                             bool forward, std::vector<int>* previous) {
+  std::vector<double> distance(stateCount, kNoEdge);
+  if (previous) previous->assign(stateCount, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  distance[source] = 0;
+  open.push({0.0, source});
+  while (!open.empty()) {
+    const auto [d, s] = open.top();
+    open.pop();
+    if (d > distance[s]) continue;
+    for (const Transition& t : neighbours(s)) {
+      const int next = forward ? t.to : t.from;
+      const double candidate = d + t.weight;
+      if (candidate < distance[next]) {
+        distance[next] = candidate;
+        if (previous) (*previous)[next] = s;
+        open.push({candidate, next});
+      }
+    }
+  }
+  return distance;
+}
+
+}  // namespace
+
+std::vector<double> TransitionGraph::distancesFrom(int source) const {
+  if (source < 0 || source >= stateCount_) throw std::out_of_range("state out of range");
+  return dijkstra(stateCount_, source, [this](int s) { return successors(s); }, true, nullptr);
+}
+
+std::vector<double> TransitionGraph::distancesTo(int goal) const {
+  if (goal < 0 || goal >= stateCount_) throw std::out_of_range("state out of range");
+  return dijkstra(stateCount_, goal, [this](int s) { return predecessors(s); }, false, nullptr);
+}
+
+std::optional<GraphPath> TransitionGraph::shortestPath(int from, int to) const {
+  if (from < 0 || from >= stateCount_ || to < 0 || to >= stateCount_) {
+    throw std::out_of_range("state out of range");
+  }
+  std::vector<int> previous;
+  const std::vector<double> distance =
+      dijkstra(stateCount_, from, [this](int s) { return successors(s); }, true, &previous);
+  if (distance[to] == kNoEdge) return std::nullopt;
+  GraphPath path;
+  path.weight = distance[to];
+  for (int s = to; s != -1; s = previous[s]) {
+    path.states.push_back(s);
+    if (s == from) break;
+  }
+  std::reverse(path.states.begin(), path.states.end());
+  return path;
+}
+
+}  // namespace chaoreo
