@@ -1,0 +1,139 @@
+#pragma once
+// A Chaoreo project: the whole editing session a dancer saves and reopens — which clips are
+// open (and which form the training corpus), which grammar model is used, the variations made
+// from a clip (their parameters, order and transitions), the accepted smoothing fills, the
+// vocabulary edits and the view state. Plain editable data; project_file.h reads and writes
+// it as versioned JSON (docs/project-format.md).
+//
+// The project keeps its own copy of the variation parameters (plain numbers and names, not
+// core/chaos types) so that the file format does not change whenever the chaos module grows;
+// ui/workflow converts them to VariationSettings.
+
+#include <Eigen/Geometry>
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace chaoreo {
+
+// A clip the project refers to (never embedded: clips are the dancer's own capture files).
+struct ProjectClip {
+  std::string name;
+  std::filesystem::path path;  // absolute once loaded (resolved against the project folder)
+  bool inCorpus = false;       // part of the training corpus
+  // What the clip held when it was added: lets the editor check a relocated file is the same.
+  int frameCount = 0;
+  int jointCount = 0;
+};
+
+// The grammar model the project uses. `ownedByProject` means the editor trained (or edited)
+// it and writes it beside the project file on save; otherwise it is the user's own file.
+struct ProjectModel {
+  std::filesystem::path path;  // empty: no model yet
+  bool ownedByProject = false;
+};
+
+// The options of the last training run (what the training dialog shows again).
+struct TrainingParameters {
+  double errorBoundDeg = 5.0;
+  int maxStates = 400;
+  unsigned seed = 1;
+  std::vector<std::string> maskedJoints;
+};
+
+// A variation's settings as plain values (names as in chaoreo-cli vary).
+struct VariationParameters {
+  std::string system = "rossler";  // "rossler" | "lorenz"
+  std::array<double, 3> systemParameters = {0.398, 2.0, 4.0};
+  Eigen::Vector3d initialCondition = Eigen::Vector3d(1.0, 1.0, 1.0);
+  Eigen::Vector3d perturbation = Eigen::Vector3d(0.01, 0.0, 0.0);
+  double step = 0.01;
+  int transientSteps = 5000;
+  int stride = 10;
+  std::string mapping = "nearest3d";  // "nearest3d" | "nearest2d" | "dabby"
+  std::string projection = "xy";      // "xy" | "xz" | "yz"
+  std::optional<int> length;          // nullopt: the source's frame count
+  double rotationWeight = 0.1;
+  double jarringThreshold = 0.05;
+
+  bool operator==(const VariationParameters&) const = default;
+};
+
+// One abrupt transition of a variation as it was scored when generated.
+struct ProjectTransition {
+  int index = 0;  // output frame starting the new run
+  int from = 0;   // source frame before
+  int to = 0;     // source frame after
+  double score = 0.0;
+  bool jarring = false;
+
+  bool operator==(const ProjectTransition&) const = default;
+};
+
+// An accepted smoothing: output frames [begin, end) of the variation are played as `frames`
+// instead (the count may differ from end - begin). Postures are stored in full so that the
+// project reopens exactly as it was even if the model is retrained.
+struct ProjectFill {
+  int transitionIndex = 0;  // the transition (output frame) it smooths
+  int begin = 0;
+  int end = 0;
+  std::vector<std::vector<Eigen::Quaterniond>> rotations;  // [frame][joint]
+  std::vector<std::vector<Eigen::Vector3d>> translations;  // [frame][joint]
+  // What the search reported (shown in the inspector).
+  bool reachedGoal = false;
+  double cost = 0.0;
+  long long expansions = 0;
+  double milliseconds = 0.0;
+
+  int frameCount() const { return static_cast<int>(rotations.size()); }
+};
+
+struct ProjectVariation {
+  std::string name;
+  int sourceClip = 0;  // index into Project::clips
+  VariationParameters parameters;
+  std::vector<int> order;  // source frame played at each output frame
+  std::vector<ProjectTransition> transitions;
+  std::vector<ProjectFill> fills;  // sorted by begin, never overlapping
+};
+
+// A change the dancer made to the model's vocabulary, in the order made; re-applied to the
+// model file when it is not owned by the project.
+struct VocabularyEdit {
+  enum class Kind { Rename, Delete, Merge };
+  Kind kind = Kind::Rename;
+  std::string joint;
+  std::vector<int> states;  // Rename/Delete: one state; Merge: the states merged into states[0]
+  std::string label;        // Rename only
+
+  bool operator==(const VocabularyEdit&) const = default;
+};
+
+struct ViewState {
+  int currentFrame = 0;
+  int activeClip = -1;                   // -1: none
+  int activeVariation = -1;              // -1: none
+  std::vector<int> selectedTransitions;  // output frames of the active variation
+  std::string graphJoint;                // joint shown in the transition graph view
+  std::string attractorProjection = "xy";
+  // Anything else the editor wants back (camera, dock layout...): an object kept verbatim.
+  nlohmann::json editor = nlohmann::json::object();
+};
+
+struct Project {
+  std::vector<ProjectClip> clips;
+  ProjectModel model;
+  TrainingParameters training;
+  std::vector<ProjectVariation> variations;
+  std::vector<VocabularyEdit> vocabularyEdits;
+  ViewState view;
+
+  // A sentence naming the first inconsistency (a variation's source clip out of range, a fill
+  // past the end of its variation, overlapping fills, ragged posture arrays...), or nullopt.
+  std::optional<std::string> validate() const;
+};
+
+}  // namespace chaoreo

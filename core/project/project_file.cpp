@@ -1,0 +1,504 @@
+#include "core/project/project_file.h"
+
+#include <fmt/format.h>
+#include <signal.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <system_error>
+
+#include "core/io/file_error.h"
+#include "core/io/text_file.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// A problem inside the document; becomes FileError(file, 0, what()) at the boundary.
+class FormatProblem : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// ---- writing -------------------------------------------------------------------------------
+
+json pathToJson(const fs::path& path, const fs::path& baseDir) {
+  json out = json::object();
+  const fs::path absolute = path.empty() ? path : fs::absolute(path).lexically_normal();
+  out["absolute"] = absolute.generic_string();
+  std::string relative;
+  if (!absolute.empty() && !baseDir.empty()) {
+    relative =
+        absolute.lexically_relative(fs::absolute(baseDir).lexically_normal()).generic_string();
+  }
+  out["relative"] = relative;
+  return out;
+}
+
+json vectorToJson(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+
+const char* editKindName(VocabularyEdit::Kind kind) {
+  switch (kind) {
+    case VocabularyEdit::Kind::Rename:
+      return "rename";
+    case VocabularyEdit::Kind::Delete:
+      return "delete";
+    case VocabularyEdit::Kind::Merge:
+      return "merge";
+  }
+  return "rename";
+}
+
+json parametersToJson(const VariationParameters& p) {
+  return {{"system", p.system},
+          {"systemParameters", p.systemParameters},
+          {"initialCondition", vectorToJson(p.initialCondition)},
+          {"perturbation", vectorToJson(p.perturbation)},
+          {"step", p.step},
+          {"transientSteps", p.transientSteps},
+          {"stride", p.stride},
+          {"mapping", p.mapping},
+          {"projection", p.projection},
+          {"length", p.length ? json(*p.length) : json(nullptr)},
+          {"rotationWeight", p.rotationWeight},
+          {"jarringThreshold", p.jarringThreshold}};
+}
+
+json fillToJson(const ProjectFill& fill) {
+  json rotations = json::array();
+  json translations = json::array();
+  for (std::size_t f = 0; f < fill.rotations.size(); ++f) {
+    json r = json::array();
+    for (const Eigen::Quaterniond& q : fill.rotations[f]) {
+      r.insert(r.end(), {q.w(), q.x(), q.y(), q.z()});
+    }
+    json t = json::array();
+    for (const Eigen::Vector3d& v : fill.translations[f]) t.insert(t.end(), {v.x(), v.y(), v.z()});
+    rotations.push_back(std::move(r));
+    translations.push_back(std::move(t));
+  }
+  return {{"transitionIndex", fill.transitionIndex},
+          {"begin", fill.begin},
+          {"end", fill.end},
+          {"rotations", std::move(rotations)},
+          {"translations", std::move(translations)},
+          {"search",
+           {{"reachedGoal", fill.reachedGoal},
+            {"cost", fill.cost},
+            {"expansions", fill.expansions},
+            {"milliseconds", fill.milliseconds}}}};
+}
+
+json variationToJson(const ProjectVariation& v) {
+  json transitions = json::array();
+  for (const ProjectTransition& t : v.transitions) {
+    transitions.push_back({{"index", t.index},
+                           {"from", t.from},
+                           {"to", t.to},
+                           {"score", t.score},
+                           {"jarring", t.jarring}});
+  }
+  json fills = json::array();
+  for (const ProjectFill& f : v.fills) fills.push_back(fillToJson(f));
+  return {{"name", v.name},
+          {"sourceClip", v.sourceClip},
+          {"parameters", parametersToJson(v.parameters)},
+          {"order", v.order},
+          {"transitions", std::move(transitions)},
+          {"fills", std::move(fills)}};
+}
+
+// ---- reading -------------------------------------------------------------------------------
+
+std::string child(const std::string& where, std::string_view key) {
+  return where.empty() ? std::string(key) : where + "." + std::string(key);
+}
+std::string element(const std::string& where, std::size_t i) {
+  return fmt::format("{}[{}]", where, i);
+}
+
+const json& member(const json& object, std::string_view key, const std::string& where) {
+  if (!object.is_object()) throw FormatProblem(where + " is not an object");
+  auto it = object.find(key);
+  if (it == object.end()) throw FormatProblem(child(where, key) + " is missing");
+  return *it;
+}
+
+const json& arrayMember(const json& object, std::string_view key, const std::string& where) {
+  const json& v = member(object, key, where);
+  if (!v.is_array()) throw FormatProblem(child(where, key) + " is not an array");
+  return v;
+}
+
+long long asInteger(const json& v, const std::string& where) {
+  if (!v.is_number_integer()) throw FormatProblem(where + " is not an integer");
+  return v.get<long long>();
+}
+
+int asInt(const json& v, const std::string& where) {
+  const long long value = asInteger(v, where);
+  if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max()) {
+    throw FormatProblem(fmt::format("{} = {} is out of range", where, value));
+  }
+  return static_cast<int>(value);
+}
+
+double asDouble(const json& v, const std::string& where) {
+  if (!v.is_number()) throw FormatProblem(where + " is not a number");
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) throw FormatProblem(where + " is not finite");
+  return d;
+}
+
+int intMember(const json& o, std::string_view key, const std::string& where) {
+  return asInt(member(o, key, where), child(where, key));
+}
+double doubleMember(const json& o, std::string_view key, const std::string& where) {
+  return asDouble(member(o, key, where), child(where, key));
+}
+bool boolMember(const json& o, std::string_view key, const std::string& where) {
+  const json& v = member(o, key, where);
+  if (!v.is_boolean()) throw FormatProblem(child(where, key) + " is not true or false");
+  return v.get<bool>();
+}
+std::string stringMember(const json& o, std::string_view key, const std::string& where) {
+  const json& v = member(o, key, where);
+  if (!v.is_string()) throw FormatProblem(child(where, key) + " is not a string");
+  return v.get<std::string>();
+}
+
+Eigen::Vector3d vectorMember(const json& o, std::string_view key, const std::string& where) {
+  const json& v = arrayMember(o, key, where);
+  const std::string at = child(where, key);
+  if (v.size() != 3) throw FormatProblem(at + " does not have 3 numbers");
+  return {asDouble(v[0], element(at, 0)), asDouble(v[1], element(at, 1)),
+          asDouble(v[2], element(at, 2))};
+}
+
+std::vector<int> intArrayMember(const json& o, std::string_view key, const std::string& where) {
+  const json& v = arrayMember(o, key, where);
+  const std::string at = child(where, key);
+  std::vector<int> out;
+  out.reserve(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(asInt(v[i], element(at, i)));
+  return out;
+}
+
+// Relative (against baseDir) if that file exists, else absolute; a missing file keeps the
+// absolute path so the editor can say where the clip used to be.
+fs::path pathMember(const json& o, std::string_view key, const std::string& where,
+                    const fs::path& baseDir) {
+  const json& p = member(o, key, where);
+  const std::string at = child(where, key);
+  const std::string absolute = stringMember(p, "absolute", at);
+  const std::string relative = stringMember(p, "relative", at);
+  std::error_code ec;
+  if (!relative.empty() && !baseDir.empty()) {
+    const fs::path candidate = (fs::absolute(baseDir) / relative).lexically_normal();
+    if (fs::exists(candidate, ec)) return candidate;
+  }
+  if (!absolute.empty()) return fs::path(absolute);
+  if (!relative.empty() && !baseDir.empty())
+    return (fs::absolute(baseDir) / relative).lexically_normal();
+  return {};
+}
+
+VariationParameters parametersFromJson(const json& o, const std::string& where) {
+  VariationParameters p;
+  p.system = stringMember(o, "system", where);
+  const json& params = arrayMember(o, "systemParameters", where);
+  if (params.size() != 3)
+    throw FormatProblem(child(where, "systemParameters") + " needs 3 numbers");
+  for (std::size_t i = 0; i < 3; ++i) {
+    p.systemParameters[i] = asDouble(params[i], element(child(where, "systemParameters"), i));
+  }
+  p.initialCondition = vectorMember(o, "initialCondition", where);
+  p.perturbation = vectorMember(o, "perturbation", where);
+  p.step = doubleMember(o, "step", where);
+  p.transientSteps = intMember(o, "transientSteps", where);
+  p.stride = intMember(o, "stride", where);
+  p.mapping = stringMember(o, "mapping", where);
+  p.projection = stringMember(o, "projection", where);
+  const json& length = member(o, "length", where);
+  if (!length.is_null()) p.length = asInt(length, child(where, "length"));
+  p.rotationWeight = doubleMember(o, "rotationWeight", where);
+  p.jarringThreshold = doubleMember(o, "jarringThreshold", where);
+  return p;
+}
+
+ProjectFill fillFromJson(const json& o, const std::string& where) {
+  ProjectFill fill;
+  fill.transitionIndex = intMember(o, "transitionIndex", where);
+  fill.begin = intMember(o, "begin", where);
+  fill.end = intMember(o, "end", where);
+  const json& rotations = arrayMember(o, "rotations", where);
+  const json& translations = arrayMember(o, "translations", where);
+  if (rotations.size() != translations.size()) {
+    throw FormatProblem(where + ": rotations and translations have different frame counts");
+  }
+  for (std::size_t f = 0; f < rotations.size(); ++f) {
+    const std::string rAt = element(child(where, "rotations"), f);
+    const std::string tAt = element(child(where, "translations"), f);
+    const json& r = rotations[f];
+    const json& t = translations[f];
+    if (!r.is_array() || r.size() % 4 != 0)
+      throw FormatProblem(rAt + " is not 4 numbers per joint");
+    if (!t.is_array() || t.size() != r.size() / 4 * 3) {
+      throw FormatProblem(tAt + " is not 3 numbers per joint");
+    }
+    std::vector<Eigen::Quaterniond> frameRotations;
+    std::vector<Eigen::Vector3d> frameTranslations;
+    for (std::size_t j = 0; j < r.size() / 4; ++j) {
+      const Eigen::Quaterniond q(asDouble(r[4 * j], rAt), asDouble(r[4 * j + 1], rAt),
+                                 asDouble(r[4 * j + 2], rAt), asDouble(r[4 * j + 3], rAt));
+      if (std::abs(q.norm() - 1.0) > 1e-6) {
+        throw FormatProblem(fmt::format("{}: joint {} is not a unit quaternion", rAt, j));
+      }
+      frameRotations.push_back(q);
+      frameTranslations.emplace_back(asDouble(t[3 * j], tAt), asDouble(t[3 * j + 1], tAt),
+                                     asDouble(t[3 * j + 2], tAt));
+    }
+    fill.rotations.push_back(std::move(frameRotations));
+    fill.translations.push_back(std::move(frameTranslations));
+  }
+  const json& search = member(o, "search", where);
+  const std::string searchAt = child(where, "search");
+  fill.reachedGoal = boolMember(search, "reachedGoal", searchAt);
+  fill.cost = doubleMember(search, "cost", searchAt);
+  fill.expansions =
+      asInteger(member(search, "expansions", searchAt), child(searchAt, "expansions"));
+  fill.milliseconds = doubleMember(search, "milliseconds", searchAt);
+  return fill;
+}
+
+ProjectVariation variationFromJson(const json& o, const std::string& where) {
+  ProjectVariation v;
+  v.name = stringMember(o, "name", where);
+  v.sourceClip = intMember(o, "sourceClip", where);
+  v.parameters = parametersFromJson(member(o, "parameters", where), child(where, "parameters"));
+  v.order = intArrayMember(o, "order", where);
+  const json& transitions = arrayMember(o, "transitions", where);
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    const std::string at = element(child(where, "transitions"), i);
+    const json& t = transitions[i];
+    v.transitions.push_back({intMember(t, "index", at), intMember(t, "from", at),
+                             intMember(t, "to", at), doubleMember(t, "score", at),
+                             boolMember(t, "jarring", at)});
+  }
+  const json& fills = arrayMember(o, "fills", where);
+  for (std::size_t i = 0; i < fills.size(); ++i) {
+    v.fills.push_back(fillFromJson(fills[i], element(child(where, "fills"), i)));
+  }
+  return v;
+}
+
+VocabularyEdit editFromJson(const json& o, const std::string& where) {
+  VocabularyEdit edit;
+  const std::string kind = stringMember(o, "kind", where);
+  if (kind == "rename") {
+    edit.kind = VocabularyEdit::Kind::Rename;
+  } else if (kind == "delete") {
+    edit.kind = VocabularyEdit::Kind::Delete;
+  } else if (kind == "merge") {
+    edit.kind = VocabularyEdit::Kind::Merge;
+  } else {
+    throw FormatProblem(fmt::format("{}.kind \"{}\" is not rename, delete or merge", where, kind));
+  }
+  edit.joint = stringMember(o, "joint", where);
+  edit.states = intArrayMember(o, "states", where);
+  edit.label = stringMember(o, "label", where);
+  return edit;
+}
+
+ViewState viewFromJson(const json& o, const std::string& where) {
+  ViewState view;
+  view.currentFrame = intMember(o, "currentFrame", where);
+  view.activeClip = intMember(o, "activeClip", where);
+  view.activeVariation = intMember(o, "activeVariation", where);
+  view.selectedTransitions = intArrayMember(o, "selectedTransitions", where);
+  view.graphJoint = stringMember(o, "graphJoint", where);
+  view.attractorProjection = stringMember(o, "attractorProjection", where);
+  view.editor = member(o, "editor", where);
+  if (!view.editor.is_object()) throw FormatProblem(child(where, "editor") + " is not an object");
+  return view;
+}
+
+int lineOfByte(std::string_view text, std::size_t byte) {
+  byte = std::min(byte, text.size());
+  int line = 1;
+  for (std::size_t i = 0; i < byte; ++i) line += text[i] == '\n' ? 1 : 0;
+  return line;
+}
+
+}  // namespace
+
+json projectToJson(const Project& project, const fs::path& baseDir) {
+  if (auto problem = project.validate())
+    throw std::invalid_argument("invalid project: " + *problem);
+  json clips = json::array();
+  for (const ProjectClip& c : project.clips) {
+    clips.push_back({{"name", c.name},
+                     {"path", pathToJson(c.path, baseDir)},
+                     {"inCorpus", c.inCorpus},
+                     {"frameCount", c.frameCount},
+                     {"jointCount", c.jointCount}});
+  }
+  json variations = json::array();
+  for (const ProjectVariation& v : project.variations) variations.push_back(variationToJson(v));
+  json edits = json::array();
+  for (const VocabularyEdit& e : project.vocabularyEdits) {
+    edits.push_back({{"kind", editKindName(e.kind)},
+                     {"joint", e.joint},
+                     {"states", e.states},
+                     {"label", e.label}});
+  }
+  const ViewState& view = project.view;
+  return {{"format", kProjectFormatName},
+          {"version", kProjectFormatVersion},
+          {"writtenBy", "Chaoreo " CHAOREO_VERSION},
+          {"clips", std::move(clips)},
+          {"model",
+           {{"path", pathToJson(project.model.path, baseDir)},
+            {"ownedByProject", project.model.ownedByProject}}},
+          {"training",
+           {{"errorBoundDeg", project.training.errorBoundDeg},
+            {"maxStates", project.training.maxStates},
+            {"seed", project.training.seed},
+            {"maskedJoints", project.training.maskedJoints}}},
+          {"variations", std::move(variations)},
+          {"vocabularyEdits", std::move(edits)},
+          {"view",
+           {{"currentFrame", view.currentFrame},
+            {"activeClip", view.activeClip},
+            {"activeVariation", view.activeVariation},
+            {"selectedTransitions", view.selectedTransitions},
+            {"graphJoint", view.graphJoint},
+            {"attractorProjection", view.attractorProjection},
+            {"editor", view.editor}}}};
+}
+
+Project projectFromJson(const json& document, const fs::path& baseDir,
+                        const std::string& fileName) {
+  try {
+    if (!document.is_object()) throw FormatProblem("not a Chaoreo project (not a JSON object)");
+    auto format = document.find("format");
+    if (format == document.end() || !format->is_string() || *format != kProjectFormatName) {
+      throw FormatProblem("not a Chaoreo project (no \"format\": \"chaoreo-project\")");
+    }
+    const int version = intMember(document, "version", "");
+    if (version > kProjectFormatVersion) {
+      throw FormatProblem(fmt::format(
+          "written by a newer Chaoreo (project format version {}; this build reads up to {})",
+          version, kProjectFormatVersion));
+    }
+    if (version < 1) throw FormatProblem(fmt::format("unknown project format version {}", version));
+
+    Project project;
+    const json& clips = arrayMember(document, "clips", "");
+    for (std::size_t i = 0; i < clips.size(); ++i) {
+      const std::string at = element("clips", i);
+      ProjectClip clip;
+      clip.name = stringMember(clips[i], "name", at);
+      clip.path = pathMember(clips[i], "path", at, baseDir);
+      clip.inCorpus = boolMember(clips[i], "inCorpus", at);
+      clip.frameCount = intMember(clips[i], "frameCount", at);
+      clip.jointCount = intMember(clips[i], "jointCount", at);
+      project.clips.push_back(std::move(clip));
+    }
+    const json& model = member(document, "model", "");
+    project.model.path = pathMember(model, "path", "model", baseDir);
+    project.model.ownedByProject = boolMember(model, "ownedByProject", "model");
+
+    const json& training = member(document, "training", "");
+    project.training.errorBoundDeg = doubleMember(training, "errorBoundDeg", "training");
+    project.training.maxStates = intMember(training, "maxStates", "training");
+    const long long seed = asInteger(member(training, "seed", "training"), "training.seed");
+    if (seed < 0 || seed > std::numeric_limits<unsigned>::max()) {
+      throw FormatProblem(fmt::format("training.seed = {} is out of range", seed));
+    }
+    project.training.seed = static_cast<unsigned>(seed);
+    const json& masked = arrayMember(training, "maskedJoints", "training");
+    for (std::size_t i = 0; i < masked.size(); ++i) {
+      if (!masked[i].is_string()) {
+        throw FormatProblem(element("training.maskedJoints", i) + " is not a string");
+      }
+      project.training.maskedJoints.push_back(masked[i].get<std::string>());
+    }
+
+    const json& variations = arrayMember(document, "variations", "");
+    for (std::size_t i = 0; i < variations.size(); ++i) {
+      project.variations.push_back(variationFromJson(variations[i], element("variations", i)));
+    }
+    const json& edits = arrayMember(document, "vocabularyEdits", "");
+    for (std::size_t i = 0; i < edits.size(); ++i) {
+      project.vocabularyEdits.push_back(editFromJson(edits[i], element("vocabularyEdits", i)));
+    }
+    project.view = viewFromJson(member(document, "view", ""), "view");
+    if (auto problem = project.validate()) throw FormatProblem(*problem);
+    return project;
+  } catch (const FormatProblem& problem) {
+    throw FileError(fileName, 0, problem.what());
+  }
+}
+
+std::string formatProject(const Project& project, const fs::path& baseDir) {
+  return projectToJson(project, baseDir).dump(1) + "\n";
+}
+
+Project parseProject(std::string_view text, const fs::path& baseDir, const std::string& fileName) {
+  json document;
+  try {
+    document = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    const bool truncated = e.byte >= text.size();
+    throw FileError(fileName, lineOfByte(text, e.byte == 0 ? 0 : e.byte - 1),
+                    truncated ? "truncated: the JSON ends before the project does"
+                              : std::string("corrupt JSON: ") + e.what());
+  }
+  return projectFromJson(document, baseDir, fileName);
+}
+
+void saveProject(const fs::path& path, const Project& project) {
+  std::string text;
+  try {
+    text = formatProject(project, path.parent_path());
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path.string(), 0, std::string("not saved: ") + e.what());
+  }
+  writeFileAtomically(path, text);
+  removeStaleSaveTemporaries(path);
+}
+
+Project loadProject(const fs::path& path) {
+  const std::string text = readWholeFile(path);
+  return parseProject(text, fs::absolute(path).parent_path(), path.string());
+}
+
+int removeStaleSaveTemporaries(const fs::path& path) {
+  std::error_code ec;
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const std::string prefix = path.filename().string() + ".tmp-";
+  int removed = 0;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    int pid = 0;
+    const char* first = name.data() + prefix.size();
+    const char* last = name.data() + name.size();
+    const auto [ptr, err] = std::from_chars(first, last, pid);
+    if (err != std::errc() || ptr != last || pid <= 0) continue;
+    // kill(pid, 0) fails with ESRCH only when no such process exists.
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    std::error_code removeError;
+    if (fs::remove(it->path(), removeError)) ++removed;
+  }
+  return removed;
+}
+
+}  // namespace chaoreo

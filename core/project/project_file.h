@@ -1,0 +1,50 @@
+#pragma once
+// The project file (docs/project-format.md): one JSON document
+//   {"format": "chaoreo-project", "version": 1, "clips": [...], "model": {...}, ...}
+// Paths are stored twice, relative to the project's folder and absolute; on load the relative
+// one wins when it exists, so a project folder moved together with its clips still opens.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "core/project/project.h"
+
+namespace chaoreo {
+
+inline constexpr int kProjectFormatVersion = 1;
+inline constexpr std::string_view kProjectFormatName = "chaoreo-project";
+inline constexpr std::string_view kProjectFileExtension = ".chaoreo";
+
+// The document, paths made relative to `baseDir` where possible (absolute copies kept too).
+// Throws std::invalid_argument when project.validate() fails.
+nlohmann::json projectToJson(const Project& project, const std::filesystem::path& baseDir);
+
+// The inverse; relative paths are resolved against `baseDir`. Throws FileError(fileName, 0,
+// problem) naming the field, for a wrong format name, a newer or unknown version, a missing
+// or mistyped field, a non-unit quaternion, or an inconsistent project (validate()).
+Project projectFromJson(const nlohmann::json& document, const std::filesystem::path& baseDir,
+                        const std::string& fileName);
+
+// Text forms of the two (pretty-printed JSON, one trailing newline). parseProject reports bad
+// JSON (corrupt or truncated) as FileError(fileName, line, problem).
+std::string formatProject(const Project& project, const std::filesystem::path& baseDir);
+Project parseProject(std::string_view text, const std::filesystem::path& baseDir,
+                     const std::string& fileName);
+
+// Writes atomically (temporary file + fsync + rename, core/io/text_file.h): after a crash at
+// any moment the file on disk is the old project or the new one. Throws FileError (also for
+// an invalid project, leaving the file untouched).
+void saveProject(const std::filesystem::path& path, const Project& project);
+
+// Reads, parses and validates. Throws FileError; never returns a half-read project, so a
+// caller that keeps its current project on error changes nothing.
+Project loadProject(const std::filesystem::path& path);
+
+// Deletes the temporary files ("<path>.tmp-<pid>") that saves of `path` killed mid-write left
+// behind, skipping those whose process is still alive (it may be saving now). Returns how
+// many were removed. Never throws.
+int removeStaleSaveTemporaries(const std::filesystem::path& path);
+
+}  // namespace chaoreo

@@ -1,0 +1,146 @@
+#include "core/project/autosave.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/io/file_error.h"
+#include "core/io/text_file.h"
+#include "core/project/project_file.h"
+#include "tests/core/project/project_test_data.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::makeTempFolder;
+using testing::sampleProject;
+using testing::touchFile;
+
+class AutosaveTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    folder_ = makeTempFolder(std::string("autosave-") +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    const char* old = std::getenv("XDG_STATE_HOME");
+    oldState_ = old ? std::optional<std::string>(old) : std::nullopt;
+    ::setenv("XDG_STATE_HOME", (folder_ / "state").c_str(), 1);
+    touchFile(folder_ / "clips" / "a.bvh");
+    touchFile(folder_ / "clips" / "b.bvh");
+    projectPath_ = folder_ / "work" / "dance.chaoreo";
+    fs::create_directories(projectPath_.parent_path());
+  }
+  void TearDown() override {
+    if (oldState_) {
+      ::setenv("XDG_STATE_HOME", oldState_->c_str(), 1);
+    } else {
+      ::unsetenv("XDG_STATE_HOME");
+    }
+    fs::permissions(projectPath_.parent_path(), fs::perms::owner_all, fs::perm_options::add);
+    fs::remove_all(folder_);
+  }
+  // Makes `path` look older than now so that a following write is strictly newer.
+  static void age(const fs::path& path) {
+    fs::last_write_time(path, fs::last_write_time(path) - std::chrono::seconds(10));
+  }
+
+  fs::path folder_;
+  fs::path projectPath_;
+  std::optional<std::string> oldState_;
+};
+
+TEST_F(AutosaveTest, AutosaveSitsBesideTheProjectAsAHiddenFile) {
+  EXPECT_EQ(autosavePathBeside(projectPath_), folder_ / "work" / ".dance.chaoreo.autosave");
+  EXPECT_EQ(perUserAutosaveFolder(), folder_ / "state" / "chaoreo" / "autosave");
+  const fs::path written = writeAutosave(sampleProject(folder_ / "clips"), projectPath_);
+  EXPECT_EQ(written, autosavePathBeside(projectPath_));
+}
+
+TEST_F(AutosaveTest, NewerAutosaveIsOfferedAndLoadsTheUnsavedWork) {
+  saveProject(projectPath_, sampleProject(folder_ / "clips", 1));
+  age(projectPath_);
+  writeAutosave(sampleProject(folder_ / "clips", 2), projectPath_);
+  const auto recovery = findRecovery(projectPath_);
+  ASSERT_TRUE(recovery.has_value());
+  EXPECT_EQ(recovery->projectPath, fs::absolute(projectPath_));
+  EXPECT_EQ(recovery->project.view.currentFrame, 19);  // revision 2, not the saved revision 1
+  EXPECT_EQ(recovery->project.clips[0].path, folder_ / "clips" / "a.bvh");
+  EXPECT_THAT(recovery->reason, ::testing::HasSubstr("newer"));
+}
+
+TEST_F(AutosaveTest, OlderAutosaveIsNotOffered) {
+  writeAutosave(sampleProject(folder_ / "clips", 2), projectPath_);
+  age(autosavePathBeside(projectPath_));
+  saveProject(projectPath_, sampleProject(folder_ / "clips", 3));
+  EXPECT_FALSE(findRecovery(projectPath_).has_value());
+}
+
+TEST_F(AutosaveTest, AutosaveOfAProjectWhoseFileIsGoneIsOffered) {
+  writeAutosave(sampleProject(folder_ / "clips", 2), projectPath_);
+  const auto recovery = findRecovery(projectPath_);
+  ASSERT_TRUE(recovery.has_value());
+  EXPECT_THAT(recovery->reason, ::testing::HasSubstr("gone"));
+}
+
+TEST_F(AutosaveTest, CorruptAutosaveIsNotOffered) {
+  saveProject(projectPath_, sampleProject(folder_ / "clips", 1));
+  age(projectPath_);
+  writeFileAtomically(autosavePathBeside(projectPath_), "{\"format\": \"chaoreo-proj");
+  EXPECT_FALSE(findRecovery(projectPath_).has_value());
+  EXPECT_THROW(readAutosave(autosavePathBeside(projectPath_)), FileError);
+}
+
+TEST_F(AutosaveTest, DiscardRemovesTheAutosave) {
+  writeAutosave(sampleProject(folder_ / "clips"), projectPath_);
+  discardAutosave(projectPath_);
+  EXPECT_FALSE(fs::exists(autosavePathBeside(projectPath_)));
+  EXPECT_FALSE(findRecovery(projectPath_).has_value());
+}
+
+TEST_F(AutosaveTest, ReadOnlyProjectFolderAutosavesToThePerUserFolder) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root ignores folder permissions";
+  saveProject(projectPath_, sampleProject(folder_ / "clips", 1));
+  age(projectPath_);
+  fs::permissions(projectPath_.parent_path(), fs::perms::owner_write, fs::perm_options::remove);
+  const fs::path written = writeAutosave(sampleProject(folder_ / "clips", 4), projectPath_);
+  EXPECT_EQ(written.parent_path(), perUserAutosaveFolder());
+  const auto recovery = findRecovery(projectPath_);
+  ASSERT_TRUE(recovery.has_value());
+  EXPECT_EQ(recovery->project.view.currentFrame, 21);
+}
+
+TEST_F(AutosaveTest, UntitledAutosaveOfACrashedEditorIsAnOrphan) {
+  // A child process autosaves an untitled session and dies without cleaning up.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    try {
+      writeAutosave(sampleProject(folder_ / "clips", 5), {});
+    } catch (...) {
+      ::_exit(1);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  // This process's own untitled autosave is alive, so it is not an orphan.
+  writeAutosave(sampleProject(folder_ / "clips", 6), {});
+
+  const std::vector<RecoveryCandidate> orphans = findOrphanedAutosaves();
+  ASSERT_EQ(orphans.size(), 1u);
+  EXPECT_TRUE(orphans[0].projectPath.empty());
+  EXPECT_EQ(orphans[0].project.view.currentFrame, 22);
+  EXPECT_THAT(orphans[0].autosavePath.filename().string(),
+              ::testing::HasSubstr("untitled-" + std::to_string(child)));
+  discardAutosave({});
+  EXPECT_FALSE(fs::exists(untitledAutosavePath()));
+}
+
+}  // namespace
+}  // namespace chaoreo
