@@ -1,0 +1,47 @@
+#include "core/chaos/chaotic_system.h"
+
+namespace chaoreo {
+
+std::string_view chaoticSystemName(ChaoticSystemKind kind) {
+  return kind == ChaoticSystemKind::Rossler ? "rossler" : "lorenz";
+}
+
+std::optional<ChaoticSystemKind> chaoticSystemFromName(std::string_view name) {
+  if (name == "rossler") return ChaoticSystemKind::Rossler;
+  if (name == "lorenz") return ChaoticSystemKind::Lorenz;
+  return std::nullopt;
+}
+
+Eigen::Vector3d ChaoticSystem::derivative(const Eigen::Vector3d& s) const {
+  const auto [p0, p1, p2] = parameters;
+  if (kind == ChaoticSystemKind::Rossler) {
+    return {-s.y() - s.z(), s.x() + p0 * s.y(), p1 + s.z() * (s.x() - p2)};
+  }
+  return {p0 * (s.y() - s.x()), s.x() * (p1 - s.z()) - s.y(), s.x() * s.y() - p2 * s.z()};
+}
+
+ChaoticSystem rosslerBradleyStuart() {
+  return {ChaoticSystemKind::Rossler, {0.398, 2.0, 4.0}};
+}
+ChaoticSystem rosslerClassic() {
+  return {ChaoticSystemKind::Rossler, {0.2, 0.2, 5.7}};
+}
+ChaoticSystem lorenzClassic() {
+  return {ChaoticSystemKind::Lorenz, {10.0, 28.0, 8.0 / 3.0}};
+}
+
+std::optional<ChaoticSystem> chaoticSystemPreset(ChaoticSystemKind kind, std::string_view preset) {
+  if (kind == ChaoticSystemKind::Rossler) {
+    if (preset == "bradley-stuart") return rosslerBradleyStuart();
+    if (preset == "classic") return rosslerClassic();
+    return std::nullopt;
+  }
+  if (preset == "classic") return lorenzClassic();
+  return std::nullopt;
+}
+
+ChaoticSystem defaultChaoticSystem(ChaoticSystemKind kind) {
+  return kind == ChaoticSystemKind::Rossler ? rosslerBradleyStuart() : lorenzClassic();
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,57 @@
+#include "core/chaos/trajectory.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace chaoreo {
+
+std::optional<std::string> IntegrationSettings::validate() const {
+  if (!(step > 0.0) || !std::isfinite(step)) return fmt::format("step {} must be > 0", step);
+  if (transientSteps < 0) return fmt::format("transient {} must be >= 0", transientSteps);
+  if (stride < 1) return fmt::format("stride {} must be >= 1", stride);
+  return std::nullopt;
+}
+
+IntegrationSettings defaultIntegrationSettings(ChaoticSystemKind kind) {
+  if (kind == ChaoticSystemKind::Lorenz)
+    return {.step = 0.005, .transientSteps = 5000, .stride = 2};
+  return {.step = 0.01, .transientSteps = 5000, .stride = 10};
+}
+
+Eigen::Vector3d rk4Step(const ChaoticSystem& system, const Eigen::Vector3d& state, double h) {
+  const Eigen::Vector3d k1 = system.derivative(state);
+  const Eigen::Vector3d k2 = system.derivative(state + 0.5 * h * k1);
+  const Eigen::Vector3d k3 = system.derivative(state + 0.5 * h * k2);
+  const Eigen::Vector3d k4 = system.derivative(state + h * k3);
+  return state + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+Eigen::Vector3d advance(const ChaoticSystem& system, Eigen::Vector3d state, double step,
+                        int steps) {
+  for (int i = 0; i < steps; ++i) state = rk4Step(system, state, step);
+  return state;
+}
+
+std::vector<Eigen::Vector3d> sampleTrajectory(const ChaoticSystem& system,
+                                              const Eigen::Vector3d& start,
+                                              const IntegrationSettings& settings, int count) {
+  if (auto problem = settings.validate()) throw std::invalid_argument(*problem);
+  if (count < 0) throw std::invalid_argument(fmt::format("sample count {} must be >= 0", count));
+  std::vector<Eigen::Vector3d> samples;
+  samples.reserve(static_cast<std::size_t>(count));
+  Eigen::Vector3d state = start;
+  for (int i = 0; i < count; ++i) {
+    if (!state.allFinite() || state.cwiseAbs().maxCoeff() > 1e12) {
+      throw std::runtime_error(fmt::format(
+          "the {} trajectory diverged at sample {} (parameters outside a bounded regime?)",
+          chaoticSystemName(system.kind), i));
+    }
+    samples.push_back(state);
+    if (i + 1 < count) state = advance(system, state, settings.step, settings.stride);
+  }
+  return samples;
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,221 @@
+#include "core/variation/variation_record.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/io/file_error.h"
+#include "core/io/text_file.h"
+
+namespace chaoreo {
+
+namespace {
+
+using nlohmann::json;
+
+json vectorToJson(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+
+const json& field(const json& object, const char* name, const std::string& where) {
+  if (!object.is_object()) throw std::invalid_argument(fmt::format("{} must be an object", where));
+  const auto it = object.find(name);
+  if (it == object.end()) throw std::invalid_argument(fmt::format("{} has no \"{}\"", where, name));
+  return *it;
+}
+
+double number(const json& object, const char* name, const std::string& where) {
+  const json& v = field(object, name, where);
+  if (!v.is_number())
+    throw std::invalid_argument(fmt::format("{}.{} must be a number", where, name));
+  return v.get<double>();
+}
+
+int integer(const json& object, const char* name, const std::string& where) {
+  const json& v = field(object, name, where);
+  if (!v.is_number_integer()) {
+    throw std::invalid_argument(fmt::format("{}.{} must be an integer", where, name));
+  }
+  return v.get<int>();
+}
+
+std::string text(const json& object, const char* name, const std::string& where) {
+  const json& v = field(object, name, where);
+  if (!v.is_string())
+    throw std::invalid_argument(fmt::format("{}.{} must be a string", where, name));
+  return v.get<std::string>();
+}
+
+Eigen::Vector3d vector3(const json& object, const char* name, const std::string& where) {
+  const json& v = field(object, name, where);
+  if (!v.is_array() || v.size() != 3 ||
+      !std::all_of(v.begin(), v.end(), [](const json& e) { return e.is_number(); })) {
+    throw std::invalid_argument(fmt::format("{}.{} must be an array of 3 numbers", where, name));
+  }
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+}  // namespace
+
+std::filesystem::path variationSidecarPath(const std::filesystem::path& bvhPath) {
+  std::filesystem::path sidecar = bvhPath;
+  sidecar += ".variation.json";
+  return sidecar;
+}
+
+json variationToJson(const VariationRecord& r) {
+  const VariationSettings& s = r.settings;
+  json transitions = json::array();
+  for (const auto& t : r.transitions) {
+    transitions.push_back({{"index", t.index},
+                           {"from", t.from},
+                           {"to", t.to},
+                           {"score", t.difference.score},
+                           {"position_term", t.difference.positionTerm},
+                           {"rotation_term", t.difference.rotationTerm},
+                           {"jarring", t.jarring}});
+  }
+  const auto jarring = std::count_if(r.transitions.begin(), r.transitions.end(),
+                                     [](const AbruptTransition& t) { return t.jarring; });
+  return json{
+      {"format", kVariationFormat},
+      {"version", kVariationFormatVersion},
+      {"source", {{"path", r.sourcePath}, {"frames", r.sourceFrames}, {"frame_time", r.frameTime}}},
+      {"system",
+       {{"name", chaoticSystemName(s.system.kind)},
+        {"parameters",
+         json::array({s.system.parameters[0], s.system.parameters[1], s.system.parameters[2]})}}},
+      {"initial_condition", vectorToJson(s.initialCondition)},
+      {"perturbation", vectorToJson(s.perturbation)},
+      {"integration",
+       {{"step", s.integration.step},
+        {"transient_steps", s.integration.transientSteps},
+        {"stride", s.integration.stride}}},
+      {"mapping", cellMappingName(s.mapping)},
+      {"projection", projectionName(s.projection)},
+      {"length", static_cast<int>(r.order.size())},
+      {"scoring",
+       {{"rotation_weight", s.scoring.distance.rotationWeight},
+        {"jarring_threshold", s.scoring.jarringThreshold}}},
+      {"order", r.order},
+      {"transition_count", r.transitions.size()},
+      {"jarring_count", jarring},
+      {"transitions", transitions}};
+}
+
+VariationRecord variationFromJson(const json& j) {
+  const std::string top = "the variation";
+  if (text(j, "format", top) != kVariationFormat) {
+    throw std::invalid_argument(fmt::format("format is not \"{}\"", kVariationFormat));
+  }
+  if (const int version = integer(j, "version", top); version != kVariationFormatVersion) {
+    throw std::invalid_argument(fmt::format("version {} is not supported (this build reads {})",
+                                            version, kVariationFormatVersion));
+  }
+  VariationRecord r;
+  const json& source = field(j, "source", top);
+  r.sourcePath = text(source, "path", "source");
+  r.sourceFrames = integer(source, "frames", "source");
+  r.frameTime = number(source, "frame_time", "source");
+  if (r.sourceFrames < 1) throw std::invalid_argument("source.frames must be >= 1");
+
+  VariationSettings& s = r.settings;
+  const json& system = field(j, "system", top);
+  const auto kind = chaoticSystemFromName(text(system, "name", "system"));
+  if (!kind) throw std::invalid_argument("system.name must be \"rossler\" or \"lorenz\"");
+  s.system.kind = *kind;
+  const json& parameters = field(system, "parameters", "system");
+  if (!parameters.is_array() || parameters.size() != 3 ||
+      !std::all_of(parameters.begin(), parameters.end(),
+                   [](const json& e) { return e.is_number(); })) {
+    throw std::invalid_argument("system.parameters must be an array of 3 numbers");
+  }
+  for (int i = 0; i < 3; ++i) s.system.parameters[i] = parameters[i].get<double>();
+  s.initialCondition = vector3(j, "initial_condition", top);
+  s.perturbation = vector3(j, "perturbation", top);
+  const json& integration = field(j, "integration", top);
+  s.integration.step = number(integration, "step", "integration");
+  s.integration.transientSteps = integer(integration, "transient_steps", "integration");
+  s.integration.stride = integer(integration, "stride", "integration");
+  const auto mapping = cellMappingFromName(text(j, "mapping", top));
+  if (!mapping) throw std::invalid_argument("mapping must be nearest3d, nearest2d or dabby");
+  s.mapping = *mapping;
+  const auto projection = projectionFromName(text(j, "projection", top));
+  if (!projection) throw std::invalid_argument("projection must be xy, xz or yz");
+  s.projection = *projection;
+  s.length = integer(j, "length", top);
+  const json& scoring = field(j, "scoring", top);
+  s.scoring.distance.rotationWeight = number(scoring, "rotation_weight", "scoring");
+  s.scoring.jarringThreshold = number(scoring, "jarring_threshold", "scoring");
+  if (auto problem = s.validate()) throw std::invalid_argument(*problem);
+
+  const json& order = field(j, "order", top);
+  if (!order.is_array()) throw std::invalid_argument("order must be an array");
+  r.order.reserve(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (!order[i].is_number_integer() || order[i].get<long long>() < 0 ||
+        order[i].get<long long>() >= r.sourceFrames) {
+      throw std::invalid_argument(
+          fmt::format("order[{}] must be a source frame index 0..{}", i, r.sourceFrames - 1));
+    }
+    r.order.push_back(order[i].get<int>());
+  }
+  if (static_cast<int>(r.order.size()) != *s.length) {
+    throw std::invalid_argument(
+        fmt::format("order has {} entries but length is {}", r.order.size(), *s.length));
+  }
+
+  const json& transitions = field(j, "transitions", top);
+  if (!transitions.is_array()) throw std::invalid_argument("transitions must be an array");
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    const std::string where = fmt::format("transitions[{}]", i);
+    const json& e = transitions[i];
+    AbruptTransition t;
+    t.index = integer(e, "index", where);
+    t.from = integer(e, "from", where);
+    t.to = integer(e, "to", where);
+    t.difference.score = number(e, "score", where);
+    t.difference.positionTerm = number(e, "position_term", where);
+    t.difference.rotationTerm = number(e, "rotation_term", where);
+    const json& jarring = field(e, "jarring", where);
+    if (!jarring.is_boolean())
+      throw std::invalid_argument(where + ".jarring must be true or false");
+    t.jarring = jarring.get<bool>();
+    if (t.index < 1 || t.index >= static_cast<int>(r.order.size()) ||
+        r.order[t.index - 1] != t.from || r.order[t.index] != t.to || t.to == t.from + 1) {
+      throw std::invalid_argument(where +
+                                  " does not match the order (from/to must be order[index-1] "
+                                  "and order[index], and not consecutive)");
+    }
+    r.transitions.push_back(t);
+  }
+  return r;
+}
+
+void saveVariationRecord(const std::filesystem::path& path, const VariationRecord& record) {
+  writeFileAtomically(path, variationToJson(record).dump(2) + "\n");
+}
+
+VariationRecord loadVariationRecord(const std::filesystem::path& path) {
+  const std::string contents = readWholeFile(path);
+  json document;
+  try {
+    document = json::parse(contents);
+  } catch (const json::parse_error& e) {
+    const auto upTo = std::min<std::size_t>(e.byte, contents.size());
+    const int line =
+        1 + static_cast<int>(std::count(
+                contents.begin(), contents.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
+    throw FileError(path.string(), line, "not valid JSON");
+  }
+  try {
+    return variationFromJson(document);
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path.string(), 0, e.what());
+  } catch (const json::exception& e) {
+    throw FileError(path.string(), 0, e.what());
+  }
+}
+
+}  // namespace chaoreo
