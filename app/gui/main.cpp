@@ -1,0 +1,89 @@
+// The editor's entry point: command-line parsing and wiring only; the editor is chaoreo_ui.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QTextStream>
+
+#include "ui/app/dark_theme.h"
+#include "ui/app/scripted_run.h"
+#include "ui/app/surface_format.h"
+#include "ui/main_window.h"
+
+namespace {
+
+QSize parseSize(const QString& text, bool* ok) {
+  const QStringList parts = text.toLower().split('x');
+  bool okW = false, okH = false;
+  const QSize size = parts.size() == 2 ? QSize(parts[0].toInt(&okW), parts[1].toInt(&okH)) : QSize();
+  *ok = okW && okH && size.width() >= 64 && size.height() >= 64 && size.width() <= 8192 &&
+        size.height() <= 8192;
+  return size;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[]) {
+  chaoreo::useEditorSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("Chaoreo");
+  QApplication::setApplicationName("Chaoreo");
+  QApplication::setApplicationVersion(QStringLiteral(CHAOREO_VERSION));
+  chaoreo::applyDarkTheme(app);
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Chaoreo choreography editor");
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption demo("demo", "Open the bundled demo motion.");
+  const QCommandLineOption smoke("smoke-test", "Open, load, play and draw, then exit (0: all went well).");
+  const QCommandLineOption screenshot("screenshot", "Save a picture of the main window and exit.", "OUT.png");
+  const QCommandLineOption bench("bench-render", "Time the renderer offscreen and exit.");
+  const QCommandLineOption frame("frame", "Frame to show in the screenshot.", "N", "0");
+  const QCommandLineOption size("size", "Window (screenshot) or framebuffer (benchmark) size.", "WxH");
+  const QCommandLineOption onion("onion", "Onion skins on each side (0: off).", "N", "0");
+  const QCommandLineOption onionStep("onion-step", "Frames between onion skins.", "N", "0");
+  const QCommandLineOption noTrail("no-trail", "Hide the root's floor trail.");
+  const QCommandLineOption compare("compare", "Show the second file beside the first.");
+  const QCommandLineOption sameSpace("same-space", "The compared clip shares the first one's space.");
+  const QCommandLineOption selectHead("select-head", "Screenshot: pick the head joint.");
+  const QCommandLineOption frames("frames", "Frames to play (smoke test) or time (benchmark).", "N", "0");
+  parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail, compare,
+                     sameSpace, selectHead, frames});
+  parser.addPositionalArgument("files", "BVH files to open.", "[FILE...]");
+  parser.process(app);
+
+  chaoreo::ScriptedRunOptions options;
+  options.files = parser.positionalArguments();
+  options.output = parser.value(screenshot);
+  options.frame = parser.value(frame).toInt();
+  options.onionCount = parser.value(onion).toInt();
+  options.onionStep = parser.value(onionStep).toInt();
+  options.trail = !parser.isSet(noTrail);
+  options.compare = parser.isSet(compare);
+  options.sameSpace = parser.isSet(sameSpace);
+  options.selectJoint = parser.isSet(selectHead);
+  options.frames = parser.value(frames).toInt();
+  if (parser.isSet(size)) {
+    bool ok = false;
+    options.size = parseSize(parser.value(size), &ok);
+    if (!ok) {
+      QTextStream(stderr) << "chaoreo: --size wants WIDTHxHEIGHT (64..8192), got '"
+                          << parser.value(size) << "'\n";
+      return 2;
+    }
+  } else if (parser.isSet(bench)) {
+    options.size = QSize(1280, 800);
+  }
+
+  if (parser.isSet(bench)) return chaoreo::runRenderBenchmark(options);
+  if (parser.isSet(screenshot)) return chaoreo::runScreenshot(options);
+  if (parser.isSet(smoke)) return chaoreo::runSmokeTest(options);
+
+  chaoreo::MainWindow window;
+  window.show();
+  if (!options.files.isEmpty()) {
+    window.openFiles(options.files);
+  } else if (parser.isSet(demo)) {
+    window.openDemo();
+  }
+  return app.exec();
+}

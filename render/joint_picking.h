@@ -1,0 +1,17 @@
+#pragma once
+// Which joint a click means: the joint sphere nearest the eye that the mouse ray passes
+// through, with a tolerance so small joints stay clickable.
+
+#include "render/orbit_camera.h"
+#include "render/render_scene.h"
+
+namespace chaoreo {
+
+struct JointPick {
+  int character = -1;  // index into RenderScene::characters; -1 when nothing was hit
+  int joint = -1;      // skeleton joint index
+};
+
+JointPick pickJoint(const RenderScene& scene, const Ray& ray);
+
+}  // namespace chaoreo

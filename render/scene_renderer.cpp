@@ -1,0 +1,321 @@
+#include "render/scene_renderer.h"
+
+#include <QFile>
+#include <algorithm>
+#include <cstddef>
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/gtx/quaternion.hpp>
+#include <stdexcept>
+
+namespace chaoreo {
+namespace {
+
+// Colours of the set: a neutral grey stage so that the characters' colours carry meaning.
+constexpr glm::vec3 kHighlight(1.0f, 0.86f, 0.3f);
+constexpr glm::vec3 kShadowLightDirection(0.25f, 1.0f, 0.18f);  // towards the light
+constexpr float kShadowAlpha = 0.42f;
+
+// Attribute locations shared with resources/shaders/solid.vert.
+enum Attribute : GLuint {
+  kPosition = 0,
+  kNormal = 1,
+  kTranslation = 2,
+  kRotation = 3,
+  kScale = 4,
+  kColor = 5
+};
+
+QString shaderSource(const QString& name) {
+  QFile file(QStringLiteral(":/shaders/") + name);
+  if (!file.open(QIODevice::ReadOnly)) {
+    throw std::runtime_error("missing shader resource :/shaders/" + name.toStdString());
+  }
+  return QString::fromUtf8(file.readAll());
+}
+
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QString& vertex, const QString& fragment) {
+  auto program = std::make_unique<QOpenGLShaderProgram>();
+  if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(vertex)) ||
+      !program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(fragment)) ||
+      !program->link()) {
+    throw std::runtime_error("shader " + vertex.toStdString() + "/" + fragment.toStdString() +
+                             " does not build: " + program->log().toStdString());
+  }
+  return program;
+}
+
+SceneRenderer::Instance makeInstance(const glm::vec3& at, const glm::quat& rotation,
+                                     const glm::vec3& scale, const glm::vec4& color) {
+  return {{at.x, at.y, at.z},
+          {rotation.x, rotation.y, rotation.z, rotation.w},
+          {scale.x, scale.y, scale.z},
+          {color.r, color.g, color.b, color.a}};
+}
+
+// A solid along the segment: mesh +Y maps to from→to, radius `radius`.
+SceneRenderer::Instance segmentInstance(const glm::vec3& from, const glm::vec3& to, float radius,
+                                        const glm::vec4& color) {
+  const glm::vec3 d = to - from;
+  const float length = glm::length(d);
+  const glm::quat rotation = glm::rotation(glm::vec3(0.0f, 1.0f, 0.0f), d / length);
+  return makeInstance(from, rotation, glm::vec3(radius, length, radius), color);
+}
+
+SceneRenderer::Instance sphereInstance(const glm::vec3& at, float radius, const glm::vec4& color) {
+  return makeInstance(at, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(radius), color);
+}
+
+float boneRadius(const BoneSegment& bone, float bodyHeight) {
+  return std::min(BodyProportions::boneRadius * bodyHeight,
+                  BodyProportions::boneRadiusPerLength * glm::length(bone.to - bone.from));
+}
+
+}  // namespace
+
+// Index ranges into instances_ for one frame; each range is one instanced draw.
+struct SceneRenderer::Batches {
+  struct Range {
+    int first = 0;
+    int count = 0;
+  };
+  Range bones, joints, trail, ghostBones, ghostJoints;
+};
+
+SceneRenderer::SceneRenderer() = default;
+
+SceneRenderer::~SceneRenderer() {
+  if (!initialized_) return;
+  for (Mesh* mesh : {&sphere_, &spindle_, &tube_}) {
+    mesh->vao.destroy();
+    mesh->vertices.destroy();
+    mesh->indices.destroy();
+  }
+  emptyVao_.destroy();
+  groundVao_.destroy();
+  groundCorners_.destroy();
+  instanceBuffer_.destroy();
+}
+
+void SceneRenderer::initialize() {
+  initializeOpenGLFunctions();
+  solid_ = buildProgram("solid.vert", "solid.frag");
+  ground_ = buildProgram("ground.vert", "ground.frag");
+  background_ = buildProgram("background.vert", "background.frag");
+
+  instanceBuffer_.create();
+  instanceBuffer_.setUsagePattern(QOpenGLBuffer::StreamDraw);
+  uploadMesh(sphere_, makeSphere(14, 9));
+  uploadMesh(spindle_, makeBoneSpindle(12));
+  uploadMesh(tube_, makeTube(6));
+
+  emptyVao_.create();
+  groundVao_.create();
+  groundVao_.bind();
+  const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
+  groundCorners_.create();
+  groundCorners_.bind();
+  groundCorners_.allocate(corners, sizeof(corners));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  groundVao_.release();
+  initialized_ = true;
+}
+
+void SceneRenderer::uploadMesh(Mesh& mesh, const PrimitiveMesh& data) {
+  mesh.vao.create();
+  mesh.vao.bind();
+  mesh.vertices.create();
+  mesh.vertices.bind();
+  mesh.vertices.allocate(data.vertices.data(),
+                         static_cast<int>(data.vertices.size() * sizeof(MeshVertex)));
+  glEnableVertexAttribArray(kPosition);
+  glVertexAttribPointer(kPosition, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                        reinterpret_cast<const void*>(offsetof(MeshVertex, position)));
+  glEnableVertexAttribArray(kNormal);
+  glVertexAttribPointer(kNormal, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                        reinterpret_cast<const void*>(offsetof(MeshVertex, normal)));
+  mesh.indices.create();
+  mesh.indices.bind();
+  mesh.indices.allocate(data.indices.data(),
+                        static_cast<int>(data.indices.size() * sizeof(std::uint16_t)));
+  mesh.indexCount = static_cast<int>(data.indices.size());
+  for (GLuint a : {kTranslation, kRotation, kScale, kColor}) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribDivisor(a, 1);
+  }
+  mesh.vao.release();
+}
+
+void SceneRenderer::drawInstances(Mesh& mesh, int first, int count) {
+  if (count <= 0) return;
+  mesh.vao.bind();
+  instanceBuffer_.bind();
+  // GL 3.3 has no base-instance draw, so point the per-instance attributes at the range.
+  const std::size_t base = static_cast<std::size_t>(first) * sizeof(Instance);
+  auto pointer = [&](GLuint attribute, int size, std::size_t offset) {
+    glVertexAttribPointer(attribute, size, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                          reinterpret_cast<const void*>(base + offset));
+  };
+  pointer(kTranslation, 3, offsetof(Instance, translation));
+  pointer(kRotation, 4, offsetof(Instance, rotation));
+  pointer(kScale, 3, offsetof(Instance, scale));
+  pointer(kColor, 4, offsetof(Instance, color));
+  glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
+  mesh.vao.release();
+  ++stats_.drawCalls;
+}
+
+void SceneRenderer::drawBackground() {
+  background_->bind();
+  emptyVao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  emptyVao_.release();
+  ++stats_.drawCalls;
+}
+
+void SceneRenderer::drawGround(const RenderScene& scene, const glm::mat4& viewProjection) {
+  const float step = niceGridStep(scene.bodyHeight);
+  ground_->bind();
+  glUniformMatrix4fv(ground_->uniformLocation("uViewProjection"), 1, GL_FALSE,
+                     glm::value_ptr(viewProjection));
+  glUniform3fv(ground_->uniformLocation("uCenter"), 1, glm::value_ptr(scene.focus));
+  glUniform1f(ground_->uniformLocation("uFloor"), scene.floorHeight);
+  glUniform1f(ground_->uniformLocation("uStep"), step);
+  glUniform1f(ground_->uniformLocation("uHalfSize"), step * 40.0f);
+  glUniform1f(ground_->uniformLocation("uFadeRadius"), std::max(scene.bodyHeight * 4.0f, step * 12.0f));
+  groundVao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 6);
+  groundVao_.release();
+  ++stats_.drawCalls;
+}
+
+void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
+                           const glm::ivec2& viewport) {
+  stats_ = {};
+  const float h = scene.bodyHeight;
+  instances_.clear();
+  Batches batches;
+  auto begin = [&](Batches::Range& range) { range.first = static_cast<int>(instances_.size()); };
+  auto end = [&](Batches::Range& range) {
+    range.count = static_cast<int>(instances_.size()) - range.first;
+  };
+
+  begin(batches.bones);
+  for (const auto& character : scene.characters) {
+    const glm::vec4 color(character.color, 1.0f);
+    for (const auto& bone : character.pose.bones) {
+      instances_.push_back(segmentInstance(bone.from, bone.to, boneRadius(bone, h), color));
+    }
+  }
+  end(batches.bones);
+  begin(batches.joints);
+  for (const auto& character : scene.characters) {
+    const glm::vec4 jointColor(glm::mix(character.color, glm::vec3(0.95f), 0.55f), 1.0f);
+    for (std::size_t j = 0; j < character.pose.joints.size(); ++j) {
+      const bool highlighted = static_cast<int>(j) == character.highlightedJoint;
+      instances_.push_back(sphereInstance(
+          character.pose.joints[j], h * BodyProportions::jointRadius * (highlighted ? 1.9f : 1.0f),
+          highlighted ? glm::vec4(kHighlight, 1.0f) : jointColor));
+    }
+  }
+  end(batches.joints);
+  begin(batches.trail);
+  for (const auto& character : scene.characters) {
+    const auto& trail = character.trail;
+    for (std::size_t i = 1; i < trail.size(); ++i) {
+      if (glm::length(trail[i] - trail[i - 1]) < 1e-6f) continue;
+      // The path already danced is solid, the path ahead fades out.
+      const bool past = static_cast<int>(i) <= character.trailCurrent;
+      const glm::vec4 color(glm::mix(character.color, glm::vec3(1.0f), past ? 0.25f : 0.6f),
+                            past ? 0.95f : 0.35f);
+      instances_.push_back(
+          segmentInstance(trail[i - 1], trail[i], h * BodyProportions::trailRadius, color));
+    }
+  }
+  end(batches.trail);
+  begin(batches.ghostBones);
+  for (const auto& character : scene.characters) {
+    for (const auto& ghost : character.ghosts) {
+      for (const auto& bone : ghost.pose.bones) {
+        instances_.push_back(
+            segmentInstance(bone.from, bone.to, boneRadius(bone, h) * 0.8f, ghost.color));
+      }
+    }
+  }
+  end(batches.ghostBones);
+  begin(batches.ghostJoints);
+  for (const auto& character : scene.characters) {
+    for (const auto& ghost : character.ghosts) {
+      for (const auto& joint : ghost.pose.joints) {
+        instances_.push_back(sphereInstance(joint, h * BodyProportions::jointRadius * 0.8f, ghost.color));
+      }
+    }
+  }
+  end(batches.ghostJoints);
+  stats_.instances = static_cast<int>(instances_.size());
+
+  glViewport(0, 0, viewport.x, viewport.y);
+  glClearColor(0.14f, 0.15f, 0.16f, 1.0f);
+  glClearStencil(0);
+  glClearDepthf(1.0f);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  drawBackground();
+
+  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(std::max(viewport.y, 1));
+  const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  if (scene.showGrid) drawGround(scene, viewProjection);
+
+  instanceBuffer_.bind();
+  instanceBuffer_.allocate(instances_.data(), static_cast<int>(instances_.size() * sizeof(Instance)));
+
+  solid_->bind();
+  glUniformMatrix4fv(solid_->uniformLocation("uViewProjection"), 1, GL_FALSE,
+                     glm::value_ptr(viewProjection));
+  const glm::vec3 eye = camera.eye();
+  glUniform3fv(solid_->uniformLocation("uEye"), 1, glm::value_ptr(eye));
+  const glm::vec3 lightDirection = glm::normalize(kShadowLightDirection);
+  glUniform3fv(solid_->uniformLocation("uLightDir"), 1, glm::value_ptr(lightDirection));
+  glUniform1f(solid_->uniformLocation("uFloor"), scene.floorHeight);
+  glUniform1f(solid_->uniformLocation("uShadowAlpha"), kShadowAlpha);
+  const int shadowLocation = solid_->uniformLocation("uShadow");
+
+  if (scene.showShadows) {
+    // Bodies flattened onto the floor along the light; the stencil lets every floor pixel
+    // darken once, so overlapping limbs do not make darker blotches.
+    glUniform1i(shadowLocation, 1);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    drawInstances(spindle_, batches.bones.first, batches.bones.count);
+    drawInstances(sphere_, batches.joints.first, batches.joints.count);
+    glDisable(GL_STENCIL_TEST);
+  }
+
+  glUniform1i(shadowLocation, 0);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glDisable(GL_BLEND);
+  drawInstances(spindle_, batches.bones.first, batches.bones.count);
+  drawInstances(sphere_, batches.joints.first, batches.joints.count);
+
+  glEnable(GL_BLEND);
+  drawInstances(tube_, batches.trail.first, batches.trail.count);
+  // Ghosts do not write depth: they neither hide each other nor the live body behind them.
+  glDepthMask(GL_FALSE);
+  drawInstances(spindle_, batches.ghostBones.first, batches.ghostBones.count);
+  drawInstances(sphere_, batches.ghostJoints.first, batches.ghostJoints.count);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+}
+
+}  // namespace chaoreo

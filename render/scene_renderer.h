@@ -1,0 +1,75 @@
+#pragma once
+// Draws a RenderScene with OpenGL 3.3 core: gradient background, a ground grid that fades
+// out, flattened shadows as a contact cue, bones as shaded spindles, joints as spheres,
+// translucent onion skins and the root's trail. All bodies are instanced, so the cost is a
+// handful of draw calls however many characters and ghosts are shown.
+
+#include <QOpenGLBuffer>
+#include <QOpenGLExtraFunctions>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVertexArrayObject>
+#include <glm/vec2.hpp>
+#include <memory>
+#include <vector>
+
+#include "render/orbit_camera.h"
+#include "render/primitive_mesh.h"
+#include "render/render_scene.h"
+
+namespace chaoreo {
+
+class SceneRenderer : protected QOpenGLExtraFunctions {
+ public:
+  SceneRenderer();
+  ~SceneRenderer();  // the context used by initialize() must be current
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  // Compiles the shaders and uploads the meshes. Needs a current OpenGL 3.3 core context.
+  // Throws std::runtime_error with the compiler log when a shader does not build.
+  void initialize();
+  bool initialized() const { return initialized_; }
+
+  // Draws into the currently bound framebuffer, which must have depth and stencil.
+  void render(const RenderScene& scene, const OrbitCamera& camera, const glm::ivec2& viewport);
+
+  struct Stats {
+    int instances = 0;
+    int drawCalls = 0;
+  };
+  Stats lastStats() const { return stats_; }
+
+  // One instanced solid: translation, rotation (quaternion x, y, z, w), scale, colour.
+  struct Instance {
+    float translation[3];
+    float rotation[4];
+    float scale[3];
+    float color[4];
+  };
+
+ private:
+  struct Mesh {
+    QOpenGLVertexArrayObject vao;
+    QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
+    QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
+    int indexCount = 0;
+  };
+  struct Batches;  // instances of one frame, grouped by mesh and pass
+
+  void uploadMesh(Mesh& mesh, const PrimitiveMesh& data);
+  void drawInstances(Mesh& mesh, int first, int count);
+  void drawBackground();
+  void drawGround(const RenderScene& scene, const glm::mat4& viewProjection);
+
+  bool initialized_ = false;
+  Stats stats_;
+  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_, background_;
+  Mesh sphere_, spindle_, tube_;
+  QOpenGLVertexArrayObject emptyVao_;  // core profile needs a bound VAO even without attributes
+  QOpenGLVertexArrayObject groundVao_;
+  QOpenGLBuffer groundCorners_{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer instanceBuffer_{QOpenGLBuffer::VertexBuffer};
+  std::vector<Instance> instances_;
+};
+
+}  // namespace chaoreo

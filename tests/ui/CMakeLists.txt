@@ -1,0 +1,14 @@
+# GUI tests (QTest). Each <name>_test.cpp is one executable. They need an X server: under
+# scripts/test.sh the whole ctest runs inside xvfb-run; run alone, run_gui_test.sh starts one.
+# QT_QPA_PLATFORM=xcb because Qt 6.4's QOpenGLWidget crashes on the offscreen platform.
+file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(source ${ui_test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE chaoreo_ui chaoreo_test_support Qt6::Test chaoreo_warnings)
+  add_test(NAME ui.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh $<TARGET_FILE:${name}>)
+  set_tests_properties(ui.${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1"
+    LABELS ui TIMEOUT 120)
+endforeach()

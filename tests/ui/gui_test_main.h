@@ -1,0 +1,15 @@
+#pragma once
+// main() for GUI tests: the editor's OpenGL format must be set before the application exists.
+
+#include <QApplication>
+#include <QTest>
+
+#include "ui/app/surface_format.h"
+
+#define CHAOREO_GUI_TEST_MAIN(TestClass)         \
+  int main(int argc, char* argv[]) {             \
+    chaoreo::useEditorSurfaceFormat();           \
+    QApplication application(argc, argv);        \
+    TestClass test;                              \
+    return QTest::qExec(&test, argc, argv);      \
+  }

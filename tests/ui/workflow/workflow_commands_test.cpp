@@ -1,0 +1,253 @@
+// Every workflow command pushed, undone and redone; the session saved to a project and read
+// back; recovery of an autosave left by an editor killed with SIGKILL.
+
+#include <QSignalSpy>
+#include <QTest>
+#include <QUndoStack>
+#include <filesystem>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/io/bvh_import.h"
+#include "core/project/autosave.h"
+#include "core/project/project_file.h"
+#include "tests/support/corpus.h"
+#include "ui/workflow/accept_fill_command.h"
+#include "ui/workflow/generate_variation_command.h"
+#include "ui/workflow/variation_track.h"
+#include "ui/workflow/workflow_session.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::shared_ptr<const Clip> danceClip() {
+  static const auto clip = std::make_shared<const Clip>(
+      sliceClip(loadBvh(testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh")), 0, 240));
+  return clip;
+}
+
+GeneratedVariation makeOne(const std::string& name, double perturbation = 0.5) {
+  VariationParameters p;
+  p.perturbation = Eigen::Vector3d(perturbation, 0, 0);
+  return generateVariation(*danceClip(), 0, p, name);
+}
+
+// A fill over frames [begin, begin + 3) holding source frame 0's posture three times.
+ProjectFill fillAt(int begin) {
+  const Posture posture = danceClip()->motion.posture(danceClip()->skeleton, 0);
+  ProjectFill f;
+  f.transitionIndex = begin + 1;
+  f.begin = begin;
+  f.end = begin + 3;
+  for (int i = 0; i < 3; ++i) {
+    f.rotations.push_back(posture.rotations);
+    f.translations.push_back(posture.translations);
+  }
+  return f;
+}
+
+bool sameRotation(const Clip& a, int frameA, const Clip& b, int frameB, int joint) {
+  return a.motion.rotation(joint, frameA).angularDistance(b.motion.rotation(joint, frameB)) < 1e-9;
+}
+
+}  // namespace
+
+class WorkflowCommandsTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void generateVariationPushUndoRedo() {
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    QSignalSpy changed(&session, &WorkflowSession::variationsChanged);
+    const GeneratedVariation result = makeOne("v1");
+    stack.push(new GenerateVariationCommand(&session, result));
+    QCOMPARE(session.variationCount(), 1);
+    QCOMPARE(session.activeVariation(), 0);
+    QCOMPARE(session.variation(0).variation.order, result.variation.order);
+    QCOMPARE(session.playedVariation(0)->motion.frameCount(),
+             static_cast<int>(result.variation.order.size()));
+    stack.undo();
+    QCOMPARE(session.variationCount(), 0);
+    QCOMPARE(session.activeVariation(), -1);
+    stack.redo();
+    QCOMPARE(session.variationCount(), 1);
+    QCOMPARE(session.variation(0).variation.transitions.size(), result.variation.transitions.size());
+    QCOMPARE(changed.count(), 3);
+    QVERIFY(stack.text(0).contains("v1"));
+  }
+
+  void acceptFillPushUndoRedo() {
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
+    const auto before = session.playedVariation(0);
+    const int joint = 3;
+    stack.push(new AcceptFillCommand(&session, 0, fillAt(30)));
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
+    const auto after = session.playedVariation(0);
+    QVERIFY(sameRotation(*after, 31, *danceClip(), 0, joint));
+    QVERIFY(sameRotation(*after, 40, *before, 40, joint));
+    stack.undo();
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{0});
+    QVERIFY(sameRotation(*session.playedVariation(0), 31, *before, 31, joint));
+    stack.redo();
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
+    // A second fill before the first is kept sorted; undoing it leaves the first in place.
+    stack.push(new AcceptFillCommand(&session, 0, fillAt(10)));
+    QCOMPARE(session.variation(0).variation.fills[0].begin, 10);
+    stack.undo();
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(session.variation(0).variation.fills[0].begin, 30);
+    // Undo everything, back to no variation.
+    while (stack.canUndo()) stack.undo();
+    QCOMPARE(session.variationCount(), 0);
+  }
+
+  void removeFillPushUndoRedo() {
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
+    stack.push(new AcceptFillCommand(&session, 0, fillAt(10)));
+    stack.push(new AcceptFillCommand(&session, 0, fillAt(30)));
+    stack.push(new RemoveFillCommand(&session, 0, 0));
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(session.variation(0).variation.fills[0].begin, 30);
+    stack.undo();
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{2});
+    QCOMPARE(session.variation(0).variation.fills[0].begin, 10);
+    stack.redo();
+    QCOMPARE(session.variation(0).variation.fills[0].begin, 30);
+  }
+
+  void selectJarringSkipsFilledTransitions() {
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
+    const auto& transitions = session.variation(0).variation.transitions;
+    std::vector<int> jarring;
+    for (const auto& t : transitions) {
+      if (t.jarring) jarring.push_back(t.index);
+    }
+    QVERIFY2(jarring.size() >= 2, "the test variation needs two jarring transitions");
+    session.selectJarring();
+    QCOMPARE(session.selectedTransitions(), jarring);
+    ProjectFill f = fillAt(jarring[0] - 1);
+    stack.push(new AcceptFillCommand(&session, 0, f));
+    session.selectJarring();
+    QVERIFY(std::find(session.selectedTransitions().begin(), session.selectedTransitions().end(),
+                      jarring[0]) == session.selectedTransitions().end());
+  }
+
+  void trackClickAndShiftClickSelect() {
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
+    VariationTrack track(&session);
+    track.resize(1200, 64);
+    const auto& transitions = session.variation(0).variation.transitions;
+    QVERIFY(transitions.size() >= 2);
+    const int a = transitions.front().index;
+    const int b = transitions.back().index;
+    auto xOf = [&](int frame) { return QPoint(static_cast<int>(std::lround(track.xOfFrame(frame))), 30); };
+    QTest::mouseClick(&track, Qt::LeftButton, Qt::NoModifier, xOf(a));
+    QCOMPARE(session.selectedTransitions(), std::vector<int>{a});
+    QTest::mouseClick(&track, Qt::LeftButton, Qt::ShiftModifier, xOf(b));
+    QCOMPARE(session.selectedTransitions(), (std::vector<int>{a, b}));
+    QTest::mouseClick(&track, Qt::LeftButton, Qt::ShiftModifier, xOf(a));
+    QCOMPARE(session.selectedTransitions(), std::vector<int>{b});
+  }
+
+  void projectSaveLoadRoundTrip() {
+    const fs::path folder = fs::temp_directory_path() / ("chaoreo-wf-" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    stack.push(new GenerateVariationCommand(&session, makeOne("first", 0.5)));
+    stack.push(new GenerateVariationCommand(&session, makeOne("second", 1.5)));
+    stack.push(new AcceptFillCommand(&session, 1, fillAt(20)));
+    session.setSelectedTransitions({session.variation(1).variation.transitions.front().index});
+
+    Project project;
+    project.clips.push_back({"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
+    project.variations = session.projectVariations();
+    project.view.activeVariation = session.activeVariation();
+    project.view.selectedTransitions = session.selectedTransitions();
+    saveProject(folder / "p.chaoreo", project);
+
+    const Project loaded = loadProject(folder / "p.chaoreo");
+    QUndoStack stack2;
+    WorkflowSession restored(&stack2);
+    restored.setSourceClip(0, danceClip());
+    restored.restore(loaded.variations, loaded.view.activeVariation, loaded.view.selectedTransitions);
+    QCOMPARE(restored.variationCount(), 2);
+    QCOMPARE(restored.activeVariation(), 1);
+    QCOMPARE(restored.selectedTransitions(), session.selectedTransitions());
+    for (int v = 0; v < 2; ++v) {
+      QCOMPARE(restored.variation(v).variation.order, session.variation(v).variation.order);
+      QCOMPARE(restored.variation(v).trajectory.size(), session.variation(v).trajectory.size());
+      QCOMPARE(restored.variation(v).trajectory.back(), session.variation(v).trajectory.back());
+      const Clip& a = *restored.playedVariation(v);
+      const Clip& b = *session.playedVariation(v);
+      QCOMPARE(a.motion.frameCount(), b.motion.frameCount());
+      for (int f = 0; f < a.motion.frameCount(); f += 7) QVERIFY(sameRotation(a, f, b, f, 5));
+    }
+    fs::remove_all(folder);
+  }
+
+  void recoveryAfterKill() {
+    const fs::path folder = fs::temp_directory_path() / ("chaoreo-wfk-" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    const fs::path projectPath = folder / "dance.chaoreo";
+    Project saved;
+    saved.clips.push_back({"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
+    saveProject(projectPath, saved);
+    fs::last_write_time(projectPath, fs::last_write_time(projectPath) - std::chrono::seconds(5));
+
+    // The "editor": generates, smooths, autosaves, then keeps autosaving until SIGKILL.
+    const pid_t child = ::fork();
+    if (child == 0) {
+      QUndoStack stack;
+      WorkflowSession session(&stack);
+      session.setSourceClip(0, danceClip());
+      stack.push(new GenerateVariationCommand(&session, makeOne("unsaved")));
+      stack.push(new AcceptFillCommand(&session, 0, fillAt(20)));
+      Project p = saved;
+      p.variations = session.projectVariations();
+      p.view.activeVariation = 0;
+      for (;;) writeAutosave(p, projectPath);
+    }
+    QVERIFY(child > 0);
+    // Kill it mid-loop: once its first autosave exists, after a little more autosaving.
+    QTRY_VERIFY_WITH_TIMEOUT(fs::exists(autosavePathBeside(projectPath)), 30000);
+    QTest::qWait(50 + std::rand() % 100);
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+
+    const auto recovery = findRecovery(projectPath);
+    QVERIFY(recovery.has_value());
+    QCOMPARE(recovery->project.variations.size(), std::size_t{1});
+    QUndoStack stack;
+    WorkflowSession session(&stack);
+    session.setSourceClip(0, danceClip());
+    session.restore(recovery->project.variations, recovery->project.view.activeVariation, {});
+    QCOMPARE(session.variation(0).variation.name, std::string("unsaved"));
+    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(session.variation(0).variation.order, makeOne("x").variation.order);
+    fs::remove_all(folder);
+  }
+};
+
+}  // namespace chaoreo
+
+QTEST_MAIN(chaoreo::WorkflowCommandsTest)
+#include "workflow_commands_test.moc"

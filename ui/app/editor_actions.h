@@ -1,0 +1,42 @@
+#pragma once
+// The editor's commands as QActions, made once by the main window and shared by its menus,
+// toolbar and docks, so every button and shortcut does exactly the same thing.
+
+#include <QAction>
+
+namespace chaoreo {
+
+struct EditorActions {
+  // File
+  QAction* open = nullptr;
+  QAction* openDemo = nullptr;
+  QAction* saveClipAs = nullptr;
+  QAction* quit = nullptr;
+  // Edit
+  QAction* undo = nullptr;
+  QAction* redo = nullptr;
+  QAction* addMarker = nullptr;
+  QAction* setInPoint = nullptr;
+  QAction* setOutPoint = nullptr;
+  QAction* clearRange = nullptr;
+  // Playback
+  QAction* playPause = nullptr;
+  QAction* stepBackward = nullptr;
+  QAction* stepForward = nullptr;
+  QAction* goToStart = nullptr;
+  QAction* goToEnd = nullptr;
+  QAction* loop = nullptr;
+  // View
+  QAction* frameCharacters = nullptr;
+  QAction* followRoot = nullptr;
+  QAction* onionSkins = nullptr;
+  QAction* trail = nullptr;
+  QAction* sideBySide = nullptr;
+  QAction* zoomIn = nullptr;
+  QAction* zoomOut = nullptr;
+  QAction* resetLayout = nullptr;
+  // Help
+  QAction* about = nullptr;
+};
+
+}  // namespace chaoreo

@@ -1,0 +1,42 @@
+// `chaoreo --screenshot OUT.png [--frame N] [--size WxH] [FILE...]`: a picture of the window.
+#include <QApplication>
+#include <QPixmap>
+#include <QTextStream>
+
+#include "core/motion/skeleton.h"
+#include "ui/app/scripted_run.h"
+#include "ui/app/window_script.h"
+#include "ui/viewer/viewer_widget.h"
+
+namespace chaoreo {
+
+int runScreenshot(const ScriptedRunOptions& options) {
+  QTextStream out(stdout);
+  QTextStream err(stderr);
+  MainWindow window(MainWindow::Options{.useSettings = false});
+  window.resize(options.size);
+  window.show();
+  if (!openForScript(window, options)) return 1;
+  window.document()->setCurrentFrame(options.frame);
+  if (options.selectJoint) {
+    const Clip& clip = *window.document()->activeClip()->clip;
+    for (const char* name : {"head", "Head"}) {
+      if (auto joint = clip.skeleton.findJoint(name)) {
+        window.viewer()->select({0, *joint});
+        break;
+      }
+    }
+  }
+  // Let the layout settle and the viewer draw the final state before grabbing.
+  for (int i = 0; i < 3; ++i) waitForPaint(window);
+  const QPixmap picture = window.grab();
+  if (picture.isNull() || !picture.save(options.output)) {
+    err << "screenshot: could not write " << options.output << "\n";
+    return 1;
+  }
+  out << "screenshot: " << options.output << " (" << picture.width() << "×" << picture.height()
+      << ", frame " << window.document()->currentFrame() << ")\n";
+  return 0;
+}
+
+}  // namespace chaoreo

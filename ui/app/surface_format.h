@@ -1,0 +1,9 @@
+#pragma once
+// The OpenGL surface every view of the editor uses: 3.3 core, depth + stencil (the contact
+// shadows use the stencil), 4× multisampling for smooth limbs. Call before any widget exists.
+
+namespace chaoreo {
+
+void useEditorSurfaceFormat();
+
+}  // namespace chaoreo

@@ -1,0 +1,56 @@
+#include "ui/app/window_script.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QTextStream>
+#include <QThread>
+
+#include "ui/app/demo_files.h"
+#include "ui/viewer/viewer_widget.h"
+
+namespace chaoreo {
+
+bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
+  QTextStream err(stderr);
+  QStringList files = options.files;
+  if (files.isEmpty()) {
+    const DemoFiles demo = findDemoFiles();
+    if (demo.paths.isEmpty()) {
+      err << demo.explanation << "\n";
+      return false;
+    }
+    files = demo.paths;
+  }
+  QStringList errors;
+  QObject::connect(&window, &MainWindow::filesFailed, [&errors](const QString& m) { errors << m; });
+  window.openFiles(files);
+  window.loader()->waitUntilDone();
+  QCoreApplication::processEvents();
+  for (const QString& e : errors) err << "chaoreo: " << e << "\n";
+  EditorDocument* document = window.document();
+  if (document->clipCount() == 0) return false;
+  document->setActiveClip(0);
+  if (options.compare && document->clipCount() > 1) document->setCompareClip(1);
+  ViewOptions view = window.viewer()->options();
+  view.onionSkins = options.onionCount > 0;
+  if (options.onionCount > 0) view.onionCount = options.onionCount;
+  if (options.onionStep > 0) view.onionStep = options.onionStep;
+  view.showTrail = options.trail;
+  view.sideBySide = !options.sameSpace;
+  window.viewer()->setOptions(view);
+  return errors.isEmpty();
+}
+
+bool waitForPaint(MainWindow& window, int timeoutMs) {
+  const int before = window.viewer()->paintCount();
+  window.viewer()->update();
+  QElapsedTimer clock;
+  clock.start();
+  while (window.viewer()->paintCount() == before && clock.elapsed() < timeoutMs) {
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
+  return window.viewer()->paintCount() > before;
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,18 @@
+#pragma once
+// Helpers shared by the scripted runs that drive a real main window.
+
+#include <QStringList>
+
+#include "ui/app/scripted_run.h"
+#include "ui/main_window.h"
+
+namespace chaoreo {
+
+// Opens `options.files` (or the demo clips) and waits for them; applies the display options.
+// Returns false, after printing why, when nothing could be opened.
+bool openForScript(MainWindow& window, const ScriptedRunOptions& options);
+
+// Runs the event loop until the viewer has drawn at least once more (or `timeoutMs` passes).
+bool waitForPaint(MainWindow& window, int timeoutMs = 5000);
+
+}  // namespace chaoreo

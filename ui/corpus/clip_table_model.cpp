@@ -1,0 +1,105 @@
+#include "ui/corpus/clip_table_model.h"
+
+#include <QFileInfo>
+#include <QFont>
+
+#include "ui/commands/change_training_set_command.h"
+
+namespace chaoreo {
+
+ClipTableModel::ClipTableModel(EditorDocument* document, QObject* parent)
+    : QAbstractTableModel(parent), document_(document) {
+  connect(document_, &EditorDocument::clipAdded, this, [this](int index) {
+    beginInsertRows({}, index, index);
+    endInsertRows();
+  });
+  auto rowChanged = [this](int index) {
+    if (index >= 0) emit dataChanged(this->index(index, 0), this->index(index, ColumnCount - 1));
+  };
+  connect(document_, &EditorDocument::clipChanged, this, rowChanged);
+  // The active and compared clips are shown in bold / italic: repaint every row.
+  auto allChanged = [this] {
+    if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+  };
+  connect(document_, &EditorDocument::activeClipChanged, this, allChanged);
+  connect(document_, &EditorDocument::compareClipChanged, this, allChanged);
+}
+
+int ClipTableModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : document_->clipCount();
+}
+
+int ClipTableModel::columnCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= document_->clipCount()) return {};
+  const LoadedClip& loaded = document_->clip(index.row());
+  const Clip& clip = *loaded.clip;
+  const double seconds = clip.motion.frameCount() * clip.motion.frameTime();
+  if (role == Qt::CheckStateRole && index.column() == Training) {
+    return document_->isTraining(index.row()) ? Qt::Checked : Qt::Unchecked;
+  }
+  if (role == Qt::DisplayRole) {
+    switch (index.column()) {
+      case Name: return QString::fromStdString(clip.name);
+      case Frames: return clip.motion.frameCount();
+      case Duration: return QString("%1 s").arg(seconds, 0, 'f', 1);
+      case FrameRate:
+        return clip.motion.frameTime() > 0 ? QString::number(1.0 / clip.motion.frameTime(), 'f', 0)
+                                           : QString("–");
+      case Skeleton: return tr("%1 joints").arg(clip.skeleton.jointCount());
+      default: return {};
+    }
+  }
+  if (role == Qt::TextAlignmentRole && index.column() >= Frames && index.column() <= FrameRate) {
+    return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
+  }
+  if (role == Qt::ToolTipRole) {
+    QString tip = QString::fromStdString(clip.sourcePath);
+    for (const auto& warning : clip.warnings) tip += "\n• " + QString::fromStdString(warning);
+    return tip;
+  }
+  if (role == Qt::FontRole) {
+    QFont font;
+    font.setBold(index.row() == document_->activeClipIndex());
+    font.setItalic(index.row() == document_->compareClipIndex());
+    return font;
+  }
+  if (role == Qt::UserRole) return QString::fromStdString(clip.sourcePath);
+  return {};
+}
+
+QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (orientation != Qt::Horizontal) return {};
+  if (role == Qt::ToolTipRole && section == Training) {
+    return tr("Marked clips form the training corpus the grammar is learnt from");
+  }
+  if (role != Qt::DisplayRole) return {};
+  switch (section) {
+    case Training: return tr("Train");
+    case Name: return tr("Clip");
+    case Frames: return tr("Frames");
+    case Duration: return tr("Length");
+    case FrameRate: return tr("fps");
+    case Skeleton: return tr("Skeleton");
+    default: return {};
+  }
+}
+
+Qt::ItemFlags ClipTableModel::flags(const QModelIndex& index) const {
+  Qt::ItemFlags flags = QAbstractTableModel::flags(index);
+  if (index.column() == Training) flags |= Qt::ItemIsUserCheckable;
+  return flags;
+}
+
+bool ClipTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
+  if (!index.isValid() || index.column() != Training || role != Qt::CheckStateRole) return false;
+  const bool training = value.toInt() == Qt::Checked;
+  if (training == document_->isTraining(index.row())) return false;
+  document_->undoStack()->push(new ChangeTrainingSetCommand(document_, index.row(), training));
+  return true;
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,30 @@
+#pragma once
+// The open clips as a table for the corpus browser: training mark, name, frames, duration,
+// frame rate, skeleton. The training column is checkable; toggling it pushes a command.
+
+#include <QAbstractTableModel>
+
+#include "ui/document/editor_document.h"
+
+namespace chaoreo {
+
+class ClipTableModel : public QAbstractTableModel {
+  Q_OBJECT
+
+ public:
+  enum Column { Training, Name, Frames, Duration, FrameRate, Skeleton, ColumnCount };
+
+  explicit ClipTableModel(EditorDocument* document, QObject* parent = nullptr);
+
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role) const override;
+  QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+  Qt::ItemFlags flags(const QModelIndex& index) const override;
+  bool setData(const QModelIndex& index, const QVariant& value, int role) override;
+
+ private:
+  EditorDocument* document_;
+};
+
+}  // namespace chaoreo

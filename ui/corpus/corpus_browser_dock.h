@@ -1,0 +1,36 @@
+#pragma once
+// The corpus browser dock: every open clip with its length, rate and skeleton, a filter,
+// training marks. Double-click shows a clip; the context menu puts one beside the shown clip.
+
+#include <QDockWidget>
+
+#include "ui/document/editor_document.h"
+
+class QLineEdit;
+class QSortFilterProxyModel;
+class QTableView;
+
+namespace chaoreo {
+
+class ClipTableModel;
+
+class CorpusBrowserDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  CorpusBrowserDock(EditorDocument* document, QAction* openAction, QWidget* parent = nullptr);
+
+  QTableView* view() { return view_; }
+
+ private:
+  int clipAt(const QModelIndex& proxyIndex) const;
+  void showContextMenu(const QPoint& position);
+
+  EditorDocument* document_;
+  ClipTableModel* model_;
+  QSortFilterProxyModel* proxy_;
+  QTableView* view_;
+  QLineEdit* filter_;
+};
+
+}  // namespace chaoreo

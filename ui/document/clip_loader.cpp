@@ -1,0 +1,77 @@
+#include "ui/document/clip_loader.h"
+
+#include <QEventLoop>
+#include <QFileInfo>
+#include <QMetaObject>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "core/io/bvh_import.h"
+#include "core/io/file_error.h"
+
+namespace chaoreo {
+
+ClipLoader::ClipLoader(QObject* parent) : QObject(parent) {
+  qRegisterMetaType<chaoreo::LoadedClip>("chaoreo::LoadedClip");
+}
+
+ClipLoader::~ClipLoader() {
+  cancel();
+  worker_.waitForFinished();
+}
+
+void ClipLoader::cancel() {
+  if (cancel_) cancel_->store(true);
+}
+
+bool ClipLoader::load(const QStringList& paths) {
+  if (busy_ || paths.isEmpty()) return false;
+  busy_ = true;
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  auto cancelled = cancel_;
+  // Results travel back as queued calls on this object: dropped if it is gone.
+  worker_ = QtConcurrent::run([this, paths, cancelled] {
+    const int total = static_cast<int>(paths.size());
+    for (int i = 0; i < total && !cancelled->load(); ++i) {
+      const QString path = paths[i];
+      QMetaObject::invokeMethod(this, [this, i, total, path] { emit progress(i, total, path); },
+                                Qt::QueuedConnection);
+      QString error;
+      LoadedClip loaded;
+      try {
+        if (!QFileInfo(path).isFile()) throw FileError(path.toStdString(), 0, "no such file");
+        loaded = makeLoadedClip(loadBvh(path.toStdString()));
+      } catch (const std::exception& e) {
+        // Anything a reader throws (FileError, bad_alloc on absurd sizes) becomes a message.
+        error = QString::fromStdString(e.what());
+      }
+      QMetaObject::invokeMethod(
+          this,
+          [this, path, error, loaded] {
+            if (error.isEmpty()) {
+              emit clipLoaded(loaded);
+            } else {
+              emit loadFailed(path, error);
+            }
+          },
+          Qt::QueuedConnection);
+    }
+    QMetaObject::invokeMethod(
+        this,
+        [this, total] {
+          busy_ = false;
+          emit progress(total, total, QString());
+          emit finished();
+        },
+        Qt::QueuedConnection);
+  });
+  return true;
+}
+
+void ClipLoader::waitUntilDone() {
+  if (!busy_) return;
+  QEventLoop loop;
+  connect(this, &ClipLoader::finished, &loop, &QEventLoop::quit);
+  loop.exec();
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,50 @@
+#pragma once
+// The inspector dock: facts about the shown clip, the picked joint, and the display options
+// of the viewer (onion skins, trail, layout).
+
+#include <QDockWidget>
+
+#include "render/joint_picking.h"
+#include "ui/document/editor_document.h"
+#include "ui/viewer/viewer_widget.h"
+
+class QCheckBox;
+class QLabel;
+class QSpinBox;
+
+namespace chaoreo {
+
+class InspectorDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  InspectorDock(EditorDocument* document, ViewerWidget* viewer, QWidget* parent = nullptr);
+
+  QSpinBox* onionCountBox() { return onionCount_; }
+
+ private:
+  void showClip();
+  void showSelection();
+  void showOptions(const ViewOptions& options);
+  void applyOptions();
+
+  EditorDocument* document_;
+  ViewerWidget* viewer_;
+  QLabel* clipName_;
+  QLabel* clipFile_;
+  QLabel* clipTiming_;
+  QLabel* clipSkeleton_;
+  QLabel* clipWarnings_;
+  QLabel* jointName_;
+  QLabel* jointDetail_;
+  QCheckBox* onion_;
+  QSpinBox* onionCount_;
+  QSpinBox* onionStep_;
+  QCheckBox* trail_;
+  QCheckBox* follow_;
+  QCheckBox* sideBySide_;
+  QCheckBox* grid_;
+  QCheckBox* shadows_;
+};
+
+}  // namespace chaoreo

@@ -1,0 +1,521 @@
+#include "ui/main_window.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUrl>
+
+#include "core/io/bvh_writer.h"
+#include "ui/app/app_icon.h"
+#include "ui/app/demo_files.h"
+#include "ui/commands/add_remove_marker_command.h"
+#include "ui/commands/change_play_range_command.h"
+#include "ui/corpus/corpus_browser_dock.h"
+#include "ui/inspector/inspector_dock.h"
+#include "ui/timeline/timeline_dock.h"
+#include "ui/viewer/viewer_widget.h"
+
+namespace chaoreo {
+namespace {
+
+constexpr int kMaxRecentFiles = 10;
+
+QAction* makeAction(QObject* parent, const QString& text, const QString& icon,
+                    const QKeySequence& shortcut, const QString& tip = {}) {
+  auto* action = new QAction(editorIcon(icon), text, parent);
+  if (!shortcut.isEmpty()) action->setShortcut(shortcut);
+  const QString shortcutText = shortcut.toString(QKeySequence::NativeText);
+  action->setToolTip(shortcutText.isEmpty() ? (tip.isEmpty() ? text : tip)
+                                            : QString("%1 (%2)").arg(tip.isEmpty() ? text : tip,
+                                                                     shortcutText));
+  return action;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(Options options)
+    : options_(options), playback_(&document_) {
+  setWindowTitle(tr("Chaoreo"));
+  setWindowIcon(editorIcon("chaoreo"));
+  setAcceptDrops(true);
+  setDockNestingEnabled(true);
+  resize(1440, 900);
+
+  viewer_ = new ViewerWidget(&document_, this);
+  setCentralWidget(viewer_);
+  createActions();
+  createDocks();
+  createMenus();
+  createToolBar();
+  createStatusBar();
+  defaultState_ = saveState();
+
+  connect(&loader_, &ClipLoader::clipLoaded, this, &MainWindow::onClipLoaded);
+  connect(&loader_, &ClipLoader::loadFailed, this, [this](const QString&, const QString& message) {
+    batchErrors_ << message;
+  });
+  connect(&loader_, &ClipLoader::finished, this, &MainWindow::onBatchFinished);
+  connect(&loader_, &ClipLoader::progress, this, [this](int done, int total, const QString& path) {
+    if (progress_) {
+      progress_->setMaximum(total);
+      progress_->setValue(done);
+      if (!path.isEmpty()) progress_->setLabelText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+    }
+    if (!path.isEmpty()) statusBar()->showMessage(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+  });
+  connect(&document_, &EditorDocument::currentFrameChanged, this, &MainWindow::updateStatus);
+  connect(&document_, &EditorDocument::activeClipChanged, this, &MainWindow::updateStatus);
+  connect(viewer_, &ViewerWidget::jointPicked, this, [this](const JointPick& pick) {
+    const int clip = pick.character == 0 ? document_.activeClipIndex() : document_.compareClipIndex();
+    if (pick.joint < 0 || clip < 0) return statusBar()->clearMessage();
+    statusBar()->showMessage(
+        tr("Joint: %1").arg(QString::fromStdString(
+            document_.clip(clip).clip->skeleton.joints[static_cast<std::size_t>(pick.joint)].name)));
+  });
+  connect(viewer_, &ViewerWidget::renderFailed, this, [this](const QString& message) {
+    statusBar()->showMessage(tr("3D view unavailable: %1").arg(message));
+  });
+  if (options_.useSettings) restoreSettings();
+  updateStatus();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createActions() {
+  EditorActions& a = actions_;
+  a.open = makeAction(this, tr("&Open…"), "open", QKeySequence::Open, tr("Open BVH motion files"));
+  a.openDemo = makeAction(this, tr("Open &Demo Clips"), "demo", {});
+  a.saveClipAs = makeAction(this, tr("&Save Clip As BVH…"), "save", QKeySequence::Save,
+                            tr("Save the shown clip as a BVH file"));
+  a.quit = makeAction(this, tr("&Quit"), "", QKeySequence::Quit);
+  a.undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
+  a.undo->setIcon(editorIcon("undo"));
+  a.undo->setShortcut(QKeySequence::Undo);
+  a.redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
+  a.redo->setIcon(editorIcon("redo"));
+  a.redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  a.addMarker = makeAction(this, tr("Add &Marker"), "marker", Qt::Key_M, tr("Add a marker at the playhead"));
+  a.setInPoint = makeAction(this, tr("Set &In Point"), "in-point", Qt::Key_I, tr("Start the play range here"));
+  a.setOutPoint = makeAction(this, tr("Set &Out Point"), "out-point", Qt::Key_O, tr("End the play range here"));
+  a.clearRange = makeAction(this, tr("&Clear In/Out Range"), "", Qt::ALT | Qt::Key_X);
+  a.playPause = makeAction(this, tr("&Play"), "play", Qt::Key_Space, tr("Play / pause"));
+  a.stepBackward = makeAction(this, tr("Step &Back"), "step-back", Qt::Key_Left, tr("Previous frame"));
+  a.stepForward = makeAction(this, tr("Step &Forward"), "step-forward", Qt::Key_Right, tr("Next frame"));
+  a.goToStart = makeAction(this, tr("Go to &Start"), "to-start", Qt::Key_Home, tr("Go to the in point"));
+  a.goToEnd = makeAction(this, tr("Go to &End"), "to-end", Qt::Key_End, tr("Go to the out point"));
+  a.loop = makeAction(this, tr("&Loop"), "loop", Qt::Key_L, tr("Loop over the in/out range"));
+  a.loop->setCheckable(true);
+  a.loop->setChecked(playback_.loops());
+  a.frameCharacters = makeAction(this, tr("&Frame Characters"), "frame", Qt::Key_F,
+                                 tr("Point the camera at the dancers"));
+  a.followRoot = makeAction(this, tr("Follow &Root"), "follow", Qt::Key_R, tr("Camera follows the dancer"));
+  a.followRoot->setCheckable(true);
+  a.onionSkins = makeAction(this, tr("&Onion Skins"), "onion", Qt::Key_K,
+                            tr("Ghosts of the postures before and after"));
+  a.onionSkins->setCheckable(true);
+  a.trail = makeAction(this, tr("Root &Trail"), "trail", Qt::Key_T, tr("The dancer's path on the floor"));
+  a.trail->setCheckable(true);
+  a.sideBySide = makeAction(this, tr("Compared Clip &Beside"), "", Qt::Key_B);
+  a.sideBySide->setCheckable(true);
+  a.zoomIn = makeAction(this, tr("Zoom &In"), "", QKeySequence::ZoomIn);
+  a.zoomOut = makeAction(this, tr("Zoom O&ut"), "", QKeySequence::ZoomOut);
+  a.resetLayout = makeAction(this, tr("Reset &Layout"), "", {});
+  a.about = makeAction(this, tr("&About Chaoreo"), "", {});
+
+  connect(a.open, &QAction::triggered, this, &MainWindow::showOpenDialog);
+  connect(a.openDemo, &QAction::triggered, this, &MainWindow::openDemo);
+  connect(a.saveClipAs, &QAction::triggered, this, &MainWindow::saveClipAs);
+  connect(a.quit, &QAction::triggered, this, &QWidget::close);
+  connect(a.addMarker, &QAction::triggered, this, [this] {
+    if (document_.frameCount() == 0) return;
+    const int frame = document_.currentFrame();
+    document_.undoStack()->push(new AddRemoveMarkerCommand(
+        &document_, {frame, tr("M%1").arg(document_.markers().size() + 1)}));
+  });
+  connect(a.setInPoint, &QAction::triggered, this, [this] {
+    const FrameRange range = document_.playRange();
+    const int frame = document_.currentFrame();
+    document_.undoStack()->push(new ChangePlayRangeCommand(&document_, {frame, std::max(frame, range.out)}));
+  });
+  connect(a.setOutPoint, &QAction::triggered, this, [this] {
+    const FrameRange range = document_.playRange();
+    const int frame = document_.currentFrame();
+    document_.undoStack()->push(new ChangePlayRangeCommand(&document_, {std::min(frame, range.in), frame}));
+  });
+  connect(a.clearRange, &QAction::triggered, this, [this] {
+    document_.undoStack()->push(
+        new ChangePlayRangeCommand(&document_, {0, std::max(document_.frameCount() - 1, 0)}));
+  });
+  connect(a.playPause, &QAction::triggered, &playback_, &PlaybackController::togglePlay);
+  connect(&playback_, &PlaybackController::playingChanged, this, [this](bool playing) {
+    actions_.playPause->setText(playing ? tr("&Pause") : tr("&Play"));
+    actions_.playPause->setIcon(editorIcon(playing ? "pause" : "play"));
+  });
+  connect(a.stepBackward, &QAction::triggered, &playback_, &PlaybackController::stepBackward);
+  connect(a.stepForward, &QAction::triggered, &playback_, &PlaybackController::stepForward);
+  connect(a.goToStart, &QAction::triggered, &playback_, &PlaybackController::goToStart);
+  connect(a.goToEnd, &QAction::triggered, &playback_, &PlaybackController::goToEnd);
+  connect(a.loop, &QAction::toggled, &playback_, &PlaybackController::setLoop);
+  connect(a.frameCharacters, &QAction::triggered, viewer_, &ViewerWidget::frameCharacters);
+  connect(a.zoomIn, &QAction::triggered, viewer_, &ViewerWidget::zoomIn);
+  connect(a.zoomOut, &QAction::triggered, viewer_, &ViewerWidget::zoomOut);
+  connect(a.resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+  connect(a.about, &QAction::triggered, this, &MainWindow::showAbout);
+
+  // The view toggles mirror the viewer's options both ways.
+  auto bindToggle = [this](QAction* action, bool ViewOptions::*field) {
+    connect(action, &QAction::toggled, this, [this, field](bool on) {
+      ViewOptions options = viewer_->options();
+      options.*field = on;
+      viewer_->setOptions(options);
+    });
+  };
+  bindToggle(a.followRoot, &ViewOptions::followRoot);
+  bindToggle(a.onionSkins, &ViewOptions::onionSkins);
+  bindToggle(a.trail, &ViewOptions::showTrail);
+  bindToggle(a.sideBySide, &ViewOptions::sideBySide);
+  auto showOptions = [this](const ViewOptions& options) {
+    const std::pair<QAction*, bool> states[] = {{actions_.followRoot, options.followRoot},
+                                                {actions_.onionSkins, options.onionSkins},
+                                                {actions_.trail, options.showTrail},
+                                                {actions_.sideBySide, options.sideBySide}};
+    for (const auto& [action, on] : states) {
+      QSignalBlocker block(action);
+      action->setChecked(on);
+    }
+  };
+  connect(viewer_, &ViewerWidget::optionsChanged, this, showOptions);
+  showOptions(viewer_->options());
+  // Shortcuts work whichever dock has focus.
+  for (QAction* action : {a.playPause, a.stepBackward, a.stepForward, a.goToStart, a.goToEnd}) {
+    action->setShortcutContext(Qt::ApplicationShortcut);
+  }
+}
+
+void MainWindow::createDocks() {
+  corpus_ = new CorpusBrowserDock(&document_, actions_.open, this);
+  addDockWidget(Qt::LeftDockWidgetArea, corpus_);
+  inspector_ = new InspectorDock(&document_, viewer_, this);
+  addDockWidget(Qt::RightDockWidgetArea, inspector_);
+  timeline_ = new TimelineDock(&document_, &playback_, actions_, this);
+  addDockWidget(Qt::BottomDockWidgetArea, timeline_);
+  // The timeline spans the full width under the side docks, as in animation tools.
+  setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+  resizeDocks({corpus_, inspector_}, {360, 300}, Qt::Horizontal);
+}
+
+void MainWindow::createMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(actions_.open);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addAction(actions_.openDemo);
+  file->addSeparator();
+  file->addAction(actions_.saveClipAs);
+  file->addSeparator();
+  file->addAction(actions_.quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addAction(actions_.undo);
+  edit->addAction(actions_.redo);
+  edit->addSeparator();
+  edit->addAction(actions_.addMarker);
+  edit->addAction(actions_.setInPoint);
+  edit->addAction(actions_.setOutPoint);
+  edit->addAction(actions_.clearRange);
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  viewMenu_->addAction(actions_.frameCharacters);
+  viewMenu_->addAction(actions_.followRoot);
+  viewMenu_->addAction(actions_.zoomIn);
+  viewMenu_->addAction(actions_.zoomOut);
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(actions_.onionSkins);
+  viewMenu_->addAction(actions_.trail);
+  viewMenu_->addAction(actions_.sideBySide);
+  viewMenu_->addSeparator();
+  QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
+  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{corpus_, inspector_, timeline_}) {
+    panels->addAction(dock->toggleViewAction());
+  }
+  viewMenu_->addAction(actions_.resetLayout);
+
+  QMenu* play = menuBar()->addMenu(tr("&Playback"));
+  for (QAction* action : {actions_.playPause, actions_.stepBackward, actions_.stepForward,
+                          actions_.goToStart, actions_.goToEnd, actions_.loop}) {
+    play->addAction(action);
+  }
+  QMenu* speed = play->addMenu(tr("&Speed"));
+  auto* speeds = new QActionGroup(this);
+  for (double s : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0}) {
+    QAction* action = speed->addAction(QString("%1×").arg(s));
+    action->setCheckable(true);
+    action->setChecked(s == 1.0);
+    speeds->addAction(action);
+    connect(action, &QAction::triggered, &playback_, [this, s] { playback_.setSpeed(s); });
+    connect(&playback_, &PlaybackController::speedChanged, action,
+            [action, s](double now) { action->setChecked(now == s); });
+  }
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(actions_.about);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+  rebuildRecentMenu();
+}
+
+void MainWindow::createToolBar() {
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("MainToolBar");
+  bar->setMovable(false);
+  bar->setIconSize(QSize(20, 20));
+  bar->setToolButtonStyle(Qt::ToolButtonIconOnly);
+  for (QAction* action : {actions_.open, actions_.saveClipAs}) bar->addAction(action);
+  bar->addSeparator();
+  for (QAction* action : {actions_.undo, actions_.redo}) bar->addAction(action);
+  bar->addSeparator();
+  for (QAction* action : {actions_.goToStart, actions_.stepBackward, actions_.playPause,
+                          actions_.stepForward, actions_.goToEnd, actions_.loop}) {
+    bar->addAction(action);
+  }
+  bar->addSeparator();
+  for (QAction* action : {actions_.frameCharacters, actions_.followRoot, actions_.onionSkins,
+                          actions_.trail}) {
+    bar->addAction(action);
+  }
+}
+
+void MainWindow::createStatusBar() {
+  clipStatus_ = new QLabel(this);
+  frameStatus_ = new QLabel(this);
+  frameStatus_->setObjectName("FrameStatus");
+  statusBar()->addPermanentWidget(clipStatus_);
+  statusBar()->addPermanentWidget(frameStatus_);
+  statusBar()->showMessage(tr("Ready"), 3000);
+}
+
+void MainWindow::updateStatus() {
+  const LoadedClip* active = document_.activeClip();
+  if (!active) {
+    clipStatus_->setText(tr("No clip"));
+    frameStatus_->clear();
+    setWindowTitle(tr("Chaoreo"));
+    return;
+  }
+  clipStatus_->setText(tr("%1 · %2 clips open").arg(QString::fromStdString(active->clip->name))
+                           .arg(document_.clipCount()));
+  frameStatus_->setText(tr("Frame %1 / %2").arg(document_.currentFrame())
+                            .arg(std::max(document_.frameCount() - 1, 0)));
+  setWindowTitle(tr("%1 — Chaoreo").arg(QString::fromStdString(active->clip->name)));
+}
+
+void MainWindow::openFiles(const QStringList& paths) {
+  if (paths.isEmpty()) return;
+  if (loader_.isBusy()) {
+    statusBar()->showMessage(tr("Still reading the previous files; try again in a moment"), 4000);
+    return;
+  }
+  batchErrors_.clear();
+  if (!progress_) {
+    progress_ = new QProgressDialog(this);
+    progress_->setWindowTitle(tr("Opening Motion"));
+    progress_->setMinimumDuration(400);  // small files open without a flashing dialog
+    progress_->setAutoClose(true);
+    progress_->setAutoReset(true);
+    connect(progress_, &QProgressDialog::canceled, &loader_, &ClipLoader::cancel);
+  }
+  progress_->setRange(0, static_cast<int>(paths.size()));
+  progress_->setValue(0);
+  loader_.load(paths);
+}
+
+void MainWindow::openDemo() {
+  const DemoFiles demo = findDemoFiles();
+  if (demo.paths.isEmpty()) {
+    QMessageBox::information(this, tr("No Demo Motion"), demo.explanation);
+    return;
+  }
+  statusBar()->showMessage(demo.explanation, 8000);
+  openFiles(demo.paths);
+}
+
+void MainWindow::onClipLoaded(const LoadedClip& clip) {
+  const int index = document_.addClip(clip);
+  addRecentFile(QString::fromStdString(clip.clip->sourcePath));
+  // A newly opened clip is shown at once, like opening a document anywhere else.
+  document_.setActiveClip(index);
+}
+
+void MainWindow::onBatchFinished() {
+  if (progress_) progress_->reset();
+  if (batchErrors_.isEmpty()) {
+    statusBar()->showMessage(tr("%1 clips open").arg(document_.clipCount()), 4000);
+    return;
+  }
+  const QString message = batchErrors_.join("\n\n");
+  // Window-modal and non-blocking: the editor keeps working behind the message.
+  auto* box = new QMessageBox(QMessageBox::Warning, tr("Could Not Open"),
+                              batchErrors_.size() == 1
+                                  ? tr("This file could not be opened:")
+                                  : tr("%1 files could not be opened:").arg(batchErrors_.size()),
+                              QMessageBox::Ok, this);
+  box->setObjectName("OpenErrorDialog");
+  box->setInformativeText(message);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();
+  emit filesFailed(message);
+  batchErrors_.clear();
+}
+
+void MainWindow::showOpenDialog() {
+  QString folder;
+  if (!recentFiles_.isEmpty()) folder = QFileInfo(recentFiles_.front()).absolutePath();
+  const QStringList paths = QFileDialog::getOpenFileNames(
+      this, tr("Open Motion"), folder, tr("BVH motion capture (*.bvh);;All files (*)"));
+  openFiles(paths);
+}
+
+void MainWindow::saveClipAs() {
+  const LoadedClip* active = document_.activeClip();
+  if (!active) return;
+  const QString suggestion = QString::fromStdString(active->clip->name) + ".bvh";
+  const QString path = QFileDialog::getSaveFileName(this, tr("Save Clip As BVH"), suggestion,
+                                                    tr("BVH motion capture (*.bvh)"));
+  if (path.isEmpty()) return;
+  try {
+    saveBvh(path.toStdString(), *active->clip);
+    statusBar()->showMessage(tr("Saved %1").arg(path), 4000);
+  } catch (const std::exception& error) {
+    QMessageBox::warning(this, tr("Could Not Save"), QString::fromStdString(error.what()));
+  }
+}
+
+void MainWindow::showAbout() {
+  QMessageBox::about(
+      this, tr("About Chaoreo"),
+      tr("<h3>Chaoreo %1</h3>"
+         "<p>A choreography editor: it learns the grammar of a dance genre from motion capture "
+         "and makes new, chaotic variations of a sequence in the style of the corpus.</p>"
+         "<p>After Stuart &amp; Bradley, <i>Learning the Grammar of Dance</i> (1998).</p>"
+         "<p>Motion capture from mocap.cs.cmu.edu (NSF EIA-0196217).</p>")
+          .arg(QStringLiteral(CHAOREO_VERSION)));
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recentFiles_.removeAll(absolute);
+  recentFiles_.prepend(absolute);
+  while (recentFiles_.size() > kMaxRecentFiles) recentFiles_.removeLast();
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  if (!recentMenu_) return;
+  recentMenu_->clear();
+  for (int i = 0; i < recentFiles_.size(); ++i) {
+    const QString path = recentFiles_[i];
+    QAction* action = recentMenu_->addAction(QString("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()),
+                                             this, [this, path] { openFiles({path}); });
+    action->setToolTip(path);
+  }
+  if (recentFiles_.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  recentMenu_->addAction(tr("Clear List"), this, [this] {
+    recentFiles_.clear();
+    rebuildRecentMenu();
+  })->setEnabled(!recentFiles_.isEmpty());
+}
+
+void MainWindow::resetLayout() {
+  restoreState(defaultState_);
+  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{corpus_, inspector_, timeline_}) {
+    dock->show();
+  }
+}
+
+void MainWindow::saveSettings() {
+  if (!options_.useSettings) return;
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  settings.setValue("recentFiles", recentFiles_);
+  const ViewOptions& view = viewer_->options();
+  settings.setValue("view/onionSkins", view.onionSkins);
+  settings.setValue("view/onionCount", view.onionCount);
+  settings.setValue("view/onionStep", view.onionStep);
+  settings.setValue("view/showTrail", view.showTrail);
+  settings.setValue("view/followRoot", view.followRoot);
+  settings.setValue("view/sideBySide", view.sideBySide);
+  settings.setValue("view/showGrid", view.showGrid);
+  settings.setValue("view/showShadows", view.showShadows);
+  settings.setValue("playback/speed", playback_.speed());
+  settings.setValue("playback/loop", playback_.loops());
+  settings.setValue("timeline/counts", timeline_->ruler()->showsCounts());
+  settings.setValue("timeline/tempo", timeline_->ruler()->tempo());
+  settings.sync();
+}
+
+void MainWindow::restoreSettings() {
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+  recentFiles_ = settings.value("recentFiles").toStringList();
+  rebuildRecentMenu();
+  ViewOptions view;
+  view.onionSkins = settings.value("view/onionSkins", view.onionSkins).toBool();
+  view.onionCount = settings.value("view/onionCount", view.onionCount).toInt();
+  view.onionStep = settings.value("view/onionStep", view.onionStep).toInt();
+  view.showTrail = settings.value("view/showTrail", view.showTrail).toBool();
+  view.followRoot = settings.value("view/followRoot", view.followRoot).toBool();
+  view.sideBySide = settings.value("view/sideBySide", view.sideBySide).toBool();
+  view.showGrid = settings.value("view/showGrid", view.showGrid).toBool();
+  view.showShadows = settings.value("view/showShadows", view.showShadows).toBool();
+  viewer_->setOptions(view);
+  playback_.setSpeed(settings.value("playback/speed", 1.0).toDouble());
+  actions_.loop->setChecked(settings.value("playback/loop", true).toBool());
+  timeline_->ruler()->setTempo(settings.value("timeline/tempo", 120.0).toDouble());
+  timeline_->ruler()->setShowCounts(settings.value("timeline/counts", false).toBool());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  playback_.pause();
+  loader_.cancel();
+  saveSettings();
+  event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const QMimeData* mime = event->mimeData();
+  if (!mime->hasUrls()) return;
+  for (const QUrl& url : mime->urls()) {
+    if (url.isLocalFile()) {
+      event->acceptProposedAction();
+      return;
+    }
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (url.isLocalFile()) paths << url.toLocalFile();
+  }
+  if (paths.isEmpty()) return;
+  event->acceptProposedAction();
+  openFiles(paths);
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,101 @@
+#pragma once
+// The editor's main window: the 3D viewer in the middle, one dock per tool around it (corpus
+// browser, inspector, timeline; later: attractor, transition graph), menus, a toolbar with
+// the standard shortcuts, a status bar, drag and drop of BVH files, and QSettings for the
+// layout, recent files and display options.
+
+#include <QMainWindow>
+#include <QStringList>
+
+#include "ui/app/editor_actions.h"
+#include "ui/document/clip_loader.h"
+#include "ui/document/editor_document.h"
+#include "ui/playback/playback_controller.h"
+
+class QLabel;
+class QMenu;
+class QProgressDialog;
+
+namespace chaoreo {
+
+class CorpusBrowserDock;
+class InspectorDock;
+class TimelineDock;
+class ViewerWidget;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  struct Options {
+    // Scripted runs (screenshots, smoke tests, benchmarks) neither read nor write QSettings,
+    // so they look the same on every machine and leave the user's settings alone.
+    bool useSettings = true;
+  };
+
+  explicit MainWindow(Options options);
+  MainWindow() : MainWindow(Options{}) {}
+  ~MainWindow() override;
+
+  EditorDocument* document() { return &document_; }
+  PlaybackController* playback() { return &playback_; }
+  ClipLoader* loader() { return &loader_; }
+  ViewerWidget* viewer() { return viewer_; }
+  TimelineDock* timeline() { return timeline_; }
+  CorpusBrowserDock* corpusBrowser() { return corpus_; }
+  InspectorDock* inspector() { return inspector_; }
+  const EditorActions& actions() const { return actions_; }
+  QStringList recentFiles() const { return recentFiles_; }
+
+ public slots:
+  // Loads in the background; errors are shown in one dialog when the batch ends.
+  void openFiles(const QStringList& paths);
+  void openDemo();
+  void saveSettings();
+
+ signals:
+  // Emitted with the error text whenever files fail to open (the dialog shows the same text).
+  void filesFailed(const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  void createActions();
+  void createMenus();
+  void createToolBar();
+  void createDocks();
+  void createStatusBar();
+  void restoreSettings();
+  void resetLayout();
+  void addRecentFile(const QString& path);
+  void rebuildRecentMenu();
+  void showOpenDialog();
+  void saveClipAs();
+  void showAbout();
+  void updateStatus();
+  void onClipLoaded(const LoadedClip& clip);
+  void onBatchFinished();
+
+  Options options_;
+  EditorDocument document_;
+  PlaybackController playback_;
+  ClipLoader loader_;
+  EditorActions actions_;
+  ViewerWidget* viewer_ = nullptr;
+  CorpusBrowserDock* corpus_ = nullptr;
+  InspectorDock* inspector_ = nullptr;
+  TimelineDock* timeline_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+  QLabel* frameStatus_ = nullptr;
+  QLabel* clipStatus_ = nullptr;
+  QProgressDialog* progress_ = nullptr;
+  QStringList recentFiles_;
+  QStringList batchErrors_;
+  QByteArray defaultState_;
+};
+
+}  // namespace chaoreo

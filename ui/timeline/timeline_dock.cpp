@@ -1,0 +1,124 @@
+#include "ui/timeline/timeline_dock.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace chaoreo {
+namespace {
+
+QToolButton* buttonFor(QAction* action, QWidget* parent) {
+  auto* button = new QToolButton(parent);
+  button->setDefaultAction(action);
+  button->setAutoRaise(true);
+  button->setIconSize(QSize(20, 20));
+  return button;
+}
+
+}  // namespace
+
+TimelineDock::TimelineDock(EditorDocument* document, PlaybackController* playback,
+                           const EditorActions& actions, QWidget* parent)
+    : QDockWidget(tr("Timeline"), parent), document_(document), playback_(playback) {
+  setObjectName("TimelineDock");
+  auto* body = new QWidget(this);
+  auto* column = new QVBoxLayout(body);
+  column->setContentsMargins(6, 4, 6, 6);
+  column->setSpacing(4);
+
+  auto* bar = new QHBoxLayout;
+  bar->setSpacing(2);
+  for (QAction* action : {actions.goToStart, actions.stepBackward, actions.playPause,
+                          actions.stepForward, actions.goToEnd, actions.loop}) {
+    bar->addWidget(buttonFor(action, body));
+  }
+  bar->addSpacing(12);
+
+  frame_ = new QSpinBox(body);
+  frame_->setPrefix(tr("Frame "));
+  frame_->setAccelerated(true);
+  frame_->setKeyboardTracking(false);
+  frame_->setToolTip(tr("Current frame"));
+  bar->addWidget(frame_);
+  time_ = new QLabel(body);
+  time_->setMinimumWidth(150);
+  time_->setObjectName("TimeReadout");
+  bar->addWidget(time_);
+  bar->addSpacing(12);
+
+  bar->addWidget(new QLabel(tr("Speed"), body));
+  speed_ = new QComboBox(body);
+  for (double s : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0}) speed_->addItem(QString("%1×").arg(s), s);
+  speed_->setCurrentIndex(speed_->findData(1.0));
+  speed_->setToolTip(tr("Playback speed, relative to the clip's own frame rate"));
+  bar->addWidget(speed_);
+  bar->addSpacing(12);
+
+  counts_ = new QCheckBox(tr("8-count"), body);
+  counts_->setToolTip(tr("Show dance counts (eights) under the ruler, starting at the in point"));
+  bar->addWidget(counts_);
+  tempo_ = new QDoubleSpinBox(body);
+  tempo_->setRange(40, 240);
+  tempo_->setDecimals(0);
+  tempo_->setSuffix(tr(" bpm"));
+  tempo_->setValue(120);
+  tempo_->setToolTip(tr("Tempo of the counts, in beats per minute"));
+  bar->addWidget(tempo_);
+  bar->addSpacing(12);
+  bar->addWidget(buttonFor(actions.addMarker, body));
+  bar->addWidget(buttonFor(actions.setInPoint, body));
+  bar->addWidget(buttonFor(actions.setOutPoint, body));
+  bar->addStretch(1);
+  column->addLayout(bar);
+
+  ruler_ = new TimelineRuler(document_, body);
+  ruler_->setFixedHeight(ruler_->minimumSizeHint().height());
+  column->addWidget(ruler_);
+  setWidget(body);
+
+  connect(frame_, &QSpinBox::valueChanged, document_, &EditorDocument::setCurrentFrame);
+  connect(document_, &EditorDocument::currentFrameChanged, this, &TimelineDock::showFrame);
+  connect(document_, &EditorDocument::activeClipChanged, this, [this] {
+    QSignalBlocker block(frame_);
+    frame_->setRange(0, std::max(document_->frameCount() - 1, 0));
+    showFrame(document_->currentFrame());
+  });
+  connect(speed_, &QComboBox::currentIndexChanged, this,
+          [this](int index) { playback_->setSpeed(speed_->itemData(index).toDouble()); });
+  connect(playback_, &PlaybackController::speedChanged, this, [this](double s) {
+    const int index = speed_->findData(s);
+    if (index >= 0) speed_->setCurrentIndex(index);
+  });
+  connect(counts_, &QCheckBox::toggled, ruler_, &TimelineRuler::setShowCounts);
+  connect(counts_, &QCheckBox::toggled, tempo_, &QWidget::setEnabled);
+  connect(tempo_, &QDoubleSpinBox::valueChanged, ruler_, &TimelineRuler::setTempo);
+  connect(ruler_, &TimelineRuler::countsChanged, this, [this](bool shown, double bpm) {
+    QSignalBlocker blockCounts(counts_);
+    QSignalBlocker blockTempo(tempo_);
+    counts_->setChecked(shown);
+    tempo_->setValue(bpm);
+    tempo_->setEnabled(shown);
+  });
+  tempo_->setEnabled(false);
+  showFrame(0);
+}
+
+void TimelineDock::showFrame(int frame) {
+  QSignalBlocker block(frame_);
+  frame_->setValue(frame);
+  const double fps = 1.0 / document_->frameTime();
+  time_->setText(document_->frameCount() == 0
+                     ? tr("no clip")
+                     : tr("%1 s / %2 s  @ %3 fps")
+                           .arg(frame * document_->frameTime(), 0, 'f', 2)
+                           .arg((document_->frameCount() - 1) * document_->frameTime(), 0, 'f', 2)
+                           .arg(fps, 0, 'f', fps == std::floor(fps) ? 0 : 1));
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,280 @@
+#include "ui/timeline/timeline_ruler.h"
+
+#include <QContextMenuEvent>
+#include <QInputDialog>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/commands/add_remove_marker_command.h"
+#include "ui/commands/change_play_range_command.h"
+
+namespace chaoreo {
+namespace {
+
+constexpr int kMargin = 14;        // the first and last frame sit this far from the edges
+constexpr int kHandleRow = 12;     // top strip where the in/out handles are grabbed
+constexpr int kCountRow = 20;      // height of the dance-count row
+const QColor kBackground(38, 40, 44);
+const QColor kRangeFill(70, 110, 160, 70);
+const QColor kTick(120, 124, 132);
+const QColor kLabel(190, 194, 202);
+const QColor kPlayhead(238, 92, 72);
+const QColor kMarker(246, 196, 72);
+
+// A step of 1, 2 or 5 × 10^k frames with labels at least `minPixels` apart.
+int niceFrameStep(double pixelsPerFrame, double minPixels) {
+  for (int power = 1; power < 1000000; power *= 10) {
+    for (int m : {1, 2, 5}) {
+      if (m * power * pixelsPerFrame >= minPixels) return m * power;
+    }
+  }
+  return 1000000;
+}
+
+}  // namespace
+
+TimelineRuler::TimelineRuler(EditorDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+  setMouseTracking(false);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  auto repaint = [this] { update(); };
+  connect(document_, &EditorDocument::currentFrameChanged, this, repaint);
+  connect(document_, &EditorDocument::playRangeChanged, this, repaint);
+  connect(document_, &EditorDocument::markersChanged, this, repaint);
+  connect(document_, &EditorDocument::activeClipChanged, this, repaint);
+  setToolTip(tr("Drag to scrub. Drag the triangles to set the in/out range.\n"
+                "Right-click to add markers or set the range."));
+}
+
+QSize TimelineRuler::sizeHint() const { return {800, minimumSizeHint().height()}; }
+
+QSize TimelineRuler::minimumSizeHint() const {
+  return {200, kHandleRow + 46 + (showCounts_ ? kCountRow : 0)};
+}
+
+void TimelineRuler::setShowCounts(bool show) {
+  if (show == showCounts_) return;
+  showCounts_ = show;
+  updateGeometry();
+  setFixedHeight(minimumSizeHint().height());
+  update();
+  emit countsChanged(showCounts_, tempo_);
+}
+
+void TimelineRuler::setTempo(double bpm) {
+  bpm = std::clamp(bpm, 40.0, 240.0);
+  if (bpm == tempo_) return;
+  tempo_ = bpm;
+  update();
+  emit countsChanged(showCounts_, tempo_);
+}
+
+double TimelineRuler::xForFrame(int frame) const {
+  const int last = std::max(document_->frameCount() - 1, 1);
+  return kMargin + (width() - 2.0 * kMargin) * frame / last;
+}
+
+int TimelineRuler::frameAtX(double x) const {
+  const int last = std::max(document_->frameCount() - 1, 0);
+  const double span = std::max(width() - 2.0 * kMargin, 1.0);
+  return std::clamp(static_cast<int>(std::lround((x - kMargin) / span * last)), 0, last);
+}
+
+void TimelineRuler::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), kBackground);
+  if (document_->frameCount() == 0) {
+    painter.setPen(kTick);
+    painter.drawText(rect(), Qt::AlignCenter, tr("No clip open"));
+    return;
+  }
+  painter.setRenderHint(QPainter::Antialiasing);
+  const int countHeight = showCounts_ ? kCountRow : 0;
+  const QRect ticks(0, kHandleRow, width(), height() - kHandleRow - countHeight);
+
+  // The in/out range: shaded, with triangular handles in the top strip.
+  const FrameRange range = document_->playRange();
+  const double inX = xForFrame(range.in);
+  const double outX = xForFrame(range.out);
+  painter.fillRect(QRectF(inX, 0, outX - inX, height()), kRangeFill);
+  painter.fillRect(QRectF(0, 0, inX, height()), QColor(0, 0, 0, 60));
+  painter.fillRect(QRectF(outX, 0, width() - outX, height()), QColor(0, 0, 0, 60));
+  for (double x : {inX, outX}) {
+    QPainterPath handle;
+    const double dir = x == inX ? 1.0 : -1.0;
+    handle.moveTo(x, 0);
+    handle.lineTo(x + dir * 9, 0);
+    handle.lineTo(x, kHandleRow);
+    handle.closeSubpath();
+    painter.fillPath(handle, QColor(110, 160, 230));
+    painter.setPen(QColor(110, 160, 230));
+    painter.drawLine(QPointF(x, 0), QPointF(x, height()));
+  }
+
+  paintTicks(painter, ticks);
+  if (showCounts_) paintCounts(painter, QRect(0, height() - kCountRow, width(), kCountRow));
+  paintMarkers(painter, ticks);
+
+  // Playhead with its frame number in a tab.
+  const double x = xForFrame(document_->currentFrame());
+  painter.setPen(QPen(kPlayhead, 2));
+  painter.drawLine(QPointF(x, kHandleRow), QPointF(x, height()));
+  const QString label = QString::number(document_->currentFrame());
+  const QFontMetrics metrics(font());
+  QRectF tab(x - metrics.horizontalAdvance(label) / 2.0 - 5, kHandleRow, metrics.horizontalAdvance(label) + 10,
+             metrics.height() + 2);
+  tab.moveLeft(std::clamp(tab.left(), 0.0, width() - tab.width()));
+  QPainterPath tabPath;
+  tabPath.addRoundedRect(tab, 3, 3);
+  painter.fillPath(tabPath, kPlayhead);
+  painter.setPen(Qt::white);
+  painter.drawText(tab, Qt::AlignCenter, label);
+}
+
+void TimelineRuler::paintTicks(QPainter& painter, const QRect& area) {
+  const int frames = document_->frameCount();
+  const double pixelsPerFrame = (width() - 2.0 * kMargin) / std::max(frames - 1, 1);
+  const QFontMetrics metrics(font());
+  const int labelStep = niceFrameStep(pixelsPerFrame, metrics.horizontalAdvance("00000") + 24);
+  const int minorStep = std::max(1, niceFrameStep(pixelsPerFrame, 7));
+  const double frameTime = document_->frameTime();
+  const int baseline = area.bottom();
+  for (int f = 0; f < frames; f += minorStep) {
+    const double x = xForFrame(f);
+    const bool major = f % labelStep == 0;
+    painter.setPen(major ? kLabel : kTick);
+    painter.drawLine(QPointF(x, baseline - (major ? 14 : 6)), QPointF(x, baseline));
+    if (major) {
+      // Frame number above, time below-left in a dimmer tone: both, as the issue asks.
+      painter.setPen(kLabel);
+      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 4), QString::number(f));
+      painter.setPen(kTick);
+      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + metrics.height() + 4),
+                       QString::number(f * frameTime, 'f', f * frameTime < 10 ? 2 : 1) + " s");
+    }
+  }
+  painter.setPen(kTick);
+  painter.drawLine(QPointF(0, baseline), QPointF(width(), baseline));
+}
+
+void TimelineRuler::paintCounts(QPainter& painter, const QRect& area) {
+  painter.fillRect(area, QColor(30, 32, 36));
+  const double beatSeconds = 60.0 / tempo_;
+  const double originSeconds = document_->playRange().in * document_->frameTime();
+  const double endSeconds = (document_->frameCount() - 1) * document_->frameTime();
+  const double pixelsPerSecond = (width() - 2.0 * kMargin) / std::max(endSeconds, 1e-6);
+  const bool labelEveryBeat = beatSeconds * pixelsPerSecond > 16;
+  const QFontMetrics metrics(font());
+  for (int beat = 0;; ++beat) {
+    const double seconds = originSeconds + beat * beatSeconds;
+    if (seconds > endSeconds + 1e-9) break;
+    const double x = kMargin + seconds * pixelsPerSecond;
+    const int count = beat % 8 + 1;
+    const bool downbeat = count == 1;
+    painter.setPen(downbeat ? QColor(250, 170, 90) : QColor(150, 140, 120));
+    painter.drawLine(QPointF(x, area.top()), QPointF(x, area.top() + (downbeat ? area.height() : 5)));
+    if (downbeat || labelEveryBeat) {
+      // The first count of each eight also says which eight it is ("1 · 3" = count 1 of eight 3).
+      const QString text = downbeat ? QString("1·%1").arg(beat / 8 + 1) : QString::number(count);
+      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 3), text);
+    }
+  }
+}
+
+void TimelineRuler::paintMarkers(QPainter& painter, const QRect& area) {
+  const QFontMetrics metrics(font());
+  for (const TimelineMarker& marker : document_->markers()) {
+    const double x = xForFrame(marker.frame);
+    painter.setPen(QPen(kMarker, 1.5));
+    painter.drawLine(QPointF(x, area.top() + metrics.height() * 2 + 6), QPointF(x, area.bottom()));
+    QPainterPath flag;
+    const double top = area.top() + metrics.height() * 2 + 6;
+    flag.addRoundedRect(QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2), 2, 2);
+    painter.fillPath(flag, kMarker);
+    painter.setPen(QColor(30, 30, 30));
+    painter.drawText(QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2),
+                     Qt::AlignCenter, marker.label);
+  }
+}
+
+int TimelineRuler::markerNear(double x) const {
+  const auto& markers = document_->markers();
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    if (std::abs(xForFrame(markers[i].frame) - x) <= 5) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void TimelineRuler::dragRangeTo(double x, bool open) {
+  FrameRange range = document_->playRange();
+  const int frame = frameAtX(x);
+  if (drag_ == Drag::InPoint) range.in = std::min(frame, range.out);
+  if (drag_ == Drag::OutPoint) range.out = std::max(frame, range.in);
+  document_->undoStack()->push(new ChangePlayRangeCommand(document_, range, open));
+}
+
+void TimelineRuler::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || document_->frameCount() == 0) return;
+  const double x = event->position().x();
+  const FrameRange range = document_->playRange();
+  if (event->position().y() <= kHandleRow + 2 && std::abs(x - xForFrame(range.in)) <= 10) {
+    drag_ = Drag::InPoint;
+  } else if (event->position().y() <= kHandleRow + 2 && std::abs(x - xForFrame(range.out)) <= 10) {
+    drag_ = Drag::OutPoint;
+  } else {
+    drag_ = Drag::Scrub;
+    document_->setCurrentFrame(frameAtX(x));
+  }
+}
+
+void TimelineRuler::mouseMoveEvent(QMouseEvent* event) {
+  const double x = event->position().x();
+  if (drag_ == Drag::Scrub) document_->setCurrentFrame(frameAtX(x));
+  if (drag_ == Drag::InPoint || drag_ == Drag::OutPoint) dragRangeTo(x, true);
+}
+
+void TimelineRuler::mouseReleaseEvent(QMouseEvent* event) {
+  if (drag_ == Drag::InPoint || drag_ == Drag::OutPoint) dragRangeTo(event->position().x(), false);
+  drag_ = Drag::None;
+}
+
+void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
+  if (document_->frameCount() == 0) return;
+  const int frame = frameAtX(event->pos().x());
+  const int marker = markerNear(event->pos().x());
+  QMenu menu(this);
+  menu.addAction(tr("Add Marker at Frame %1…").arg(frame), this, [this, frame] {
+    bool ok = false;
+    const QString label = QInputDialog::getText(this, tr("Add Marker"), tr("Marker name:"),
+                                                QLineEdit::Normal, tr("Marker"), &ok);
+    if (ok) document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {frame, label}));
+  });
+  if (marker >= 0) {
+    menu.addAction(tr("Remove Marker \"%1\"").arg(document_->markers()[static_cast<std::size_t>(marker)].label),
+                   this, [this, marker] {
+                     document_->undoStack()->push(new AddRemoveMarkerCommand(document_, marker));
+                   });
+  }
+  menu.addSeparator();
+  const FrameRange range = document_->playRange();
+  menu.addAction(tr("Set In Point Here"), this, [this, frame, range] {
+    document_->undoStack()->push(
+        new ChangePlayRangeCommand(document_, {frame, std::max(frame, range.out)}));
+  });
+  menu.addAction(tr("Set Out Point Here"), this, [this, frame, range] {
+    document_->undoStack()->push(
+        new ChangePlayRangeCommand(document_, {std::min(frame, range.in), frame}));
+  });
+  menu.addAction(tr("Clear In/Out Range"), this, [this] {
+    document_->undoStack()->push(
+        new ChangePlayRangeCommand(document_, {0, std::max(document_->frameCount() - 1, 0)}));
+  });
+  menu.exec(event->globalPos());
+}
+
+}  // namespace chaoreo

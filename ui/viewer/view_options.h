@@ -1,0 +1,19 @@
+#pragma once
+// How the viewer draws the document: display choices, not edits (kept in QSettings, not on
+// the undo stack).
+
+namespace chaoreo {
+
+struct ViewOptions {
+  bool onionSkins = false;
+  int onionCount = 5;     // ghosts on each side of the current frame
+  int onionStep = 10;     // frames between ghosts
+  bool showTrail = true;  // the root's path over the play range, drawn on the floor
+  bool followRoot = false;
+  bool sideBySide = true;  // a compared clip stands beside the active one, not in its space
+  bool showGrid = true;
+  bool showShadows = true;
+  bool operator==(const ViewOptions&) const = default;
+};
+
+}  // namespace chaoreo

@@ -1,0 +1,295 @@
+#include "ui/viewer/viewer_widget.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+#include <glm/common.hpp>
+
+#include "render/scene_renderer.h"
+#include "ui/viewer/scene_builder.h"
+
+namespace chaoreo {
+
+ViewerWidget::ViewerWidget(EditorDocument* document, QWidget* parent)
+    : QOpenGLWidget(parent), document_(document) {
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 200);
+  auto repaint = [this] { update(); };
+  connect(document_, &EditorDocument::currentFrameChanged, this, repaint);
+  connect(document_, &EditorDocument::playRangeChanged, this, repaint);
+  connect(document_, &EditorDocument::compareClipChanged, this, [this] {
+    frameOnNextPaint_ = true;
+    update();
+  });
+  connect(document_, &EditorDocument::activeClipChanged, this, [this] {
+    selection_ = {};
+    frameOnNextPaint_ = true;
+    update();
+  });
+}
+
+ViewerWidget::~ViewerWidget() { releaseGl(); }
+
+void ViewerWidget::releaseGl() {
+  if (!renderer_) return;
+  makeCurrent();
+  renderer_.reset();
+  doneCurrent();
+}
+
+void ViewerWidget::setOptions(const ViewOptions& options) {
+  if (options == options_) return;
+  const bool layoutChanged = options.sideBySide != options_.sideBySide;
+  options_ = options;
+  if (layoutChanged) frameOnNextPaint_ = true;
+  emit optionsChanged(options_);
+  update();
+}
+
+void ViewerWidget::setFollowRoot(bool follow) {
+  ViewOptions options = options_;
+  options.followRoot = follow;
+  setOptions(options);
+}
+
+void ViewerWidget::zoomIn() {
+  camera_.zoom(0.85f);
+  update();
+}
+
+void ViewerWidget::zoomOut() {
+  camera_.zoom(1.0f / 0.85f);
+  update();
+}
+
+void ViewerWidget::select(const JointPick& pick) {
+  selection_ = pick;
+  emit jointPicked(pick);
+  update();
+}
+
+void ViewerWidget::frameCharacters() {
+  const RenderScene scene = buildScene(*document_, options_);
+  if (scene.characters.empty()) return;
+  bool first = true;
+  glm::vec3 low(0.0f), high(0.0f);
+  for (const auto& character : scene.characters) {
+    for (const auto& bone : character.pose.bones) {
+      for (const glm::vec3& p : {bone.from, bone.to}) {
+        low = first ? p : glm::min(low, p);
+        high = first ? p : glm::max(high, p);
+        first = false;
+      }
+    }
+  }
+  if (first) return;
+  // Stand the box on the floor and keep some air above the head, so the dancer is framed
+  // whole with the contact shadow in view.
+  low.y = std::min(low.y, scene.floorHeight);
+  high.y = std::max(high.y, low.y + scene.bodyHeight);
+  const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(height(), 1));
+  camera_.frame(low, high, aspect);
+  update();
+}
+
+void ViewerWidget::initializeGL() {
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { releaseGl(); },
+          Qt::DirectConnection);
+  const QSurfaceFormat format = context()->format();
+  rendererName_ = QString::fromLatin1(
+      reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER)));
+  if (format.majorVersion() * 10 + format.minorVersion() < 33) {
+    failure_ = tr("OpenGL 3.3 is needed; this driver offers %1.%2.")
+                   .arg(format.majorVersion())
+                   .arg(format.minorVersion());
+    emit renderFailed(failure_);
+    return;
+  }
+  try {
+    renderer_ = std::make_unique<SceneRenderer>();
+    renderer_->initialize();
+  } catch (const std::exception& error) {
+    renderer_.reset();
+    failure_ = QString::fromStdString(error.what());
+    emit renderFailed(failure_);
+  }
+}
+
+void ViewerWidget::followRoot() {
+  if (!options_.followRoot || lastScene_.characters.empty()) return;
+  const auto& joints = lastScene_.characters.front().pose.joints;
+  if (joints.empty()) return;
+  glm::vec3 target = camera_.target();
+  target.x = joints.front().x;
+  target.z = joints.front().z;
+  camera_.setTarget(target);
+}
+
+void ViewerWidget::paintGL() {
+  if (frameOnNextPaint_ && document_->activeClip()) {
+    frameOnNextPaint_ = false;
+    frameCharacters();
+  }
+  lastScene_ = buildScene(*document_, options_, selection_);
+  followRoot();
+  if (renderer_) {
+    const qreal ratio = devicePixelRatioF();
+    renderer_->render(lastScene_, camera_,
+                      glm::ivec2(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio)));
+  } else {
+    auto* gl = context()->functions();
+    gl->glClearColor(0.14f, 0.15f, 0.16f, 1.0f);
+    gl->glClear(GL_COLOR_BUFFER_BIT);
+  }
+  ++paintCount_;
+  paintOverlay();
+}
+
+void ViewerWidget::paintOverlay() {
+  QPainter painter(this);
+  painter.setRenderHint(QPainter::Antialiasing);
+  painter.setRenderHint(QPainter::TextAntialiasing);
+  QFont font = painter.font();
+  const LoadedClip* active = document_->activeClip();
+  if (!failure_.isEmpty()) {
+    painter.setPen(QColor(240, 120, 110));
+    painter.drawText(rect().adjusted(24, 24, -24, -24), Qt::AlignCenter | Qt::TextWordWrap,
+                     tr("The 3D view cannot draw: %1").arg(failure_));
+    return;
+  }
+  if (!active) {
+    font.setPointSizeF(font.pointSizeF() * 1.25);
+    painter.setFont(font);
+    painter.setPen(QColor(170, 174, 182));
+    painter.drawText(rect(), Qt::AlignCenter,
+                     tr("Drop BVH motion files here\nor open them with File ▸ Open (Ctrl+O)"));
+    return;
+  }
+  // Heads-up display: what is shown and when, in the corner where animators look for it.
+  const double seconds = document_->currentFrame() * document_->frameTime();
+  const QString title = QString::fromStdString(active->clip->name);
+  QString line = tr("Frame %1 / %2   ·   %3 s")
+                     .arg(document_->currentFrame())
+                     .arg(std::max(document_->frameCount() - 1, 0))
+                     .arg(seconds, 0, 'f', 2);
+  if (document_->compareClipIndex() >= 0) {
+    line += tr("   ·   beside: %1")
+                .arg(QString::fromStdString(document_->clip(document_->compareClipIndex()).clip->name));
+  }
+  QFont titleFont = font;
+  titleFont.setPointSizeF(font.pointSizeF() * 1.2);
+  titleFont.setBold(true);
+  painter.setFont(titleFont);
+  painter.setPen(QColor(232, 234, 238));
+  painter.drawText(QPoint(16, 16 + QFontMetrics(titleFont).ascent()), title);
+  painter.setFont(font);
+  painter.setPen(QColor(168, 172, 180));
+  painter.drawText(QPoint(16, 22 + QFontMetrics(titleFont).height() + QFontMetrics(font).ascent()),
+                   line);
+  if (options_.onionSkins) {
+    painter.setPen(QColor(140, 170, 230));
+    painter.drawText(QPoint(16, height() - 16),
+                     tr("Onion skins: %1 before (blue), %1 after (green), every %2 frames")
+                         .arg(options_.onionCount)
+                         .arg(options_.onionStep));
+  }
+
+  // The picked joint's name, on a label beside it.
+  if (selection_.character >= 0 && selection_.character < static_cast<int>(lastScene_.characters.size())) {
+    const auto& joints = lastScene_.characters[static_cast<std::size_t>(selection_.character)].pose.joints;
+    const int shownClip =
+        selection_.character == 0 ? document_->activeClipIndex() : document_->compareClipIndex();
+    if (selection_.joint >= 0 && selection_.joint < static_cast<int>(joints.size()) && shownClip >= 0) {
+      const glm::vec3 at =
+          camera_.project(joints[static_cast<std::size_t>(selection_.joint)], {width(), height()});
+      const QString name = QString::fromStdString(
+          document_->clip(shownClip).clip->skeleton.joints[static_cast<std::size_t>(selection_.joint)].name);
+      const QFontMetrics metrics(font);
+      QRectF box(at.x + 14, at.y - metrics.height() - 8, metrics.horizontalAdvance(name) + 16,
+                 metrics.height() + 8);
+      QPainterPath path;
+      path.addRoundedRect(box, 4, 4);
+      painter.fillPath(path, QColor(20, 22, 26, 220));
+      painter.setPen(QColor(255, 220, 90));
+      painter.drawLine(QPointF(at.x + 4, at.y - 4), box.bottomLeft() + QPointF(0, -4));
+      painter.drawText(box, Qt::AlignCenter, name);
+    }
+  }
+}
+
+void ViewerWidget::mousePressEvent(QMouseEvent* event) {
+  pressPosition_ = lastMouse_ = event->position().toPoint();
+  dragged_ = false;
+  setFocus(Qt::MouseFocusReason);
+}
+
+void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint position = event->position().toPoint();
+  const QPoint delta = position - lastMouse_;
+  lastMouse_ = position;
+  if ((position - pressPosition_).manhattanLength() > 3) dragged_ = true;
+  const bool pan = (event->buttons() & Qt::MiddleButton) ||
+                   ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+  if (pan) {
+    camera_.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), height());
+  } else if (event->buttons() & Qt::LeftButton) {
+    camera_.orbit(-0.4f * static_cast<float>(delta.x()), 0.3f * static_cast<float>(delta.y()));
+  } else if (event->buttons() & Qt::RightButton) {
+    camera_.zoom(std::pow(1.01f, static_cast<float>(delta.y())));
+  } else {
+    return;
+  }
+  update();
+}
+
+void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
+  if (dragged_ || event->button() != Qt::LeftButton) return;
+  const Ray ray = camera_.rayThrough(glm::vec2(event->position().x(), event->position().y()),
+                                     glm::ivec2(width(), height()));
+  select(pickJoint(lastScene_, ray));
+}
+
+void ViewerWidget::wheelEvent(QWheelEvent* event) {
+  const float notches = static_cast<float>(event->angleDelta().y()) / 120.0f;
+  camera_.zoom(std::pow(0.88f, notches));
+  update();
+}
+
+void ViewerWidget::keyPressEvent(QKeyEvent* event) {
+  const bool ctrl = event->modifiers() & Qt::ControlModifier;
+  const bool shift = event->modifiers() & Qt::ShiftModifier;
+  const float step = 10.0f;
+  const float panStep = static_cast<float>(height()) * 0.05f;
+  switch (event->key()) {
+    case Qt::Key_Left:
+    case Qt::Key_Right:
+    case Qt::Key_Up:
+    case Qt::Key_Down: {
+      if (!ctrl) return QOpenGLWidget::keyPressEvent(event);
+      const float x = event->key() == Qt::Key_Left ? -1.0f : event->key() == Qt::Key_Right ? 1.0f : 0.0f;
+      const float y = event->key() == Qt::Key_Up ? -1.0f : event->key() == Qt::Key_Down ? 1.0f : 0.0f;
+      if (shift) {
+        camera_.pan(-x * panStep, -y * panStep, height());
+      } else {
+        camera_.orbit(x * step, -y * step);
+      }
+      break;
+    }
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      camera_.zoom(0.85f);
+      break;
+    case Qt::Key_Minus:
+      camera_.zoom(1.0f / 0.85f);
+      break;
+    default:
+      return QOpenGLWidget::keyPressEvent(event);
+  }
+  update();
+}
+
+}  // namespace chaoreo
