@@ -1,0 +1,144 @@
+#include "core/io/export_clip.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "core/io/bvh_import.h"
+#include "core/io/export_prepare.h"
+#include "core/io/export_resample.h"
+#include "core/io/file_error.h"
+#include "core/motion/forward_kinematics.h"
+#include "tests/core/io/export_roundtrip.h"
+#include "tests/support/corpus.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::corpusFile;
+using testing::worldPositionGap;
+
+class ExportClipTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("chaoreo_export_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+Clip salsa() {
+  return loadBvh(corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh"));
+}
+Clip modern() {
+  return loadBvh(corpusFile("cmu-modern-dance-iclone/005_02.bvh"));
+}
+
+TEST_F(ExportClipTest, BvhRoundTripReproducesWorldPositionsOfEveryDanceClip) {
+  for (const char* name :
+       {"cmu-salsa-beemsoft/61_10_scaled.bvh", "cmu-modern-dance-iclone/005_11.bvh"}) {
+    const Clip clip = loadBvh(corpusFile(name));
+    const fs::path out = dir_ / "out.bvh";
+    const ExportResult result = exportClip(clip, out);
+    EXPECT_EQ(result.format, ExportFormat::Bvh);
+    EXPECT_EQ(result.frames, clip.motion.frameCount());
+    const Clip back = loadBvh(out);
+    const auto gap = worldPositionGap(clip, back);
+    EXPECT_LT(gap.worst, 1e-4 * clip.skeleton.restHeight()) << name << ": " << gap.where;
+  }
+}
+
+TEST_F(ExportClipTest, BvhWithRangeScaleAndRotationOrderMatchesThePreparedClip) {
+  const Clip clip = modern();
+  const ExportOptions options{.range = FrameRange{10, 110}, .scale = 0.01, .rotationOrder = "XYZ"};
+  const fs::path out = dir_ / "range.bvh";
+  exportClip(clip, out, options);
+  const Clip back = loadBvh(out);
+  ASSERT_EQ(back.motion.frameCount(), 100);
+  for (const Joint& joint : back.skeleton.joints) {
+    std::string order;
+    for (Channel c : joint.channels) {
+      if (isRotation(c)) order += "XYZ"[axisOf(c)];
+    }
+    EXPECT_EQ(order, "XYZ") << joint.name;
+  }
+  const Clip expected = prepareClipForExport(clip, options);
+  const auto gap = worldPositionGap(expected, back);
+  EXPECT_LT(gap.worst, 1e-4 * expected.skeleton.restHeight()) << gap.where;
+  // Frame 0 of the export is frame 10 of the source, scaled.
+  const WorldPose source = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 10));
+  const WorldPose exported =
+      forwardKinematics(back.skeleton, back.motion.posture(back.skeleton, 0));
+  EXPECT_NEAR((exported.jointPositions[5] - 0.01 * source.jointPositions[5]).norm(), 0.0,
+              1e-4 * expected.skeleton.restHeight());
+}
+
+TEST_F(ExportClipTest, ResamplingKeepsTheSpanAndInterpolatesBetweenFrames) {
+  const Clip clip = sliceClip(salsa(), 0, 241);  // 2 s at 120 fps
+  const Clip half = resampleClip(clip, 60.0);
+  ASSERT_EQ(half.motion.frameCount(), 121);
+  EXPECT_DOUBLE_EQ(half.motion.frameTime(), 1.0 / 60.0);
+  // Every second source frame is hit exactly.
+  EXPECT_LT(worldPositionGap(sliceClip(half, 10, 11), sliceClip(clip, 20, 21)).worst, 1e-9);
+  // At 80 fps frame 1 falls halfway between source frames 1 and 2.
+  const Clip odd = resampleClip(clip, 80.0);
+  const auto& q = odd.motion.rotation(0, 1);
+  const auto& a = clip.motion.rotation(0, 1);
+  const auto& b = clip.motion.rotation(0, 2);
+  EXPECT_NEAR(q.angularDistance(a), q.angularDistance(b), 1e-9);
+  EXPECT_NEAR(q.angularDistance(a) * 2.0, a.angularDistance(b), 1e-9);
+}
+
+TEST_F(ExportClipTest, ZUpClipIsTurnedToYUp) {
+  Clip clip = sliceClip(salsa(), 0, 5);
+  const double height = clip.skeleton.restHeight();
+  const Clip turned = prepareClipForExport(clip, {.sourceUp = UpAxis::Z});
+  for (int j = 0; j < clip.skeleton.jointCount(); ++j) {
+    const WorldPose a = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 4));
+    const WorldPose b =
+        forwardKinematics(turned.skeleton, turned.motion.posture(turned.skeleton, 4));
+    const Eigen::Vector3d& p = a.jointPositions[j];
+    EXPECT_LT((b.jointPositions[j] - Eigen::Vector3d(p.x(), p.z(), -p.y())).norm(), 1e-9 * height);
+  }
+}
+
+TEST_F(ExportClipTest, BadOptionsAndFileTypesAreRefusedWithoutWriting) {
+  const Clip clip = sliceClip(salsa(), 0, 10);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.range = FrameRange{5, 5}}),
+               std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.range = FrameRange{0, 11}}),
+               std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.framesPerSecond = 0.0}), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.scale = -1.0}), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.mesh = true}), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.glb", {.rotationOrder = "ZXY"}), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.fbx"), FileError);
+  EXPECT_TRUE(fs::is_empty(dir_));
+  EXPECT_THROW(exportClip(clip, dir_ / "missing-folder" / "a.glb"), FileError);
+}
+
+TEST_F(ExportClipTest, ReportsProgressAndStopsWhenCancelled) {
+  const Clip clip = sliceClip(salsa(), 0, 50);
+  std::vector<double> fractions;
+  Progress progress;
+  progress.onProgress = [&](double fraction, std::string_view) { fractions.push_back(fraction); };
+  const ExportResult result = exportClip(clip, dir_ / "p.gltf", {}, progress);
+  ASSERT_GE(fractions.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
+  ASSERT_EQ(result.files.size(), 2u);
+  EXPECT_EQ(result.files[0].extension(), ".bin");
+
+  std::atomic<bool> cancel{true};
+  progress.cancelRequested = &cancel;
+  EXPECT_THROW(exportClip(clip, dir_ / "c.glb", {}, progress), Cancelled);
+  EXPECT_FALSE(fs::exists(dir_ / "c.glb"));
+}
+
+}  // namespace
+}  // namespace chaoreo
