@@ -124,7 +124,10 @@ Timing timingOf(const aiAnimation& animation, const std::optional<double>& frame
   if (framesPerSecond) {
     timing.step = timing.ticksPerSecond / *framesPerSecond;
   } else if (densest >= 2 && densestSpan > 0.0) {
-    timing.step = densestSpan / (densest - 1);
+    // Sparse keyframes (under 24 per second) are sampled at 30 fps so the motion between
+    // them is kept; sampled motion keeps its own rate.
+    const double keyStep = densestSpan / (densest - 1);
+    timing.step = keyStep > timing.ticksPerSecond / 24.0 ? timing.ticksPerSecond / 30.0 : keyStep;
   } else {
     timing.step = timing.ticksPerSecond / 30.0;
   }

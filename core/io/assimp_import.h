@@ -17,7 +17,7 @@
 namespace chaoreo {
 
 struct AssimpImportOptions {
-  // nullopt: the rate of the densest channel's keys; else sample at this rate.
+  // nullopt: the rate of the densest channel's keys (30 fps when that is under 24); else this rate.
   std::optional<double> framesPerSecond;
   // Which animation when a file holds several (by index, in file order); warnings say so.
   int animation = 0;

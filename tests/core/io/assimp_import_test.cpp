@@ -37,9 +37,11 @@ TEST(AssimpImportTest, ReadsTheSkeletalAnimationOfAnFbxFile) {
 }
 
 TEST(AssimpImportTest, ReadsTheSkeletalAnimationOfAColladaFile) {
-  const Clip clip = loadClip(kAssimpModels / "Collada/library_animation_clips.dae");
-  EXPECT_GE(clip.skeleton.jointCount(), 1);
-  EXPECT_GT(clip.motion.frameCount(), 1);
+  const Clip clip = loadClip(kAssimpModels / "Collada/anims_with_full_rotations_between_keys.DAE");
+  EXPECT_GT(clip.skeleton.jointCount(), 10);
+  // Keys 3 s apart are sampled at 30 fps.
+  EXPECT_NEAR(clip.motion.frameTime(), 1.0 / 30.0, 1e-9);
+  EXPECT_GT(clip.motion.frameCount(), 60);
 }
 
 TEST(AssimpImportTest, FileWithoutAnimationIsAClearError) {
