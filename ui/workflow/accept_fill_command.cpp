@@ -13,17 +13,25 @@ AcceptFillCommand::AcceptFillCommand(WorkflowSession* session, int variation, Pr
               .arg(fill_.transitionIndex));
 }
 
-void AcceptFillCommand::redo() { position_ = session_->insertFill(variation_, fill_); }
+void AcceptFillCommand::redo() {
+  position_ = session_->insertFill(variation_, fill_);
+}
 
-void AcceptFillCommand::undo() { session_->removeFill(variation_, position_); }
+void AcceptFillCommand::undo() {
+  session_->removeFill(variation_, position_);
+}
 
 RemoveFillCommand::RemoveFillCommand(WorkflowSession* session, int variation, int position)
     : session_(session), variation_(variation), position_(position) {
   setText(QCoreApplication::translate("RemoveFillCommand", "Remove smoothing"));
 }
 
-void RemoveFillCommand::redo() { fill_ = session_->removeFill(variation_, position_); }
+void RemoveFillCommand::redo() {
+  fill_ = session_->removeFill(variation_, position_);
+}
 
-void RemoveFillCommand::undo() { session_->insertFill(variation_, fill_); }
+void RemoveFillCommand::undo() {
+  session_->insertFill(variation_, fill_);
+}
 
 }  // namespace chaoreo

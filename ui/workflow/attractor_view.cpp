@@ -67,12 +67,15 @@ void AttractorView::rebuild() {
   update();
 }
 
-void AttractorView::resizeEvent(QResizeEvent*) { update(); }
+void AttractorView::resizeEvent(QResizeEvent*) {
+  update();
+}
 
 // Keeps the aspect ratio of the data: one unit is as long across as it is up.
 QPointF AttractorView::toWidget(const Eigen::Vector2d& p) const {
   const Eigen::Vector2d size = box_.max - box_.min;
-  const double scale = std::min((width() - 2 * kMargin) / size.x(), (height() - 2 * kMargin) / size.y());
+  const double scale =
+      std::min((width() - 2 * kMargin) / size.x(), (height() - 2 * kMargin) / size.y());
   const double ox = (width() - scale * size.x()) / 2;
   const double oy = (height() - scale * size.y()) / 2;
   return {ox + (p.x() - box_.min.x()) * scale, height() - oy - (p.y() - box_.min.y()) * scale};
@@ -80,7 +83,8 @@ QPointF AttractorView::toWidget(const Eigen::Vector2d& p) const {
 
 Eigen::Vector2d AttractorView::fromWidget(const QPointF& w) const {
   const Eigen::Vector2d size = box_.max - box_.min;
-  const double scale = std::min((width() - 2 * kMargin) / size.x(), (height() - 2 * kMargin) / size.y());
+  const double scale =
+      std::min((width() - 2 * kMargin) / size.x(), (height() - 2 * kMargin) / size.y());
   const double ox = (width() - scale * size.x()) / 2;
   const double oy = (height() - scale * size.y()) / 2;
   return {box_.min.x() + (w.x() - ox) / scale, box_.min.y() + (height() - oy - w.y()) / scale};
@@ -139,7 +143,10 @@ void AttractorView::paintEvent(QPaintEvent*) {
     QPainterPath path;
     for (std::size_t i = 0; i < count; ++i) {
       const QPointF w = toPoint(i);
-      if (i == 0) path.moveTo(w); else path.lineTo(w);
+      if (i == 0)
+        path.moveTo(w);
+      else
+        path.lineTo(w);
     }
     return path;
   };
@@ -164,9 +171,11 @@ void AttractorView::paintEvent(QPaintEvent*) {
       p.setPen(QPen(QColor(70, 76, 90), 0.7));
     }
     p.setPen(QPen(kReference, 1.4));
-    p.drawPath(polyline([&](std::size_t i) { return toWidget(reference2d_[i]); }, reference2d_.size()));
+    p.drawPath(
+        polyline([&](std::size_t i) { return toWidget(reference2d_[i]); }, reference2d_.size()));
     p.setPen(QPen(kVariation, 1.4));
-    p.drawPath(polyline([&](std::size_t i) { return toWidget(trajectory2d_[i]); }, trajectory2d_.size()));
+    p.drawPath(
+        polyline([&](std::size_t i) { return toWidget(trajectory2d_[i]); }, trajectory2d_.size()));
     // Markers: the variation sample now and the reference point of the posture it plays.
     p.setPen(QPen(Qt::white, 1.5));
     p.setBrush(kVariation);
@@ -178,7 +187,8 @@ void AttractorView::paintEvent(QPaintEvent*) {
   } else {
     // 3D: axes, then both trajectories projected through the drag rotation.
     p.setPen(QPen(QColor(80, 86, 100), 1));
-    const Eigen::Vector3d axes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+    const Eigen::Vector3d axes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                     Eigen::Vector3d::UnitZ()};
     const char* names[3] = {"x", "y", "z"};
     for (int a = 0; a < 3; ++a) {
       const Eigen::Vector2d o = view3d(centre3d_);
@@ -187,7 +197,10 @@ void AttractorView::paintEvent(QPaintEvent*) {
       p.drawText(QPointF(e.x() + 3, e.y() - 3), names[a]);
     }
     auto at = [&](const std::vector<Eigen::Vector3d>& pts) {
-      return [&](std::size_t i) { const auto v = view3d(pts[i]); return QPointF(v.x(), v.y()); };
+      return [&](std::size_t i) {
+        const auto v = view3d(pts[i]);
+        return QPointF(v.x(), v.y());
+      };
     };
     p.setPen(QPen(kReference, 1.2));
     p.drawPath(polyline(at(g.reference), g.reference.size()));
@@ -205,8 +218,10 @@ void AttractorView::paintEvent(QPaintEvent*) {
   }
   // Legend.
   p.setPen(Qt::NoPen);
-  const QString plane = threeD_ ? tr("3D (drag to rotate)")
-                                : tr("%1 plane, Voronoi cells").arg(QString::fromUtf8(projectionName(projection_).data()).toUpper());
+  const QString plane =
+      threeD_ ? tr("3D (drag to rotate)")
+              : tr("%1 plane, Voronoi cells")
+                    .arg(QString::fromUtf8(projectionName(projection_).data()).toUpper());
   p.setBrush(kReference);
   p.drawRect(QRectF(10, 10, 14, 4));
   p.setBrush(kVariation);

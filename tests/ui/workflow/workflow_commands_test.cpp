@@ -1,13 +1,14 @@
 // Every workflow command pushed, undone and redone; the session saved to a project and read
 // back; recovery of an autosave left by an editor killed with SIGKILL.
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <QSignalSpy>
 #include <QTest>
 #include <QUndoStack>
 #include <filesystem>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "core/io/bvh_import.h"
 #include "core/project/autosave.h"
@@ -76,7 +77,8 @@ class WorkflowCommandsTest : public QObject {
     QCOMPARE(session.activeVariation(), -1);
     stack.redo();
     QCOMPARE(session.variationCount(), 1);
-    QCOMPARE(session.variation(0).variation.transitions.size(), result.variation.transitions.size());
+    QCOMPARE(session.variation(0).variation.transitions.size(),
+             result.variation.transitions.size());
     QCOMPARE(changed.count(), 3);
     QVERIFY(stack.text(0).contains("v1"));
   }
@@ -157,7 +159,9 @@ class WorkflowCommandsTest : public QObject {
     QVERIFY(transitions.size() >= 2);
     const int a = transitions.front().index;
     const int b = transitions.back().index;
-    auto xOf = [&](int frame) { return QPoint(static_cast<int>(std::lround(track.xOfFrame(frame))), 30); };
+    auto xOf = [&](int frame) {
+      return QPoint(static_cast<int>(std::lround(track.xOfFrame(frame))), 30);
+    };
     QTest::mouseClick(&track, Qt::LeftButton, Qt::NoModifier, xOf(a));
     QCOMPARE(session.selectedTransitions(), std::vector<int>{a});
     QTest::mouseClick(&track, Qt::LeftButton, Qt::ShiftModifier, xOf(b));
@@ -167,7 +171,8 @@ class WorkflowCommandsTest : public QObject {
   }
 
   void projectSaveLoadRoundTrip() {
-    const fs::path folder = fs::temp_directory_path() / ("chaoreo-wf-" + std::to_string(::getpid()));
+    const fs::path folder =
+        fs::temp_directory_path() / ("chaoreo-wf-" + std::to_string(::getpid()));
     fs::create_directories(folder);
     QUndoStack stack;
     WorkflowSession session(&stack);
@@ -178,7 +183,8 @@ class WorkflowCommandsTest : public QObject {
     session.setSelectedTransitions({session.variation(1).variation.transitions.front().index});
 
     Project project;
-    project.clips.push_back({"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
+    project.clips.push_back(
+        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
     project.variations = session.projectVariations();
     project.view.activeVariation = session.activeVariation();
     project.view.selectedTransitions = session.selectedTransitions();
@@ -188,7 +194,8 @@ class WorkflowCommandsTest : public QObject {
     QUndoStack stack2;
     WorkflowSession restored(&stack2);
     restored.setSourceClip(0, danceClip());
-    restored.restore(loaded.variations, loaded.view.activeVariation, loaded.view.selectedTransitions);
+    restored.restore(loaded.variations, loaded.view.activeVariation,
+                     loaded.view.selectedTransitions);
     QCOMPARE(restored.variationCount(), 2);
     QCOMPARE(restored.activeVariation(), 1);
     QCOMPARE(restored.selectedTransitions(), session.selectedTransitions());
@@ -205,11 +212,13 @@ class WorkflowCommandsTest : public QObject {
   }
 
   void recoveryAfterKill() {
-    const fs::path folder = fs::temp_directory_path() / ("chaoreo-wfk-" + std::to_string(::getpid()));
+    const fs::path folder =
+        fs::temp_directory_path() / ("chaoreo-wfk-" + std::to_string(::getpid()));
     fs::create_directories(folder);
     const fs::path projectPath = folder / "dance.chaoreo";
     Project saved;
-    saved.clips.push_back({"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
+    saved.clips.push_back(
+        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
     saveProject(projectPath, saved);
     fs::last_write_time(projectPath, fs::last_write_time(projectPath) - std::chrono::seconds(5));
 
