@@ -51,14 +51,15 @@ void run(const GraphArgs& args) {
     nlohmann::json states = nlohmann::json::array();
     for (int s = 0; s < vocabulary.size(); ++s) {
       const Eigen::Quaterniond& q = vocabulary.state(s);
-      nlohmann::json state = {{"id", s}, {"q", {q.w(), q.x(), q.y(), q.z()}},
-                              {"out_count", graph.outCount(s)}};
+      nlohmann::json state = {
+          {"id", s}, {"q", {q.w(), q.x(), q.y(), q.z()}}, {"out_count", graph.outCount(s)}};
       if (!vocabulary.label(s).empty()) state["label"] = vocabulary.label(s);
       states.push_back(state);
     }
     nlohmann::json edges = nlohmann::json::array();
     for (const Transition* t : shown) {
-      edges.push_back({{"from", t->from}, {"to", t->to}, {"count", t->count}, {"weight", t->weight}});
+      edges.push_back(
+          {{"from", t->from}, {"to", t->to}, {"count", t->count}, {"weight", t->weight}});
     }
     std::cout << nlohmann::json{{"joint", args.joint},
                                 {"self_loops", selfLoopPolicyName(graph.policy().selfLoops)},
@@ -76,7 +77,8 @@ void run(const GraphArgs& args) {
     fmt::print("  s{} [label=\"{}\"];\n", s, label.empty() ? std::to_string(s) : dotEscape(label));
   }
   for (const Transition* t : shown) {
-    fmt::print("  s{} -> s{} [label=\"{:.2f}\", weight={}];\n", t->from, t->to, t->weight, t->count);
+    fmt::print("  s{} -> s{} [label=\"{:.2f}\", weight={}];\n", t->from, t->to, t->weight,
+               t->count);
   }
   fmt::print("}}\n");
 }
@@ -86,7 +88,9 @@ void run(const GraphArgs& args) {
 void addGraphCommand(CLI::App& app) {
   auto args = std::make_shared<GraphArgs>();
   CLI::App* cmd = app.add_subcommand("graph", "Export one joint's transition graph (dot or json)");
-  cmd->add_option("model", args->model, "Model file written by train")->required()->check(CLI::ExistingFile);
+  cmd->add_option("model", args->model, "Model file written by train")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--joint", args->joint, "Joint name")->required();
   cmd->add_option("--format", args->format, "dot|json")
       ->check(CLI::IsMember({"dot", "json"}))

@@ -90,12 +90,13 @@ void printHuman(const nlohmann::json& r, const std::string& output) {
                j["static"].get<bool>() ? "  static" : "");
   }
   const auto& t = r["totals"];
-  fmt::print("total: {} clips, {} frames, {} modelled joints ({} moving), {} states (largest {}), "
-             "{} edges; worst moving-joint p95 error {:.2f} deg\n",
-             t["clips"].get<int>(), t["frames"].get<long long>(), t["modelled_joints"].get<int>(),
-             t["moving_joints"].get<int>(), t["states"].get<long long>(),
-             t["largest_vocabulary"].get<int>(), t["edges"].get<long long>(),
-             t["worst_moving_p95_error_deg"].get<double>());
+  fmt::print(
+      "total: {} clips, {} frames, {} modelled joints ({} moving), {} states (largest {}), "
+      "{} edges; worst moving-joint p95 error {:.2f} deg\n",
+      t["clips"].get<int>(), t["frames"].get<long long>(), t["modelled_joints"].get<int>(),
+      t["moving_joints"].get<int>(), t["states"].get<long long>(),
+      t["largest_vocabulary"].get<int>(), t["edges"].get<long long>(),
+      t["worst_moving_p95_error_deg"].get<double>());
   fmt::print("trained in {:.3f} s ({:.0f} joint-samples/s); model written to {}\n",
              r["seconds"].get<double>(), r["joint_samples_per_second"].get<double>(), output);
 }
@@ -103,22 +104,27 @@ void printHuman(const nlohmann::json& r, const std::string& output) {
 void run(TrainArgs& args) {
   const auto policy = parseSelfLoopPolicy(args.selfLoops);
   args.options.transitions.selfLoops = *policy;  // CLI11 checked membership
-  if (!args.vocabularyIn.empty()) args.options.fixedVocabularies = loadVocabularies(args.vocabularyIn);
+  if (!args.vocabularyIn.empty())
+    args.options.fixedVocabularies = loadVocabularies(args.vocabularyIn);
   std::vector<Clip> clips;
   BvhImportOptions import;
   import.positionConvention = args.positions.convention();
   for (const std::string& path : args.files) {
     clips.push_back(loadBvh(path, import));
-    for (const auto& w : clips.back().warnings) std::cerr << "warning: " << path << ": " << w << "\n";
+    for (const auto& w : clips.back().warnings)
+      std::cerr << "warning: " << path << ": " << w << "\n";
   }
   const Corpus corpus(std::move(clips));
   TrainingJob job{&corpus, args.options, {}};
   const TrainingResult result = job.run();
   saveGrammarModel(args.output, result.model);
-  if (!args.vocabularyOut.empty()) saveVocabularies(args.vocabularyOut, vocabulariesOf(result.model));
+  if (!args.vocabularyOut.empty())
+    saveVocabularies(args.vocabularyOut, vocabulariesOf(result.model));
   const nlohmann::json r = report(result.model, result.seconds, corpus.frameCount());
-  if (args.json) std::cout << r.dump(2) << "\n";
-  else printHuman(r, args.output);
+  if (args.json)
+    std::cout << r.dump(2) << "\n";
+  else
+    printHuman(r, args.output);
 }
 
 }  // namespace
@@ -126,7 +132,8 @@ void run(TrainArgs& args) {
 void addTrainCommand(CLI::App& app) {
   auto args = std::make_shared<TrainArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "train", "Learn a grammar (vocabularies, transition graphs, influence diagram) from BVH clips");
+      "train",
+      "Learn a grammar (vocabularies, transition graphs, influence diagram) from BVH clips");
   cmd->add_option("files", args->files, "BVH clips sharing one skeleton")
       ->required()
       ->check(CLI::ExistingFile);
@@ -137,7 +144,8 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--coverage", args->options.vocabulary.coverage,
                   "Fraction of samples that must meet the error bound")
       ->capture_default_str();
-  cmd->add_option("--max-states", args->options.vocabulary.maxStates, "Largest vocabulary per joint")
+  cmd->add_option("--max-states", args->options.vocabulary.maxStates,
+                  "Largest vocabulary per joint")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->options.vocabulary.seed, "Random seed (same seed, same model)")

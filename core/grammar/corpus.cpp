@@ -43,9 +43,9 @@ Corpus::Corpus(std::vector<Clip> clips) : clips_(std::move(clips)) {
                                               clipLabel(clip), clipLabel(first), *difference));
     }
     if (clip.motion.jointCount() != first.skeleton.jointCount()) {
-      throw std::invalid_argument(
-          fmt::format("{}: motion has {} joints, skeleton {}", clipLabel(clip),
-                      clip.motion.jointCount(), clip.skeleton.jointCount()));
+      throw std::invalid_argument(fmt::format("{}: motion has {} joints, skeleton {}",
+                                              clipLabel(clip), clip.motion.jointCount(),
+                                              clip.skeleton.jointCount()));
     }
   }
 }

@@ -28,9 +28,9 @@ inline constexpr int kUnmodelledState = -1;
 
 // Per-joint facts kept with the model (what `train` prints).
 struct JointTrainingStats {
-  bool isStatic = false;         // the joint never moved in the corpus (see docs/grammar.md)
+  bool isStatic = false;  // the joint never moved in the corpus (see docs/grammar.md)
   long long samples = 0;
-  QuantizationError error;       // of the corpus samples against the vocabulary
+  QuantizationError error;  // of the corpus samples against the vocabulary
 };
 
 // How the model was trained, stored in the model file.

@@ -77,9 +77,9 @@ InfluenceTopology InfluenceTopology::mirrored(const Skeleton& skeleton, const Jo
 void InfluenceTopology::validate(const Skeleton& skeleton, const JointMask& mask) const {
   const int n = skeleton.jointCount();
   if (static_cast<int>(parent.size()) != n || static_cast<int>(mask.modelled.size()) != n) {
-    throw std::invalid_argument(fmt::format(
-        "influence topology has {} entries and the mask {}, the skeleton {} joints", parent.size(),
-        mask.modelled.size(), n));
+    throw std::invalid_argument(
+        fmt::format("influence topology has {} entries and the mask {}, the skeleton {} joints",
+                    parent.size(), mask.modelled.size(), n));
   }
   int roots = 0;
   for (int j = 0; j < n; ++j) {
@@ -96,9 +96,8 @@ void InfluenceTopology::validate(const Skeleton& skeleton, const JointMask& mask
       continue;
     }
     if (parent[j] < 0 || parent[j] >= n || !mask.isModelled(parent[j])) {
-      throw std::invalid_argument(
-          fmt::format("influence topology: joint '{}' hangs from a missing or unmodelled joint",
-                      name));
+      throw std::invalid_argument(fmt::format(
+          "influence topology: joint '{}' hangs from a missing or unmodelled joint", name));
     }
     // Walk up: a tree reaches the root in fewer than n steps.
     int steps = 0;
@@ -164,9 +163,9 @@ InfluenceDiagram::Table InfluenceDiagram::buildTable(std::vector<CountEntry> cou
   for (int q = 0; q < parentStates; ++q) table.rowOffsets[q + 1] += table.rowOffsets[q];
   table.entries.reserve(counts.size());
   for (const CountEntry& e : counts) {
-    table.entries.push_back({e.childState, e.count,
-                             static_cast<double>(e.count) /
-                                 static_cast<double>(rowTotals[e.parentState])});
+    table.entries.push_back(
+        {e.childState, e.count,
+         static_cast<double>(e.count) / static_cast<double>(rowTotals[e.parentState])});
   }
   for (int q = 0; q < parentStates; ++q) {
     std::sort(table.entries.begin() + table.rowOffsets[q],
@@ -228,9 +227,9 @@ InfluenceDiagram InfluenceDiagram::fromCounts(
     for (const CountEntry& e : countsPerJoint[child]) {
       if (e.parentState < 0 || e.parentState >= stateCounts[p] || e.childState < 0 ||
           e.childState >= stateCounts[child] || e.count <= 0) {
-        throw std::invalid_argument(fmt::format(
-            "influence diagram: bad entry ({}, {}, {}) for joint {}", e.parentState, e.childState,
-            e.count, child));
+        throw std::invalid_argument(
+            fmt::format("influence diagram: bad entry ({}, {}, {}) for joint {}", e.parentState,
+                        e.childState, e.count, child));
       }
     }
     diagram.tables_[child] = buildTable(countsPerJoint[child], stateCounts[p]);

@@ -41,8 +41,8 @@ struct InfluenceTopology {
 // One row entry of a conditional table.
 struct ConditionalEntry {
   int childState = 0;
-  std::int64_t count = 0;   // frames with parent = q and child = r
-  double probability = 0;   // count / frames with parent = q
+  std::int64_t count = 0;  // frames with parent = q and child = r
+  double probability = 0;  // count / frames with parent = q
 };
 
 class InfluenceDiagram {
@@ -83,8 +83,8 @@ class InfluenceDiagram {
 
  private:
   struct Table {
-    std::vector<int> rowOffsets;              // parent state count + 1
-    std::vector<ConditionalEntry> entries;    // rows by parent state
+    std::vector<int> rowOffsets;            // parent state count + 1
+    std::vector<ConditionalEntry> entries;  // rows by parent state
   };
   static Table buildTable(std::vector<CountEntry> counts, int parentStates);
 

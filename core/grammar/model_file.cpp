@@ -28,7 +28,9 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
-json quaternionJson(const Eigen::Quaterniond& q) { return json::array({q.w(), q.x(), q.y(), q.z()}); }
+json quaternionJson(const Eigen::Quaterniond& q) {
+  return json::array({q.w(), q.x(), q.y(), q.z()});
+}
 
 json skeletonJson(const Skeleton& s) {
   json joints = json::array();
@@ -184,7 +186,8 @@ GrammarModel modelFrom(const json& payload) {
     try {
       std::vector<Eigen::Quaterniond> states;
       for (const json& q : entry.at("states")) {
-        if (!q.is_array() || q.size() != 4) throw std::invalid_argument("a state is not [w, x, y, z]");
+        if (!q.is_array() || q.size() != 4)
+          throw std::invalid_argument("a state is not [w, x, y, z]");
         states.emplace_back(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(),
                             q[3].get<double>());
       }
@@ -195,12 +198,14 @@ GrammarModel modelFrom(const json& payload) {
       stateCounts[j] = vocabularies[j].size();
       std::vector<Transition> counts;
       for (const json& t : entry.at("transitions")) {
-        if (!t.is_array() || t.size() != 3) throw std::invalid_argument("a transition is not [from, to, count]");
+        if (!t.is_array() || t.size() != 3)
+          throw std::invalid_argument("a transition is not [from, to, count]");
         counts.push_back({t[0].get<int>(), t[1].get<int>(), t[2].get<std::int64_t>(), 0});
       }
       graphs[j] = TransitionGraph::fromCounts(stateCounts[j], counts, settings.transitions);
       for (const json& e : entry.at("influence")) {
-        if (!e.is_array() || e.size() != 3) throw std::invalid_argument("an influence entry is not [q, r, count]");
+        if (!e.is_array() || e.size() != 3)
+          throw std::invalid_argument("an influence entry is not [q, r, count]");
         influence[j].push_back({e[0].get<int>(), e[1].get<int>(), e[2].get<std::int64_t>()});
       }
       JointTrainingStats& st = stats[j];
@@ -217,8 +222,7 @@ GrammarModel modelFrom(const json& payload) {
   topology.validate(skeleton, mask);
   InfluenceDiagram diagram = InfluenceDiagram::fromCounts(topology, influence, stateCounts);
   return GrammarModel(std::move(skeleton), std::move(mask), std::move(vocabularies),
-                      std::move(graphs), std::move(diagram), std::move(stats),
-                      std::move(settings));
+                      std::move(graphs), std::move(diagram), std::move(stats), std::move(settings));
 }
 
 std::string_view nextLine(std::string_view text, std::size_t& at) {
@@ -237,9 +241,9 @@ std::string_view nextLine(std::string_view text, std::size_t& at) {
 
 void saveGrammarModel(const std::filesystem::path& path, const GrammarModel& model) {
   const std::string payload = payloadJson(model).dump();
-  const std::string contents = fmt::format("{} {}\nbytes {} fnv1a64 {:016x}\n{}", kMagic,
-                                           kGrammarModelFormatVersion, payload.size(),
-                                           fnv1a64(payload), payload);
+  const std::string contents =
+      fmt::format("{} {}\nbytes {} fnv1a64 {:016x}\n{}", kMagic, kGrammarModelFormatVersion,
+                  payload.size(), fnv1a64(payload), payload);
   writeFileAtomically(path, contents);
 }
 
@@ -254,17 +258,22 @@ GrammarModel loadGrammarModel(const std::filesystem::path& path) {
   }
   int version = 0;
   const std::string_view versionText = first.substr(kMagic.size() + 1);
-  const auto parsed = std::from_chars(versionText.data(), versionText.data() + versionText.size(), version);
+  const auto parsed =
+      std::from_chars(versionText.data(), versionText.data() + versionText.size(), version);
   if (parsed.ec != std::errc() || parsed.ptr != versionText.data() + versionText.size()) {
     throw FileError(file, 1, fmt::format("bad format version '{}'", versionText));
   }
   if (version < kGrammarModelFormatVersion) {
-    throw FileError(file, 1, fmt::format("format version {} is older than this Chaoreo reads ({}); "
-                                         "retrain the model", version, kGrammarModelFormatVersion));
+    throw FileError(file, 1,
+                    fmt::format("format version {} is older than this Chaoreo reads ({}); "
+                                "retrain the model",
+                                version, kGrammarModelFormatVersion));
   }
   if (version > kGrammarModelFormatVersion) {
-    throw FileError(file, 1, fmt::format("format version {} is newer than this Chaoreo reads ({}); "
-                                         "update Chaoreo", version, kGrammarModelFormatVersion));
+    throw FileError(file, 1,
+                    fmt::format("format version {} is newer than this Chaoreo reads ({}); "
+                                "update Chaoreo",
+                                version, kGrammarModelFormatVersion));
   }
   const std::string line2(nextLine(text, at));
   unsigned long long bytes = 0;
@@ -275,11 +284,13 @@ GrammarModel loadGrammarModel(const std::filesystem::path& path) {
   }
   const std::string_view payload = std::string_view(text).substr(at);
   if (payload.size() < bytes) {
-    throw FileError(file, 0, fmt::format("truncated: payload has {} of {} bytes", payload.size(), bytes));
+    throw FileError(file, 0,
+                    fmt::format("truncated: payload has {} of {} bytes", payload.size(), bytes));
   }
   if (payload.size() > bytes) {
-    throw FileError(file, 0, fmt::format("corrupt: {} bytes after the declared payload",
-                                         payload.size() - bytes));
+    throw FileError(
+        file, 0,
+        fmt::format("corrupt: {} bytes after the declared payload", payload.size() - bytes));
   }
   if (fnv1a64(payload) != checksum) {
     throw FileError(file, 0, "corrupt: payload checksum does not match");

@@ -30,7 +30,8 @@ std::uint64_t mixSeed(std::uint64_t seed, int joint) {
 // Sign-invariant mean: principal eigenvector of sum q q^T.
 Eigen::Quaterniond meanRotation(std::span<const Eigen::Quaterniond> samples) {
   Eigen::Matrix4d scatter = Eigen::Matrix4d::Zero();
-  for (const Eigen::Quaterniond& q : samples) scatter.noalias() += q.coeffs() * q.coeffs().transpose();
+  for (const Eigen::Quaterniond& q : samples)
+    scatter.noalias() += q.coeffs() * q.coeffs().transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(scatter);
   Eigen::Quaterniond mean;
   mean.coeffs() = solver.eigenvectors().col(3);
@@ -49,7 +50,8 @@ JointOutcome trainJoint(const Corpus& corpus, int joint, const TrainingOptions& 
   std::vector<Eigen::Quaterniond> samples;
   samples.reserve(static_cast<std::size_t>(corpus.frameCount()));
   for (const Clip& clip : corpus.clips()) {
-    for (const Eigen::Quaterniond& q : clip.motion.rotations(joint)) samples.push_back(q.normalized());
+    for (const Eigen::Quaterniond& q : clip.motion.rotations(joint))
+      samples.push_back(q.normalized());
   }
   JointOutcome out;
   out.stats.samples = static_cast<long long>(samples.size());
@@ -101,7 +103,8 @@ JointOutcome trainJoint(const Corpus& corpus, int joint, const TrainingOptions& 
     out.stats.error.p95Deg = angles[rank] * kDeg;
     out.stats.error.maxDeg = *std::max_element(angles.begin(), angles.end()) * kDeg;
   }
-  out.graph = TransitionGraph::fromSequences(out.vocabulary.size(), out.states, options.transitions);
+  out.graph =
+      TransitionGraph::fromSequences(out.vocabulary.size(), out.states, options.transitions);
   return out;
 }
 
@@ -119,7 +122,8 @@ TrainingResult TrainingJob::run() const {
     if (!mask.isModelled(*joint)) {
       throw std::invalid_argument(fmt::format("vocabulary given for masked joint '{}'", name));
     }
-    if (vocabulary.empty()) throw std::invalid_argument(fmt::format("empty vocabulary for '{}'", name));
+    if (vocabulary.empty())
+      throw std::invalid_argument(fmt::format("empty vocabulary for '{}'", name));
   }
   if (!(options.staticThresholdDeg >= 0)) {
     throw std::invalid_argument("static threshold must be >= 0 degrees");
@@ -196,8 +200,7 @@ TrainingResult TrainingJob::run() const {
                                      std::move(diagram), std::move(stats), std::move(settings)),
                         0.0};
   progress.report(1.0, "done");
-  result.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
 

@@ -13,16 +13,19 @@ namespace chaoreo {
 
 std::string_view selfLoopPolicyName(SelfLoopPolicy policy) {
   switch (policy) {
-    case SelfLoopPolicy::Counted: return "counted";
-    case SelfLoopPolicy::Collapsed: return "collapsed";
-    case SelfLoopPolicy::Excluded: return "excluded";
+    case SelfLoopPolicy::Counted:
+      return "counted";
+    case SelfLoopPolicy::Collapsed:
+      return "collapsed";
+    case SelfLoopPolicy::Excluded:
+      return "excluded";
   }
   return "counted";
 }
 
 std::optional<SelfLoopPolicy> parseSelfLoopPolicy(std::string_view name) {
-  for (SelfLoopPolicy p : {SelfLoopPolicy::Counted, SelfLoopPolicy::Collapsed,
-                           SelfLoopPolicy::Excluded}) {
+  for (SelfLoopPolicy p :
+       {SelfLoopPolicy::Counted, SelfLoopPolicy::Collapsed, SelfLoopPolicy::Excluded}) {
     if (selfLoopPolicyName(p) == name) return p;
   }
   return std::nullopt;
@@ -32,12 +35,12 @@ namespace {
 
 void validatePolicy(const TransitionPolicy& policy) {
   if (!(policy.smoothing >= 0) || !std::isfinite(policy.smoothing)) {
-    throw std::invalid_argument(fmt::format("smoothing must be finite and >= 0, got {}",
-                                            policy.smoothing));
+    throw std::invalid_argument(
+        fmt::format("smoothing must be finite and >= 0, got {}", policy.smoothing));
   }
   if (!(policy.selfLoopWeight >= 0) || !std::isfinite(policy.selfLoopWeight)) {
-    throw std::invalid_argument(fmt::format("self-loop weight must be finite and >= 0, got {}",
-                                            policy.selfLoopWeight));
+    throw std::invalid_argument(
+        fmt::format("self-loop weight must be finite and >= 0, got {}", policy.selfLoopWeight));
   }
 }
 
@@ -210,12 +213,14 @@ std::vector<double> dijkstra(int stateCount, int source,
 
 std::vector<double> TransitionGraph::distancesFrom(int source) const {
   if (source < 0 || source >= stateCount_) throw std::out_of_range("state out of range");
-  return dijkstra(stateCount_, source, [this](int s) { return successors(s); }, true, nullptr);
+  return dijkstra(
+      stateCount_, source, [this](int s) { return successors(s); }, true, nullptr);
 }
 
 std::vector<double> TransitionGraph::distancesTo(int goal) const {
   if (goal < 0 || goal >= stateCount_) throw std::out_of_range("state out of range");
-  return dijkstra(stateCount_, goal, [this](int s) { return predecessors(s); }, false, nullptr);
+  return dijkstra(
+      stateCount_, goal, [this](int s) { return predecessors(s); }, false, nullptr);
 }
 
 std::optional<GraphPath> TransitionGraph::shortestPath(int from, int to) const {
@@ -223,8 +228,8 @@ std::optional<GraphPath> TransitionGraph::shortestPath(int from, int to) const {
     throw std::out_of_range("state out of range");
   }
   std::vector<int> previous;
-  const std::vector<double> distance =
-      dijkstra(stateCount_, from, [this](int s) { return successors(s); }, true, &previous);
+  const std::vector<double> distance = dijkstra(
+      stateCount_, from, [this](int s) { return successors(s); }, true, &previous);
   if (distance[to] == kNoEdge) return std::nullopt;
   GraphPath path;
   path.weight = distance[to];

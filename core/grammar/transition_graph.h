@@ -101,11 +101,11 @@ class TransitionGraph {
 
   int stateCount_ = 0;
   TransitionPolicy policy_;
-  std::vector<Transition> edges_;          // sorted by (from, to)
-  std::vector<int> outOffsets_;            // stateCount_ + 1
-  std::vector<Transition> reversed_;       // sorted by (to, from)
-  std::vector<int> inOffsets_;             // stateCount_ + 1
-  std::vector<std::int64_t> outCounts_;    // C(q)
+  std::vector<Transition> edges_;        // sorted by (from, to)
+  std::vector<int> outOffsets_;          // stateCount_ + 1
+  std::vector<Transition> reversed_;     // sorted by (to, from)
+  std::vector<int> inOffsets_;           // stateCount_ + 1
+  std::vector<std::int64_t> outCounts_;  // C(q)
 };
 
 }  // namespace chaoreo

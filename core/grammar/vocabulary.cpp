@@ -70,8 +70,8 @@ Vocabulary& Vocabulary::operator=(const Vocabulary& other) {
 Vocabulary::Vocabulary(std::vector<Eigen::Quaterniond> states, std::vector<std::string> labels)
     : states_(std::move(states)), labels_(std::move(labels)) {
   if (!labels_.empty() && labels_.size() != states_.size()) {
-    throw std::invalid_argument(fmt::format("{} labels for {} vocabulary states", labels_.size(),
-                                            states_.size()));
+    throw std::invalid_argument(
+        fmt::format("{} labels for {} vocabulary states", labels_.size(), states_.size()));
   }
   for (Eigen::Quaterniond& q : states_) q = checkedState(q);
   rebuildIndex();

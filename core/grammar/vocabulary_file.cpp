@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <nlohmann/json.hpp>
 
 #include "core/io/file_error.h"
@@ -35,7 +34,8 @@ void saveVocabularies(const std::filesystem::path& path, const VocabularySet& vo
     }
     joints[name] = {{"states", states}};
   }
-  const nlohmann::ordered_json doc = {{"format", kFormat}, {"version", kVersion}, {"joints", joints}};
+  const nlohmann::ordered_json doc = {
+      {"format", kFormat}, {"version", kVersion}, {"joints", joints}};
   writeFileAtomically(path, doc.dump(1) + "\n");
 }
 
@@ -48,14 +48,18 @@ VocabularySet loadVocabularies(const std::filesystem::path& path) {
   } catch (const nlohmann::json::parse_error& e) {
     // The byte offset is all nlohmann reports; turn it into a line number.
     const auto upTo = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
+    const int line = 1 + static_cast<int>(std::count(
+                             text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
     throw FileError(file, line, fmt::format("bad JSON: {}", e.what()));
   }
   if (!doc.is_object() || doc.value("format", "") != kFormat) {
-    throw FileError(file, 0, fmt::format("not a vocabulary file (\"format\" must be \"{}\")", kFormat));
+    throw FileError(file, 0,
+                    fmt::format("not a vocabulary file (\"format\" must be \"{}\")", kFormat));
   }
-  if (!doc.contains("version") || !doc["version"].is_number_integer() || doc["version"] != kVersion) {
-    throw FileError(file, 0, fmt::format("unsupported vocabulary version (this Chaoreo reads {})", kVersion));
+  if (!doc.contains("version") || !doc["version"].is_number_integer() ||
+      doc["version"] != kVersion) {
+    throw FileError(
+        file, 0, fmt::format("unsupported vocabulary version (this Chaoreo reads {})", kVersion));
   }
   if (!doc.contains("joints") || !doc["joints"].is_object()) {
     throw FileError(file, 0, "\"joints\" must be an object of joint name -> {\"states\": [...]}");
@@ -64,7 +68,8 @@ VocabularySet loadVocabularies(const std::filesystem::path& path) {
   for (const auto& [name, entry] : doc["joints"].items()) {
     if (!entry.is_object() || !entry.contains("states") || !entry["states"].is_array() ||
         entry["states"].empty()) {
-      throw FileError(file, 0, fmt::format("joint '{}': \"states\" must be a non-empty array", name));
+      throw FileError(file, 0,
+                      fmt::format("joint '{}': \"states\" must be a non-empty array", name));
     }
     std::vector<Eigen::Quaterniond> states;
     std::vector<std::string> labels;
@@ -74,7 +79,8 @@ VocabularySet loadVocabularies(const std::filesystem::path& path) {
       const auto bad = [&](std::string_view why) {
         return FileError(file, 0, fmt::format("joint '{}', state {}: {}", name, index, why));
       };
-      if (!state.is_object() || !state.contains("q") || !state["q"].is_array() || state["q"].size() != 4) {
+      if (!state.is_object() || !state.contains("q") || !state["q"].is_array() ||
+          state["q"].size() != 4) {
         throw bad("\"q\" must be [w, x, y, z]");
       }
       for (const auto& c : state["q"]) {

@@ -16,12 +16,18 @@ namespace chaoreo {
 
 namespace {
 
-double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
-double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+double radians(double degrees) {
+  return degrees * std::numbers::pi / 180.0;
+}
+double degrees(double radians) {
+  return radians * 180.0 / std::numbers::pi;
+}
 
 // Uniform double in [0, 1) from the generator's bits, so results do not depend on the
 // standard library's distribution implementation.
-double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(std::mt19937_64& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
 // The k-means++ state: centres chosen so far and each sample's distance 1 - |p.q| to its
 // nearest centre, with the number of samples that break the bound kept up to date.
@@ -122,7 +128,8 @@ QuantizationError measureQuantizationError(const Vocabulary& vocabulary,
   // Nearest-rank 95th percentile: the smallest angle that at least 95% of samples do not exceed.
   const std::size_t rank =
       static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(samples.size()))) - 1;
-  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(rank), angles.end());
+  std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(rank),
+                   angles.end());
   error.p95Deg = degrees(angles[rank]);
   return error;
 }
@@ -134,7 +141,8 @@ Vocabulary VocabularyLearner::run() const {
         fmt::format("error bound must be in (0, 180) degrees, got {}", options.errorBoundDeg));
   }
   if (!(options.coverage > 0) || options.coverage > 1) {
-    throw std::invalid_argument(fmt::format("coverage must be in (0, 1], got {}", options.coverage));
+    throw std::invalid_argument(
+        fmt::format("coverage must be in (0, 1], got {}", options.coverage));
   }
   if (options.maxStates < 1) {
     throw std::invalid_argument(fmt::format("max states must be >= 1, got {}", options.maxStates));

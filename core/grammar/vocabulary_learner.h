@@ -20,7 +20,7 @@ struct VocabularyLearningOptions {
   double coverage = 0.95;      // fraction of samples that must meet the bound
   int maxStates = 400;         // the seed's M^lambda < 400
   int maxLloydIterations = 20;
-  std::uint64_t seed = 1;      // same seed + same samples -> same vocabulary
+  std::uint64_t seed = 1;  // same seed + same samples -> same vocabulary
 };
 
 // Quantization error of a set of samples against a vocabulary, in degrees.

@@ -51,9 +51,15 @@ void train(benchmark::State& state, std::vector<const Corpus*> corpora) {
       benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_TrainSalsa(benchmark::State& state) { train(state, {&salsa()}); }
-void BM_TrainModernDance(benchmark::State& state) { train(state, {&modernDance()}); }
-void BM_TrainBothGenres(benchmark::State& state) { train(state, {&salsa(), &modernDance()}); }
+void BM_TrainSalsa(benchmark::State& state) {
+  train(state, {&salsa()});
+}
+void BM_TrainModernDance(benchmark::State& state) {
+  train(state, {&modernDance()});
+}
+void BM_TrainBothGenres(benchmark::State& state) {
+  train(state, {&salsa(), &modernDance()});
+}
 
 BENCHMARK(BM_TrainSalsa)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_TrainModernDance)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -48,8 +48,9 @@ class GrammarCliTest : public ::testing::Test {
 
 TEST_F(GrammarCliTest, TrainPrintsPerJointFiguresAndGraphExportsThem) {
   const std::string model = (dir_ / "salsa.model").string();
-  const CliResult train = runCli("train " + salsa("60_10_scaled.bvh") + " " + salsa("61_10_scaled.bvh") +
-                        " -o " + model + " --error-deg 10 --seed 3 --json");
+  const CliResult train =
+      runCli("train " + salsa("60_10_scaled.bvh") + " " + salsa("61_10_scaled.bvh") + " -o " +
+             model + " --error-deg 10 --seed 3 --json");
   ASSERT_EQ(train.status, 0) << train.out;
   const auto report = nlohmann::json::parse(train.out);
   ASSERT_GT(report["joints"].size(), 10u);
@@ -82,7 +83,7 @@ TEST_F(GrammarCliTest, TrainRejectsMixedSkeletonsAndGraphRejectsNonModels) {
   const std::string modern =
       chaoreo::testing::corpusFile("cmu-modern-dance-iclone/005_16.bvh").string();
   const CliResult mixed = runCli("train " + salsa("60_10_scaled.bvh") + " " + modern + " -o " +
-                        (dir_ / "x.model").string());
+                                 (dir_ / "x.model").string());
   EXPECT_EQ(mixed.status, 1);
   EXPECT_NE(mixed.out.find("different skeleton"), std::string::npos) << mixed.out;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x.model"));

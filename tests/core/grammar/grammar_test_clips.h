@@ -14,12 +14,18 @@ namespace chaoreo::testing {
 inline Clip chainClip(std::string name, int frames, double phase = 0, double step = 0.05) {
   Clip clip;
   clip.name = std::move(name);
-  Joint root{"root", -1, Eigen::Vector3d::Zero(),
+  Joint root{"root",
+             -1,
+             Eigen::Vector3d::Zero(),
              {Channel::Xposition, Channel::Yposition, Channel::Zposition, Channel::Zrotation,
               Channel::Xrotation, Channel::Yrotation}};
-  Joint upper{"upper", 0, Eigen::Vector3d(0, 1, 0),
+  Joint upper{"upper",
+              0,
+              Eigen::Vector3d(0, 1, 0),
               {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}};
-  Joint lower{"lower", 1, Eigen::Vector3d(0, 1, 0),
+  Joint lower{"lower",
+              1,
+              Eigen::Vector3d(0, 1, 0),
               {Channel::Zrotation, Channel::Xrotation, Channel::Yrotation}};
   clip.skeleton.joints = {root, upper, lower};
   clip.skeleton.endSites = {EndSite{2, Eigen::Vector3d(0, 1, 0)}};
@@ -28,7 +34,8 @@ inline Clip chainClip(std::string name, int frames, double phase = 0, double ste
     const double t = (f + phase) * step;
     clip.motion.rotation(0, f) = Eigen::AngleAxisd(std::sin(t) * 1.5, Eigen::Vector3d::UnitY());
     clip.motion.rotation(1, f) = Eigen::AngleAxisd(std::sin(2.3 * t), Eigen::Vector3d::UnitX());
-    clip.motion.rotation(2, f) = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+    clip.motion.rotation(2, f) =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
   }
   return clip;
 }

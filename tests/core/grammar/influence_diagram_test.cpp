@@ -23,9 +23,13 @@ TEST(InfluenceTopologyTest, FollowsTheHierarchySkippingMaskedJoints) {
 }
 
 TEST(InfluenceTopologyTest, MirroredHangsRightJointsFromTheirLeftCounterparts) {
-  const Skeleton s = namedSkeleton(
-      {{"hip", -1}, {"lThigh", 0}, {"lShin", 1}, {"rThigh", 0}, {"rShin", 3}, {"RightArm", 0},
-       {"LeftArm", 0}});
+  const Skeleton s = namedSkeleton({{"hip", -1},
+                                    {"lThigh", 0},
+                                    {"lShin", 1},
+                                    {"rThigh", 0},
+                                    {"rShin", 3},
+                                    {"RightArm", 0},
+                                    {"LeftArm", 0}});
   const InfluenceTopology t = InfluenceTopology::mirrored(s, JointMask::all(s));
   EXPECT_EQ(t.parent[3], 1);  // rThigh <- lThigh
   EXPECT_EQ(t.parent[4], 2);  // rShin <- lShin

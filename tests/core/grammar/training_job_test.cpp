@@ -14,7 +14,9 @@ namespace {
 
 using testing::chainClip;
 
-Corpus chainCorpus() { return Corpus({chainClip("a", 400), chainClip("b", 300, 17.0)}); }
+Corpus chainCorpus() {
+  return Corpus({chainClip("a", 400), chainClip("b", 300, 17.0)});
+}
 
 TEST(CorpusTest, RejectsClipsWithDifferentSkeletonsNamingTheDifference) {
   Clip other = chainClip("other", 10);
@@ -133,8 +135,8 @@ TEST(TrainingJobTest, InfluenceTablesAreConditionalFrequencies) {
 
 TEST(TrainingJobTest, SalsaMeetsTheErrorBoundWithinFourHundredStates) {
   std::vector<Clip> clips;
-  for (const char* name : {"60_01_scaled.bvh", "60_10_scaled.bvh", "61_01_scaled.bvh",
-                           "61_10_scaled.bvh"}) {
+  for (const char* name :
+       {"60_01_scaled.bvh", "60_10_scaled.bvh", "61_01_scaled.bvh", "61_10_scaled.bvh"}) {
     clips.push_back(loadBvh(testing::corpusFile(std::string("cmu-salsa-beemsoft/") + name)));
   }
   const Corpus corpus(std::move(clips));

@@ -64,7 +64,8 @@ std::vector<Eigen::Quaterniond> armLikeSamples(int count, std::uint64_t seed) {
   std::normal_distribution<double> noise(0, 0.02);
   std::vector<Eigen::Quaterniond> out;
   for (int i = 0; i < count; ++i) {
-    Eigen::Quaterniond q(Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(1, noise(rng), noise(rng)).normalized()));
+    Eigen::Quaterniond q(
+        Eigen::AngleAxisd(angle(rng), Eigen::Vector3d(1, noise(rng), noise(rng)).normalized()));
     if (rng() % 2) q.coeffs() = -q.coeffs();
     out.push_back(q);
   }
