@@ -12,3 +12,6 @@ foreach(source ${ui_test_sources})
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1"
     LABELS ui TIMEOUT 120)
 endforeach()
+
+# The variation workflow's own QTest tests (issue 7).
+add_subdirectory(workflow)
