@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   chaoreo::cli::addExportCommand(app);
   chaoreo::cli::addInterpolateCommand(app);
   chaoreo::cli::addEvalInbetweenCommand(app);
+  chaoreo::cli::addVaryCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

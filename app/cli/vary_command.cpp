@@ -1,0 +1,180 @@
+// chaoreo-cli vary FILE.bvh -o OUT.bvh: a chaotic variation of a clip (docs/chaos.md). Writes
+// OUT.bvh and its sidecar OUT.bvh.variation.json (source, parameters, order, transitions),
+// which `smooth` reads to fill the transitions.
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "app/cli/commands.h"
+#include "core/chaos/variation.h"
+#include "core/io/bvh_import.h"
+#include "core/io/bvh_writer.h"
+#include "core/variation/variation_record.h"
+
+namespace chaoreo::cli {
+
+namespace {
+
+struct VaryArgs {
+  std::string file;
+  std::string output;
+  std::string system = "rossler";
+  std::string params;  // "a,b,c" or a preset name; empty: the system's default preset
+  std::string initialCondition = "1,1,1";
+  std::string perturbation = "0.05,0,0";
+  std::string mapping = "nearest3d";
+  std::string projection = "xy";
+  std::optional<double> step;
+  std::optional<int> transient;
+  std::optional<int> stride;
+  std::optional<int> length;
+  double jarringThreshold = TransitionScoring{}.jarringThreshold;
+  double rotationWeight = PostureDistanceSettings{}.rotationWeight;
+  bool json = false;
+  PositionOption positions;
+};
+
+// "x,y,z" with three finite numbers, or a clear error naming the option.
+Eigen::Vector3d parseTriple(const std::string& text, const char* option) {
+  Eigen::Vector3d v;
+  const char* p = text.data();
+  const char* end = text.data() + text.size();
+  for (int i = 0; i < 3; ++i) {
+    const auto [next, ec] = std::from_chars(p, end, v[i]);
+    const bool separatorOk = i < 2 ? (next < end && *next == ',') : next == end;
+    if (ec != std::errc() || !separatorOk || !std::isfinite(v[i])) {
+      throw std::runtime_error(
+          fmt::format("{} '{}': expected three comma-separated numbers x,y,z", option, text));
+    }
+    p = next + 1;
+  }
+  return v;
+}
+
+VariationSettings settingsFrom(const VaryArgs& args) {
+  VariationSettings s;
+  const auto kind = chaoticSystemFromName(args.system);
+  if (!kind)
+    throw std::runtime_error(fmt::format("--system '{}': expected rossler or lorenz", args.system));
+  s.system = defaultChaoticSystem(*kind);
+  if (!args.params.empty()) {
+    if (auto preset = chaoticSystemPreset(*kind, args.params)) {
+      s.system = *preset;
+    } else if (!args.params.empty() && (std::isdigit(static_cast<unsigned char>(args.params[0])) ||
+                                        args.params[0] == '-' || args.params[0] == '.')) {
+      const Eigen::Vector3d p = parseTriple(args.params, "--params");
+      s.system.parameters = {p.x(), p.y(), p.z()};
+    } else {
+      throw std::runtime_error(fmt::format(
+          "--params '{}': expected a,b,c or a preset of {} ({})", args.params, args.system,
+          *kind == ChaoticSystemKind::Rossler ? "bradley-stuart, classic" : "classic"));
+    }
+  }
+  s.initialCondition = parseTriple(args.initialCondition, "--ic");
+  s.perturbation = parseTriple(args.perturbation, "--perturb");
+  s.integration = defaultIntegrationSettings(*kind);
+  if (args.step) s.integration.step = *args.step;
+  if (args.transient) s.integration.transientSteps = *args.transient;
+  if (args.stride) s.integration.stride = *args.stride;
+  s.mapping = *cellMappingFromName(args.mapping);
+  s.projection = *projectionFromName(args.projection);
+  s.length = args.length;
+  s.scoring.jarringThreshold = args.jarringThreshold;
+  s.scoring.distance.rotationWeight = args.rotationWeight;
+  if (auto problem = s.validate()) throw std::runtime_error(*problem);
+  return s;
+}
+
+void run(const VaryArgs& args) {
+  const VariationSettings settings = settingsFrom(args);
+  const Clip clip = loadBvh(args.file, {.positionConvention = args.positions.convention()});
+  if (clip.motion.frameCount() < 1)
+    throw std::runtime_error(args.file + ": the clip has no frames");
+  const Variation variation = makeVariation(clip, settings);
+
+  VariationRecord record;
+  record.sourcePath = std::filesystem::absolute(args.file).lexically_normal().string();
+  record.sourceFrames = clip.motion.frameCount();
+  record.frameTime = clip.motion.frameTime();
+  record.settings = settings;
+  record.settings.length = static_cast<int>(variation.order.size());
+  record.order = variation.order;
+  record.transitions = variation.transitions;
+
+  saveBvh(args.output, playOrder(clip, variation.order));
+  const std::filesystem::path sidecar = variationSidecarPath(args.output);
+  saveVariationRecord(sidecar, record);
+
+  if (args.json) {
+    nlohmann::json out = variationToJson(record);
+    out["output"] = args.output;
+    out["sidecar"] = sidecar.string();
+    std::cout << out.dump(2) << "\n";
+    return;
+  }
+  int jarring = 0;
+  for (const auto& t : variation.transitions) jarring += t.jarring ? 1 : 0;
+  fmt::print("{}: {} frames from {} source frames, {} runs, {} abrupt transitions ({} jarring)\n",
+             args.output, variation.order.size(), clip.motion.frameCount(),
+             consecutiveRuns(variation.order).size(), variation.transitions.size(), jarring);
+  for (const auto& t : variation.transitions) {
+    fmt::print("  frame {:6}: {:6} -> {:6}  score {:.4f}{}\n", t.index, t.from, t.to,
+               t.difference.score, t.jarring ? "  jarring" : "");
+  }
+  fmt::print("sidecar: {}\n", sidecar.string());
+}
+
+}  // namespace
+
+void addVaryCommand(CLI::App& app) {
+  auto args = std::make_shared<VaryArgs>();
+  CLI::App* cmd = app.add_subcommand("vary",
+                                     "Chaotic variation of a clip (Rössler/Lorenz mapping); writes "
+                                     "OUT.bvh and OUT.bvh.variation.json");
+  cmd->add_option("file", args->file, "Source BVH file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", args->output, "Output BVH (the sidecar goes beside it)")
+      ->required();
+  cmd->add_option("--system", args->system, "rossler or lorenz")
+      ->check(CLI::IsMember({"rossler", "lorenz"}))
+      ->capture_default_str();
+  cmd->add_option("--params", args->params,
+                  "a,b,c, or a preset: rossler bradley-stuart (0.398,2,4; default) or classic "
+                  "(0.2,0.2,5.7); lorenz classic (10,28,8/3; default)");
+  cmd->add_option("--ic", args->initialCondition, "Initial condition x,y,z (before the transient)")
+      ->capture_default_str();
+  cmd->add_option("--perturb", args->perturbation,
+                  "Perturbation dx,dy,dz added after the transient (use --perturb=-1,0,0 for a "
+                  "leading minus)")
+      ->capture_default_str();
+  cmd->add_option("--mapping", args->mapping, "nearest3d, nearest2d or dabby")
+      ->check(CLI::IsMember({"nearest3d", "nearest2d", "dabby"}))
+      ->capture_default_str();
+  cmd->add_option("--projection", args->projection, "Plane for nearest2d: xy, xz or yz")
+      ->check(CLI::IsMember({"xy", "xz", "yz"}))
+      ->capture_default_str();
+  cmd->add_option("--length", args->length, "Output frames (default: the source's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--step", args->step, "RK4 step (default: rossler 0.01, lorenz 0.005)");
+  cmd->add_option("--transient", args->transient, "RK4 steps discarded first (default 5000)");
+  cmd->add_option("--stride", args->stride,
+                  "RK4 steps between samples (default: rossler 10, lorenz 2)");
+  cmd->add_option("--jarring-threshold", args->jarringThreshold,
+                  "Score above which a transition is jarring")
+      ->capture_default_str();
+  cmd->add_option("--rotation-weight", args->rotationWeight,
+                  "Weight of the joint-rotation term in the score (per radian)")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "Print JSON (the sidecar document plus output paths)");
+  args->positions.addTo(*cmd);
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace chaoreo::cli
