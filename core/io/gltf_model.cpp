@@ -114,7 +114,7 @@ void addAnimation(tinygltf::Model& model, BufferBuilder& buffers, const Clip& cl
   const int joints = clip.skeleton.jointCount();
   for (int j = 0; j < joints; ++j) {
     progress.check();
-    progress.report(static_cast<double>(j) / joints, "animation");
+    progress.report(0.9 * j / joints, "animation");  // formatGltf reports 0.9 when serializing
     values.clear();
     for (const Eigen::Quaterniond& q : motion.rotations(j)) {
       const Eigen::Quaterniond n = q.normalized();

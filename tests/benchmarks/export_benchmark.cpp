@@ -32,8 +32,10 @@ void exportAs(benchmark::State& state, const char* extension, bool mesh) {
   const Clip& clip = tenThousandFrames();
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / (std::string("chaoreo_bench_export") + extension);
+  ExportOptions options;
+  options.mesh = mesh;
   for (auto _ : state) {
-    const ExportResult result = exportClip(clip, out, {.mesh = mesh});
+    const ExportResult result = exportClip(clip, out, options);
     benchmark::DoNotOptimize(result.frames);
   }
   state.counters["frames"] = clip.motion.frameCount();

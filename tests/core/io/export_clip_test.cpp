@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <algorithm>
 #include <filesystem>
 
 #include "core/io/bvh_import.h"
@@ -18,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::corpusFile;
+using testing::exportOptions;
 using testing::worldPositionGap;
 
 class ExportClipTest : public ::testing::Test {
@@ -55,7 +57,11 @@ TEST_F(ExportClipTest, BvhRoundTripReproducesWorldPositionsOfEveryDanceClip) {
 
 TEST_F(ExportClipTest, BvhWithRangeScaleAndRotationOrderMatchesThePreparedClip) {
   const Clip clip = modern();
-  const ExportOptions options{.range = FrameRange{10, 110}, .scale = 0.01, .rotationOrder = "XYZ"};
+  const ExportOptions options = exportOptions([&](ExportOptions& o) {
+    o.range = FrameRange{10, 110};
+    o.scale = 0.01;
+    o.rotationOrder = "XYZ";
+  });
   const fs::path out = dir_ / "range.bvh";
   exportClip(clip, out, options);
   const Clip back = loadBvh(out);
@@ -79,7 +85,8 @@ TEST_F(ExportClipTest, BvhWithRangeScaleAndRotationOrderMatchesThePreparedClip) 
 }
 
 TEST_F(ExportClipTest, ResamplingKeepsTheSpanAndInterpolatesBetweenFrames) {
-  const Clip clip = sliceClip(salsa(), 0, 241);  // 2 s at 120 fps
+  Clip clip = sliceClip(salsa(), 0, 241);
+  clip.motion.setFrameTime(1.0 / 120.0);  // the file's 0.008333 is rounded; make it 2 s exactly
   const Clip half = resampleClip(clip, 60.0);
   ASSERT_EQ(half.motion.frameCount(), 121);
   EXPECT_DOUBLE_EQ(half.motion.frameTime(), 1.0 / 60.0);
@@ -97,7 +104,8 @@ TEST_F(ExportClipTest, ResamplingKeepsTheSpanAndInterpolatesBetweenFrames) {
 TEST_F(ExportClipTest, ZUpClipIsTurnedToYUp) {
   Clip clip = sliceClip(salsa(), 0, 5);
   const double height = clip.skeleton.restHeight();
-  const Clip turned = prepareClipForExport(clip, {.sourceUp = UpAxis::Z});
+  const Clip turned =
+      prepareClipForExport(clip, exportOptions([&](ExportOptions& o) { o.sourceUp = UpAxis::Z; }));
   for (int j = 0; j < clip.skeleton.jointCount(); ++j) {
     const WorldPose a = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 4));
     const WorldPose b =
@@ -109,14 +117,18 @@ TEST_F(ExportClipTest, ZUpClipIsTurnedToYUp) {
 
 TEST_F(ExportClipTest, BadOptionsAndFileTypesAreRefusedWithoutWriting) {
   const Clip clip = sliceClip(salsa(), 0, 10);
-  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.range = FrameRange{5, 5}}),
-               std::invalid_argument);
-  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.range = FrameRange{0, 11}}),
-               std::invalid_argument);
-  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.framesPerSecond = 0.0}), std::invalid_argument);
-  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.scale = -1.0}), std::invalid_argument);
-  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", {.mesh = true}), std::invalid_argument);
-  EXPECT_THROW(exportClip(clip, dir_ / "a.glb", {.rotationOrder = "ZXY"}), std::invalid_argument);
+  const auto emptyRange = exportOptions([](ExportOptions& o) { o.range = FrameRange{5, 5}; });
+  const auto pastTheEnd = exportOptions([](ExportOptions& o) { o.range = FrameRange{0, 11}; });
+  const auto noRate = exportOptions([](ExportOptions& o) { o.framesPerSecond = 0.0; });
+  const auto negativeScale = exportOptions([](ExportOptions& o) { o.scale = -1.0; });
+  const auto mesh = exportOptions([](ExportOptions& o) { o.mesh = true; });
+  const auto order = exportOptions([](ExportOptions& o) { o.rotationOrder = "ZXY"; });
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", emptyRange), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", pastTheEnd), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", noRate), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", negativeScale), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.bvh", mesh), std::invalid_argument);
+  EXPECT_THROW(exportClip(clip, dir_ / "a.glb", order), std::invalid_argument);
   EXPECT_THROW(exportClip(clip, dir_ / "a.fbx"), FileError);
   EXPECT_TRUE(fs::is_empty(dir_));
   EXPECT_THROW(exportClip(clip, dir_ / "missing-folder" / "a.glb"), FileError);

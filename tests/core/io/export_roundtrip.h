@@ -7,10 +7,20 @@
 #include <algorithm>
 #include <string>
 
+#include "core/io/export_options.h"
 #include "core/motion/forward_kinematics.h"
 #include "core/motion/motion.h"
 
 namespace chaoreo::testing {
+
+// Options set field by field (designated initializers that skip optional members trip
+// -Wmissing-field-initializers): exportOptions([](ExportOptions& o) { o.mesh = true; }).
+template <class Set>
+ExportOptions exportOptions(Set set) {
+  ExportOptions options;
+  set(options);
+  return options;
+}
 
 struct PositionGap {
   double worst = 0.0;  // in the expected clip's units

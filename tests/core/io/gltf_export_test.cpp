@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "core/io/assimp_import.h"
@@ -20,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::corpusFile;
+using testing::exportOptions;
 using testing::worldPositionGap;
 
 class GltfExportTest : public ::testing::Test {
@@ -34,12 +36,13 @@ class GltfExportTest : public ::testing::Test {
   fs::path dir_;
 };
 
-Clip salsa(int frames) {
-  return sliceClip(loadBvh(corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh")), 0, frames);
+// The first `frames` frames (or all, if the take is shorter) of a shared dance clip.
+Clip firstFrames(const char* file, int frames) {
+  const Clip clip = loadBvh(corpusFile(file));
+  return sliceClip(clip, 0, std::min(frames, clip.motion.frameCount()));
 }
-Clip modern(int frames) {
-  return sliceClip(loadBvh(corpusFile("cmu-modern-dance-iclone/005_16.bvh")), 0, frames);
-}
+Clip salsa(int frames) { return firstFrames("cmu-salsa-beemsoft/60_10_scaled.bvh", frames); }
+Clip modern(int frames) { return firstFrames("cmu-modern-dance-iclone/005_16.bvh", frames); }
 
 TEST_F(GltfExportTest, ModelHasOneRootNodeJointHierarchyAndTimedChannels) {
   const Clip clip = modern(40);
@@ -97,7 +100,7 @@ class GltfRoundTripTest : public GltfExportTest,
 TEST_P(GltfRoundTripTest, AssimpReimportReproducesWorldPositions) {
   for (const Clip& clip : {salsa(300), modern(300)}) {
     const fs::path out = dir_ / (std::string("clip") + GetParam().format);
-    exportClip(clip, out, {.mesh = GetParam().mesh});
+    exportClip(clip, out, exportOptions([&](ExportOptions& o) { o.mesh = GetParam().mesh; }));
     const Clip back = loadWithAssimp(out);
     EXPECT_NEAR(back.motion.frameTime(), clip.motion.frameTime(), 1e-6);
     const auto gap = worldPositionGap(clip, back);
@@ -110,14 +113,18 @@ INSTANTIATE_TEST_SUITE_P(
     Formats, GltfRoundTripTest,
     ::testing::Values(RoundTripCase{".gltf", false}, RoundTripCase{".glb", false},
                       RoundTripCase{".gltf", true}, RoundTripCase{".glb", true}),
-    [](const auto& info) {
-      return std::string(info.param.format + 1) + (info.param.mesh ? "_mesh" : "");
+    [](const auto& test) {
+      return std::string(test.param.format + 1) + (test.param.mesh ? "_mesh" : "");
     });
 
 TEST_F(GltfExportTest, RoundTripWithRangeRateScaleAndUpAxisMatchesThePreparedClip) {
   const Clip clip = salsa(400);
-  const ExportOptions options{
-      .range = FrameRange{100, 340}, .framesPerSecond = 30.0, .scale = 0.01, .sourceUp = UpAxis::Z};
+  const ExportOptions options = exportOptions([](ExportOptions& o) {
+    o.range = FrameRange{100, 340};
+    o.framesPerSecond = 30.0;
+    o.scale = 0.01;
+    o.sourceUp = UpAxis::Z;
+  });
   const fs::path out = dir_ / "options.glb";
   const ExportResult result = exportClip(clip, out, options);
   EXPECT_EQ(result.frames, 60);  // 239 source frames at 120 fps span 1.99 s: 60 frames at 30 fps
