@@ -1,0 +1,36 @@
+#pragma once
+// What the in-betweening search may do and how it ranks body states (docs/search.md).
+
+#include <optional>
+#include <string_view>
+
+namespace chaoreo {
+
+enum class SearchStrategy {
+  Greedy,           // f = h: what the seed tried; fast, known to wander
+  AStar,            // f = g + h: least-cost path within the successor beam
+  WeightedAStar,    // f = g + w h, w >= 1: at most w times the least cost, far fewer expansions
+};
+std::string_view searchStrategyName(SearchStrategy strategy);                // "greedy", ...
+std::optional<SearchStrategy> parseSearchStrategy(std::string_view name);  // inverse
+
+struct SearchSettings {
+  SearchStrategy strategy = SearchStrategy::WeightedAStar;
+  double weight = 2.0;  // w of weighted A*; ignored otherwise; must be >= 1
+
+  // Successor pruning (SuccessorBeam): at most `beamWidth` successors per expansion, and a
+  // child joint's next state is kept only when P(child = r | parent's next state) >=
+  // minInfluence in the influence diagram (falling back to all of the child's moves when that
+  // would leave none). 0 keeps every move the graphs allow.
+  int beamWidth = 8;
+  double minInfluence = 1e-9;
+
+  // Hard bounds. maxNodes bounds the nodes held in memory at any moment (open + closed); when it
+  // is reached the worst leaf is forgotten SMA*-style (its f is backed up into its parent, which
+  // is re-opened if all its children are forgotten). maxNodes must be >= 2.
+  int maxNodes = 100000;
+  long maxExpansions = 200000;
+  double timeLimitMs = 2000.0;  // wall time; <= 0 means no limit
+};
+
+}  // namespace chaoreo

@@ -1,0 +1,70 @@
+#pragma once
+// The successor rule of the in-betweening search (docs/search.md, "Successors"). The full
+// cross-product of every joint's moves is exponential, so successors are built joint by joint
+// in influence-diagram order (parents first) as a beam of partial body states:
+//  1. a joint's candidate moves are its out-edges in its transition graph whose target can
+//     still reach the joint's goal state (finite heuristic);
+//  2. for a child joint, a move to r is kept only if P(child = r | parent's *new* state) >=
+//     minInfluence in the influence diagram; if that leaves no move for a partial state, all of
+//     its candidate moves are kept (the diagram prunes, it never creates a dead end);
+//  3. each partial state is scored by the strategy's f increment of the joints chosen so far
+//     (greedy: sum d_j; A*: sum w_j + d_j; weighted A*: sum w_j + W d_j, with w_j the edge weight
+//     and d_j the joint's distance to its goal), and only the `beamWidth` best are extended.
+// The result is the beamWidth body states of least f among those the rule allows, best first.
+
+#include <span>
+#include <vector>
+
+#include "core/search/goal_heuristic.h"
+#include "core/search/search_settings.h"
+#include "core/search/search_space.h"
+
+namespace chaoreo {
+
+// Successors in a flat buffer: successor i's state is states[i * activeCount, ...).
+struct SuccessorSet {
+  std::vector<CompactState> states;
+  std::vector<double> costs;       // sum of the edge weights of the move
+  std::vector<double> heuristics;  // h of the successor
+  int size() const { return static_cast<int>(costs.size()); }
+  std::span<const CompactState> state(int i, int activeCount) const {
+    return {states.data() + static_cast<std::size_t>(i) * activeCount,
+            static_cast<std::size_t>(activeCount)};
+  }
+};
+
+class SuccessorBeam {
+ public:
+  // Keeps references: space and heuristic must outlive the beam.
+  SuccessorBeam(const SearchSpace& space, const GoalHeuristic& heuristic,
+                const SearchSettings& settings);
+
+  // Replaces `out` with the successors of `state`, sorted by f increment (best first).
+  void expand(std::span<const CompactState> state, SuccessorSet& out);
+
+ private:
+  struct Candidate {
+    double score;
+    double cost;
+    double heuristic;
+    int partial;
+    CompactState next;
+  };
+  double increment(double weight, double distance) const;
+
+  const SearchSpace& space_;
+  const GoalHeuristic& heuristic_;
+  SearchStrategy strategy_;
+  double weight_;
+  int beamWidth_;
+  double minInfluence_;
+  // Double-buffered partial states (beamWidth rows of activeCount) and their scores.
+  std::vector<CompactState> partials_;
+  std::vector<CompactState> nextPartials_;
+  std::vector<double> scores_, costs_, heuristics_;
+  std::vector<double> nextScores_, nextCosts_, nextHeuristics_;
+  std::vector<Candidate> candidates_;
+  std::vector<char> allowed_;  // scratch marks of the moves the diagram allows, per state
+};
+
+}  // namespace chaoreo
