@@ -1,0 +1,166 @@
+// chaoreo-cli interpolate --model MODEL --from FILE:FRAME --to FILE:FRAME [--frames K]
+// [--strategy greedy|astar|wastar] [--weight W] [--beam B] [--max-nodes N] [--max-expansions E]
+// [--time-ms T] -o OUT.bvh [--json]: fills the gap between two postures by searching the
+// model's grammar (docs/search.md) and writes from-frame, the in-betweens and to-frame as BVH.
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/cli/commands.h"
+#include "core/grammar/model_file.h"
+#include "core/inbetween/state_path_fill.h"
+#include "core/io/bvh_import.h"
+#include "core/io/bvh_writer.h"
+#include "core/search/body_state_search.h"
+
+namespace chaoreo::cli {
+
+namespace {
+
+struct InterpolateArgs {
+  std::string model;
+  std::string from;
+  std::string to;
+  int frames = -1;
+  std::string strategy = "wastar";
+  SearchSettings settings;
+  std::string output;
+  bool json = false;
+  PositionOption positions;
+};
+
+struct FrameRef {
+  std::string file;
+  int frame = 0;
+};
+
+FrameRef parseFrameRef(const std::string& text, const char* option) {
+  const auto colon = text.rfind(':');
+  FrameRef ref;
+  if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {
+    throw std::runtime_error(fmt::format("{} '{}': expected FILE:FRAME", option, text));
+  }
+  ref.file = text.substr(0, colon);
+  const char* begin = text.data() + colon + 1;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(begin, end, ref.frame);
+  if (ec != std::errc() || ptr != end || ref.frame < 0) {
+    throw std::runtime_error(fmt::format("{} '{}': the frame must be a non-negative integer", option, text));
+  }
+  return ref;
+}
+
+Clip loadChecked(const FrameRef& ref, const GrammarModel& model, const PositionOption& positions) {
+  Clip clip = loadBvh(ref.file, {.positionConvention = positions.convention()});
+  if (ref.frame >= clip.motion.frameCount()) {
+    throw std::runtime_error(fmt::format("{}: frame {} is out of range (the clip has frames 0..{})",
+                                         ref.file, ref.frame, clip.motion.frameCount() - 1));
+  }
+  if (const auto difference = firstDifference(clip.skeleton, model.skeleton())) {
+    throw std::runtime_error(
+        fmt::format("{}: the skeleton differs from the model's: {}", ref.file, *difference));
+  }
+  return clip;
+}
+
+void run(InterpolateArgs& args) {
+  args.settings.strategy = *parseSearchStrategy(args.strategy);  // CLI11 checked membership
+  const GrammarModel model = loadGrammarModel(args.model);
+  const FrameRef fromRef = parseFrameRef(args.from, "--from");
+  const FrameRef toRef = parseFrameRef(args.to, "--to");
+  const Clip from = loadChecked(fromRef, model, args.positions);
+  const Clip to = loadChecked(toRef, model, args.positions);
+  const Skeleton& skeleton = from.skeleton;
+
+  BodyStateSearch search{.model = &model,
+                         .start = model.snapPosture(from.motion.posture(skeleton, fromRef.frame)),
+                         .goal = model.snapPosture(to.motion.posture(skeleton, toRef.frame)),
+                         .settings = args.settings};
+  const SearchResult result = search.run();
+  const int frames = args.frames >= 0 ? args.frames : result.naturalFrames();
+
+  // Neighbours of both ends, where they exist, give the root its velocity (RootPath::Hermite).
+  const bool hasBefore = fromRef.frame > 0;
+  const bool hasAfter = toRef.frame + 1 < to.motion.frameCount();
+  const int first = hasBefore ? 1 : 0;
+  Motion motion(skeleton, first + frames + 2 + (hasAfter ? 1 : 0), from.motion.frameTime());
+  if (hasBefore) motion.setPosture(0, from.motion.posture(skeleton, fromRef.frame - 1));
+  motion.setPosture(first, from.motion.posture(skeleton, fromRef.frame));
+  const Gap gap{.before = first, .after = first + frames + 1};
+  motion.setPosture(gap.after, to.motion.posture(skeleton, toRef.frame));
+  if (hasAfter) motion.setPosture(gap.after + 1, to.motion.posture(skeleton, toRef.frame + 1));
+  motion.makeSignContinuous();
+  fillGapFromStatePath(model, result.path, motion, gap);
+
+  Clip whole;
+  whole.name = "interpolation";
+  whole.skeleton = skeleton;
+  whole.motion = std::move(motion);
+  const Clip out = sliceClip(whole, gap.before, gap.after + 1);
+  saveBvh(args.output, out);
+
+  if (args.json) {
+    std::cout << nlohmann::json{{"reached_goal", result.reachedGoal},
+                                {"stop", searchStopName(result.stop)},
+                                {"reason", result.reason},
+                                {"frames", frames},
+                                {"natural_frames", result.naturalFrames()},
+                                {"path_states", result.path.size()},
+                                {"cost", result.cost},
+                                {"remaining_heuristic", result.remainingHeuristic},
+                                {"expansions", result.expansions},
+                                {"generated", result.generated},
+                                {"forgotten", result.forgotten},
+                                {"peak_nodes", result.peakNodes},
+                                {"ms", result.milliseconds},
+                                {"output", args.output}}
+                     .dump(2)
+              << "\n";
+    return;
+  }
+  fmt::print("{}: {} ({}), {} in-between frames (natural {}), cost {:.3f}, {} expansions, "
+             "peak {} nodes, {:.1f} ms; wrote {}\n",
+             result.reachedGoal ? "reached the goal" : "did not reach the goal",
+             searchStopName(result.stop), result.reason, frames, result.naturalFrames(),
+             result.cost, result.expansions, result.peakNodes, result.milliseconds, args.output);
+}
+
+}  // namespace
+
+void addInterpolateCommand(CLI::App& app) {
+  auto args = std::make_shared<InterpolateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "interpolate", "Fill the gap between two postures by searching a trained grammar");
+  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--from", args->from, "Start posture, FILE:FRAME (frames from 0)")->required();
+  cmd->add_option("--to", args->to, "Goal posture, FILE:FRAME")->required();
+  cmd->add_option("--frames", args->frames,
+                  "In-between frames to write (default: the path's natural length)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--strategy", args->strategy, "greedy|astar|wastar")
+      ->check(CLI::IsMember({"greedy", "astar", "wastar"}))
+      ->capture_default_str();
+  cmd->add_option("--weight", args->settings.weight, "Weight of h in weighted A* (>= 1)")
+      ->capture_default_str();
+  cmd->add_option("--beam", args->settings.beamWidth, "Successors kept per expansion")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-nodes", args->settings.maxNodes, "Most search nodes held in memory")
+      ->capture_default_str();
+  cmd->add_option("--max-expansions", args->settings.maxExpansions, "Expansion budget")
+      ->capture_default_str();
+  cmd->add_option("--time-ms", args->settings.timeLimitMs, "Wall-time budget in ms (0 = none)")
+      ->capture_default_str();
+  cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
+  cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
+  args->positions.addTo(*cmd);
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace chaoreo::cli
