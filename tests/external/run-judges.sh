@@ -131,33 +131,34 @@ fi
 
 # ---- exports (issue 8) ----------------------------------------------------------------------
 if "$cli" --help 2>/dev/null | grep -qE '^ +export +'; then
-  name="$(basename "$salsa" .bvh)"
-  exports=("$out/export_$name.bvh" "$out/export_$name.gltf" "$out/export_${name}_mesh.gltf"
-           "$out/export_${name}_mesh.glb")
-  "$cli" export "$salsa" -o "${exports[0]}" || fail "chaoreo-cli export to BVH"
-  "$cli" export "$salsa" -o "${exports[1]}" || fail "chaoreo-cli export to glTF"
-  "$cli" export "$salsa" -o "${exports[2]}" --mesh || fail "chaoreo-cli export to glTF --mesh"
-  "$cli" export "$salsa" -o "${exports[3]}" --mesh || fail "chaoreo-cli export to GLB --mesh"
-  if command -v blender >/dev/null; then
-    for exported in "${exports[@]}"; do
-      [ -f "$exported" ] || continue
-      label="blender $(basename "$exported") vs fk of the source"
-      extra=()
-      case "$exported" in *.gltf|*.glb) extra=(--allow-missing-end-sites) ;; esac
-      if blender_fk "$exported" "$exported.json"; then
-        compare "$exported.json" "$salsa" "$label" "${extra[@]}"
-      else fail "blender import of $exported"; fi
-    done
-  else
-    skip "Blender checks of exports: blender is not installed"
-  fi
-  if three_ready && [ -f "${exports[0]}" ]; then
-    if three_fk "${exports[0]}" "$out/three_export.json"; then
-      compare "$out/three_export.json" "$salsa" "three.js $(basename "${exports[0]}") vs fk of the source"
-    else fail "three.js parse of ${exports[0]}"; fi
-  else
-    skip "three.js check of the exported BVH"
-  fi
+  # A salsa clip (zero root OFFSET: the position conventions agree) and a modern-dance clip
+  # (hip height in the root OFFSET, additive deltas in its channels).
+  for source in "$salsa" "$modern"; do
+    name="$(basename "$source" .bvh)"
+    exports=("$out/export_$name.bvh" "$out/export_$name.gltf" "$out/export_${name}_mesh.gltf"
+             "$out/export_${name}_mesh.glb")
+    "$cli" export "$source" -o "${exports[0]}" >/dev/null || fail "chaoreo-cli export $name to BVH"
+    "$cli" export "$source" -o "${exports[1]}" >/dev/null || fail "chaoreo-cli export $name to glTF"
+    "$cli" export "$source" -o "${exports[2]}" --mesh >/dev/null || fail "chaoreo-cli export $name to glTF --mesh"
+    "$cli" export "$source" -o "${exports[3]}" --mesh >/dev/null || fail "chaoreo-cli export $name to GLB --mesh"
+    if command -v blender >/dev/null; then
+      for exported in "${exports[@]}"; do
+        [ -f "$exported" ] || continue
+        if blender_fk "$exported" "$exported.json"; then
+          compare "$exported.json" "$source" "blender $(basename "$exported") vs fk of the source"
+        else fail "blender import of $exported"; fi
+      done
+    else
+      skip "Blender checks of the exports of $name: blender is not installed"
+    fi
+    if three_ready && [ -f "${exports[0]}" ]; then
+      if three_fk "${exports[0]}" "$out/three_export_$name.json"; then
+        compare "$out/three_export_$name.json" "$source" "three.js $(basename "${exports[0]}") vs fk of the source"
+      else fail "three.js parse of ${exports[0]}"; fi
+    else
+      skip "three.js check of the exported BVH of $name"
+    fi
+  done
 else
   skip "export checks: '$cli export' does not exist yet (issue 8)"
 fi
