@@ -14,7 +14,7 @@ packages=(
 )
 if [ "${CHAOREO_WITH_CHECKERS:-0}" = 1 ]; then
   # External judges used by the conformance scripts (tests/external): Node for gltf-validator and three.js.
-  packages+=(nodejs npm)
+  packages+=(nodejs npm blender python3-numpy)  # blender: tests/external/run-judges.sh
 fi
 
 missing=()
