@@ -13,11 +13,8 @@ std::optional<ChaoticSystemKind> chaoticSystemFromName(std::string_view name) {
 }
 
 Eigen::Vector3d ChaoticSystem::derivative(const Eigen::Vector3d& s) const {
-  const auto [p0, p1, p2] = parameters;
-  if (kind == ChaoticSystemKind::Rossler) {
-    return {-s.y() - s.z(), s.x() + p0 * s.y(), p1 + s.z() * (s.x() - p2)};
-  }
-  return {p0 * (s.y() - s.x()), s.x() * (p1 - s.z()) - s.y(), s.x() * s.y() - p2 * s.z()};
+  return kind == ChaoticSystemKind::Rossler ? rosslerFlow(parameters, s)
+                                            : lorenzFlow(parameters, s);
 }
 
 ChaoticSystem rosslerBradleyStuart() {

@@ -25,6 +25,14 @@ struct ChaoticSystem {
   Eigen::Vector3d derivative(const Eigen::Vector3d& state) const;
 };
 
+// The two flows as inline functions, so the integrator's inner loop can inline them.
+inline Eigen::Vector3d rosslerFlow(const std::array<double, 3>& p, const Eigen::Vector3d& s) {
+  return {-s.y() - s.z(), s.x() + p[0] * s.y(), p[1] + s.z() * (s.x() - p[2])};
+}
+inline Eigen::Vector3d lorenzFlow(const std::array<double, 3>& p, const Eigen::Vector3d& s) {
+  return {p[0] * (s.y() - s.x()), s.x() * (p[1] - s.z()) - s.y(), s.x() * s.y() - p[2] * s.z()};
+}
+
 // Rössler a = 0.398, b = 2, c = 4: the values usually quoted for Bradley & Stuart (1998).
 ChaoticSystem rosslerBradleyStuart();
 // Rössler a = 0.2, b = 0.2, c = 5.7: the classic spiral attractor.

@@ -32,11 +32,10 @@ bool convexPolygonContains(const Polygon2& polygon, const Eigen::Vector2d& p, do
   return true;
 }
 
-Polygon2 clipByHalfPlane(const Polygon2& polygon, const Eigen::Vector2d& anchor,
-                         const Eigen::Vector2d& normal) {
-  Polygon2 out;
+void clipByHalfPlane(const Polygon2& polygon, const Eigen::Vector2d& anchor,
+                     const Eigen::Vector2d& normal, Polygon2& out) {
+  out.clear();
   const std::size_t n = polygon.size();
-  out.reserve(n + 1);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& a = polygon[i];
     const Eigen::Vector2d& b = polygon[(i + 1) % n];
@@ -47,7 +46,14 @@ Polygon2 clipByHalfPlane(const Polygon2& polygon, const Eigen::Vector2d& anchor,
       out.push_back(a + (b - a) * (da / (da - db)));
     }
   }
-  return out.size() >= 3 ? out : Polygon2{};
+  if (out.size() < 3) out.clear();
+}
+
+Polygon2 clipByHalfPlane(const Polygon2& polygon, const Eigen::Vector2d& anchor,
+                         const Eigen::Vector2d& normal) {
+  Polygon2 out;
+  clipByHalfPlane(polygon, anchor, normal, out);
+  return out;
 }
 
 Polygon2 boxPolygon(const Box2& box) {

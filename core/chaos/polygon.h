@@ -27,8 +27,12 @@ bool convexPolygonContains(const Polygon2& polygon, const Eigen::Vector2d& p,
                            double tolerance = 0.0);
 
 // The part of convex `polygon` where (p - anchor) . normal <= 0 (Sutherland–Hodgman, one edge).
+// Empty when less than a triangle remains.
 Polygon2 clipByHalfPlane(const Polygon2& polygon, const Eigen::Vector2d& anchor,
                          const Eigen::Vector2d& normal);
+// The same into `out` (cleared first; reuses its storage), for loops that clip many times.
+void clipByHalfPlane(const Polygon2& polygon, const Eigen::Vector2d& anchor,
+                     const Eigen::Vector2d& normal, Polygon2& out);
 
 // The four corners of `box`, counter-clockwise from min.
 Polygon2 boxPolygon(const Box2& box);

@@ -20,18 +20,46 @@ IntegrationSettings defaultIntegrationSettings(ChaoticSystemKind kind) {
   return {.step = 0.01, .transientSteps = 5000, .stride = 10};
 }
 
-Eigen::Vector3d rk4Step(const ChaoticSystem& system, const Eigen::Vector3d& state, double h) {
-  const Eigen::Vector3d k1 = system.derivative(state);
-  const Eigen::Vector3d k2 = system.derivative(state + 0.5 * h * k1);
-  const Eigen::Vector3d k3 = system.derivative(state + 0.5 * h * k2);
-  const Eigen::Vector3d k4 = system.derivative(state + h * k3);
+namespace {
+
+// One RK4 step of `flow(parameters, state)`; a template so the flow inlines into the loop.
+template <class Flow>
+Eigen::Vector3d rk4StepOf(Flow flow, const std::array<double, 3>& p, const Eigen::Vector3d& state,
+                          double h) {
+  const Eigen::Vector3d k1 = flow(p, state);
+  const Eigen::Vector3d k2 = flow(p, state + 0.5 * h * k1);
+  const Eigen::Vector3d k3 = flow(p, state + 0.5 * h * k2);
+  const Eigen::Vector3d k4 = flow(p, state + h * k3);
   return state + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+template <class Flow>
+Eigen::Vector3d advanceOf(Flow flow, const std::array<double, 3>& p, Eigen::Vector3d state,
+                          double h, int steps) {
+  for (int i = 0; i < steps; ++i) state = rk4StepOf(flow, p, state, h);
+  return state;
+}
+
+constexpr auto kRossler = [](const std::array<double, 3>& p, const Eigen::Vector3d& s) {
+  return rosslerFlow(p, s);
+};
+constexpr auto kLorenz = [](const std::array<double, 3>& p, const Eigen::Vector3d& s) {
+  return lorenzFlow(p, s);
+};
+
+}  // namespace
+
+Eigen::Vector3d rk4Step(const ChaoticSystem& system, const Eigen::Vector3d& state, double h) {
+  return system.kind == ChaoticSystemKind::Rossler
+             ? rk4StepOf(kRossler, system.parameters, state, h)
+             : rk4StepOf(kLorenz, system.parameters, state, h);
 }
 
 Eigen::Vector3d advance(const ChaoticSystem& system, Eigen::Vector3d state, double step,
                         int steps) {
-  for (int i = 0; i < steps; ++i) state = rk4Step(system, state, step);
-  return state;
+  return system.kind == ChaoticSystemKind::Rossler
+             ? advanceOf(kRossler, system.parameters, state, step, steps)
+             : advanceOf(kLorenz, system.parameters, state, step, steps);
 }
 
 std::vector<Eigen::Vector3d> sampleTrajectory(const ChaoticSystem& system,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
+#include <utility>
 
 namespace chaoreo {
 
@@ -64,9 +65,11 @@ VoronoiCells buildVoronoiCells(const std::vector<Eigen::Vector2d>& points, const
   result.box = box;
   result.cells.resize(points.size());
   const Polygon2 boxCorners = boxPolygon(box);
+  Polygon2 polygon;
+  Polygon2 clipped;
   for (const auto& cell : diagram.cells()) {
     const std::size_t site = cell.source_index();
-    Polygon2 polygon = boxCorners;
+    polygon = boxCorners;
     const auto* edge = cell.incident_edge();
     if (edge == nullptr) {  // the only distinct site: its cell is the whole box
       result.cells[site] = boxCorners;
@@ -77,10 +80,11 @@ VoronoiCells buildVoronoiCells(const std::vector<Eigen::Vector2d>& points, const
       const Eigen::Vector2d& a = points[site];
       const Eigen::Vector2d& b = points[neighbour];
       // Keep the side nearer a: (p - midpoint) . (b - a) <= 0.
-      polygon = clipByHalfPlane(polygon, 0.5 * (a + b), b - a);
+      clipByHalfPlane(polygon, 0.5 * (a + b), b - a, clipped);
+      std::swap(polygon, clipped);
       edge = edge->next();
     } while (edge != cell.incident_edge() && !polygon.empty());
-    result.cells[site] = std::move(polygon);
+    result.cells[site] = polygon;
   }
   return result;
 }
