@@ -17,13 +17,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CommandResult {
   int status = -1;
   std::string output;  // stdout and stderr together
 };
 
-Run runCommand(const std::string& command) {
-  Run run;
+CommandResult runCommand(const std::string& command) {
+  CommandResult run;
   FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buffer{};
@@ -51,7 +51,7 @@ class ExportCli : public ::testing::Test {
 };
 
 TEST_F(ExportCli, ExportsARangeAtAChosenRateAsJson) {
-  const Run run =
+  const CommandResult run =
       runCommand(std::string(CHAOREO_CLI) + " export " + quoted(input_) + " -o " +
                  quoted(dir_ / "out.glb") + " --range 10:69 --fps 30 --scale 0.01 --mesh --json");
   ASSERT_EQ(run.status, 0) << run.output;
@@ -63,8 +63,9 @@ TEST_F(ExportCli, ExportsARangeAtAChosenRateAsJson) {
 }
 
 TEST_F(ExportCli, BvhExportRereadsWithTheChosenFramesAndOrder) {
-  const Run run = runCommand(std::string(CHAOREO_CLI) + " export " + quoted(input_) + " -o " +
-                             quoted(dir_ / "out.bvh") + " --range 5:14 --rotation-order ZYX");
+  const CommandResult run =
+      runCommand(std::string(CHAOREO_CLI) + " export " + quoted(input_) + " -o " +
+                 quoted(dir_ / "out.bvh") + " --range 5:14 --rotation-order ZYX");
   ASSERT_EQ(run.status, 0) << run.output;
   const chaoreo::Clip clip = chaoreo::loadBvh(dir_ / "out.bvh");
   EXPECT_EQ(clip.motion.frameCount(), 10);
@@ -74,13 +75,13 @@ TEST_F(ExportCli, BvhExportRereadsWithTheChosenFramesAndOrder) {
 
 TEST_F(ExportCli, BadRangeAndUnknownFormatFailWithAMessage) {
   const std::string base = std::string(CHAOREO_CLI) + " export " + quoted(input_) + " -o ";
-  const Run range = runCommand(base + quoted(dir_ / "a.glb") + " --range 50:10");
+  const CommandResult range = runCommand(base + quoted(dir_ / "a.glb") + " --range 50:10");
   EXPECT_EQ(range.status, 1);
   EXPECT_NE(range.output.find("range"), std::string::npos) << range.output;
-  const Run format = runCommand(base + quoted(dir_ / "a.obj"));
+  const CommandResult format = runCommand(base + quoted(dir_ / "a.obj"));
   EXPECT_EQ(format.status, 1);
   EXPECT_NE(format.output.find("a.obj"), std::string::npos) << format.output;
-  const Run mesh = runCommand(base + quoted(dir_ / "a.bvh") + " --mesh");
+  const CommandResult mesh = runCommand(base + quoted(dir_ / "a.bvh") + " --mesh");
   EXPECT_EQ(mesh.status, 1);
   EXPECT_TRUE(fs::is_empty(dir_));
 }
@@ -93,8 +94,9 @@ TEST_F(ExportCli, KhronosValidatorFindsNoErrorInAnyDanceClipExport) {
   if (!fs::exists(judge / "node_modules" / "gltf-validator")) {
     GTEST_SKIP() << "gltf-validator is not installed: run " << (judge / "setup.sh").string();
   }
-  const Run run = runCommand(quoted(judge / "validate-corpus.sh") + " " + CHAOREO_CLI + " " +
-                             quoted(chaoreo::testing::corpusRoot()) + " " + quoted(dir_));
+  const CommandResult run =
+      runCommand(quoted(judge / "validate-corpus.sh") + " " + CHAOREO_CLI + " " +
+                 quoted(chaoreo::testing::corpusRoot()) + " " + quoted(dir_));
   EXPECT_EQ(run.status, 0) << run.output;
   EXPECT_NE(run.output.find("files valid"), std::string::npos) << run.output;
 }
