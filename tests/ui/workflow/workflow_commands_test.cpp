@@ -132,7 +132,11 @@ class WorkflowCommandsTest : public QObject {
     QUndoStack stack;
     WorkflowSession session(&stack);
     session.setSourceClip(0, danceClip());
-    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
+    // A low jarring threshold, so that this short clip has several jarring seams.
+    VariationParameters p;
+    p.perturbation = Eigen::Vector3d(1.5, 0, 0);
+    p.jarringThreshold = 0.01;
+    stack.push(new GenerateVariationCommand(&session, generateVariation(*danceClip(), 0, p, "v")));
     const auto& transitions = session.variation(0).variation.transitions;
     std::vector<int> jarring;
     for (const auto& t : transitions) {
