@@ -121,12 +121,13 @@ Clip clipFromBvh(const BvhDocument& doc, const BvhImportOptions& options) {
       previous = q;
     }
     if (motion.hasTranslation(j)) {
+      // Replace: axes without a channel are 0, as in Blender's importer (bvh_loc - rest_head).
       const Eigen::Vector3d offset = skeleton.joints[j].offset;
       auto translations = motion.translations(j);
       row = doc.values.data();
       for (int f = 0; f < doc.frameCount; ++f, row += stride) {
         translations[f] = additive ? Eigen::Vector3d(offset + positionChannels(c, row, Eigen::Vector3d::Zero()))
-                                   : positionChannels(c, row, offset);
+                                   : positionChannels(c, row, Eigen::Vector3d::Zero());
       }
     }
   }

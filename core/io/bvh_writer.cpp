@@ -100,13 +100,21 @@ BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options) {
     }
     for (Joint& j : doc.skeleton.joints) j.channels = withRotationOrder(j.channels, order);
   }
+  // Readers disagree on position channels (docs/bvh.md): write the whole local translation
+  // in the channels and 0 in OFFSET on those axes, so that additive and replace readers
+  // (three.js, Blender) place the joint in the same spot.
+  for (int j = 0; j < doc.skeleton.jointCount(); ++j) {
+    for (Channel c : doc.skeleton.joints[j].channels) {
+      if (isPosition(c)) doc.skeleton.joints[j].offset[axisOf(c)] = 0.0;
+    }
+  }
+  doc.skeleton.positionConvention = PositionConvention::Additive;
   const Skeleton& s = doc.skeleton;
   const Motion& motion = clip.motion;
   doc.frameCount = motion.frameCount();
   doc.frameTime = motion.frameTime();
   const std::size_t stride = static_cast<std::size_t>(s.channelCount());
   doc.values.assign(stride * static_cast<std::size_t>(doc.frameCount), 0.0);
-  const bool additive = s.positionConvention == PositionConvention::Additive;
 
   int column = 0;
   for (int j = 0; j < s.jointCount(); ++j) {
@@ -120,7 +128,7 @@ BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options) {
       if (isPosition(c)) {
         for (int f = 0; f < doc.frameCount; ++f) {
           const Eigen::Vector3d t = motion.localTranslation(clip.skeleton, j, f);
-          const double v = additive ? t[axisOf(c)] - joint.offset[axisOf(c)] : t[axisOf(c)];
+          const double v = t[axisOf(c)];  // OFFSET is 0 on this axis (above)
           doc.values[static_cast<std::size_t>(f) * stride + col] = v;
         }
       } else if (rotationCount < 3) {

@@ -138,5 +138,32 @@ Frame Time: 0.0333333
   expectNear(pose.endSitePositions[0], {5, 109, 0});
 }
 
+// Position channels on one axis only: under "replace" the other axes are 0 (Blender's
+// importer: location = channels - rest head), under "additive" they keep the OFFSET.
+TEST(ForwardKinematics, PartialPositionChannels) {
+  constexpr const char* kPartial = R"(HIERARCHY
+ROOT hips
+{
+  OFFSET 1 2 3
+  CHANNELS 4 Yposition Zrotation Yrotation Xrotation
+  End Site
+  {
+    OFFSET 0 1 0
+  }
+}
+MOTION
+Frames: 1
+Frame Time: 0.1
+10 0 0 0
+)";
+  const BvhDocument doc = parseBvh(kPartial, "partial.bvh");
+  const Clip replace = clipFromBvh(doc, {.positionConvention = PositionConvention::Replace});
+  expectNear(forwardKinematics(replace.skeleton, replace.motion.posture(replace.skeleton, 0)).jointPositions[0],
+             {0, 10, 0});
+  const Clip additive = clipFromBvh(doc, {.positionConvention = PositionConvention::Additive});
+  expectNear(forwardKinematics(additive.skeleton, additive.motion.posture(additive.skeleton, 0)).jointPositions[0],
+             {1, 12, 3});
+}
+
 }  // namespace
 }  // namespace chaoreo
