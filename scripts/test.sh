@@ -4,6 +4,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
+# The Khronos glTF validator (npm, pinned) judges our glTF exports in the suite; without node
+# or the npm registry its test skips and says so.
+if command -v node >/dev/null && command -v npm >/dev/null; then
+  tests/external/gltf/setup.sh || echo "test.sh: gltf-validator not installed; its test will skip" >&2
+fi
 preset=${CHAOREO_PRESET:-ci}
 cmake --preset "$preset"
 cmake --build --preset "$preset" -j"$(nproc)"
