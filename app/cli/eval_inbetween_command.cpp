@@ -32,6 +32,8 @@ struct EvalArgs {
   std::string strategy = "wastar";
   SearchSettings settings;
   std::string root = "hermite";
+  bool freeLength = false;
+  double plantTolerance = PathFillOptions{}.plantTolerance;
   TrainingOptions training;
   bool json = false;
   PositionOption positions;
@@ -62,6 +64,7 @@ void run(EvalArgs& args) {
 
   PathFillOptions fillOptions;
   fillOptions.root = args.root == "linear" ? RootPath::Linear : RootPath::Hermite;
+  fillOptions.plantTolerance = args.plantTolerance;
   long expansions = 0;
   int peakNodes = 0;
   const auto chaoreoFill = [&](Motion& motion, const Gap& gap) {
@@ -70,6 +73,8 @@ void run(EvalArgs& args) {
                            .start = model.snapPosture(motion.posture(skeleton, gap.before)),
                            .goal = model.snapPosture(motion.posture(skeleton, gap.after)),
                            .settings = args.settings};
+    // The model was trained at the evaluation's rate: one step per frame, target included.
+    if (!args.freeLength) search.settings.exactSteps = gap.length() + 1;
     const SearchResult result = search.run();
     expansions += result.expansions;
     peakNodes = std::max(peakNodes, result.peakNodes);
@@ -155,6 +160,11 @@ void addEvalInbetweenCommand(CLI::App& app) {
   cmd->add_option("--root", args->root, "Root translation across the gap: hermite|linear")
       ->check(CLI::IsMember({"hermite", "linear"}))
       ->capture_default_str();
+  cmd->add_option("--plant-tolerance", args->plantTolerance,
+                  "Pin feet planted at both ends within this fraction of body height (0 = off)")
+      ->capture_default_str();
+  cmd->add_flag("--free-length", args->freeLength,
+                "Let the search choose the path length (default: exactly the gap's frames)");
   cmd->add_option("--error-deg", args->training.vocabulary.errorBoundDeg,
                   "Vocabulary error bound for training, degrees")
       ->capture_default_str();

@@ -26,6 +26,7 @@ struct InterpolateArgs {
   std::string from;
   std::string to;
   int frames = -1;
+  bool freeLength = false;
   std::string strategy = "wastar";
   SearchSettings settings;
   std::string output;
@@ -80,6 +81,7 @@ void run(InterpolateArgs& args) {
                          .start = model.snapPosture(from.motion.posture(skeleton, fromRef.frame)),
                          .goal = model.snapPosture(to.motion.posture(skeleton, toRef.frame)),
                          .settings = args.settings};
+  if (args.frames >= 0 && !args.freeLength) search.settings.exactSteps = args.frames + 1;
   const SearchResult result = search.run();
   const int frames = args.frames >= 0 ? args.frames : result.naturalFrames();
 
@@ -109,6 +111,7 @@ void run(InterpolateArgs& args) {
                                 {"reason", result.reason},
                                 {"frames", frames},
                                 {"natural_frames", result.naturalFrames()},
+                                {"exact_length", result.exactLength},
                                 {"path_states", result.path.size()},
                                 {"cost", result.cost},
                                 {"remaining_heuristic", result.remainingHeuristic},
@@ -143,6 +146,8 @@ void addInterpolateCommand(CLI::App& app) {
   cmd->add_option("--frames", args->frames,
                   "In-between frames to write (default: the path's natural length)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--free-length", args->freeLength,
+                "With --frames: let the search choose the path length and resample it");
   cmd->add_option("--strategy", args->strategy, "greedy|astar|wastar")
       ->check(CLI::IsMember({"greedy", "astar", "wastar"}))
       ->capture_default_str();

@@ -84,10 +84,15 @@ bool solveLegIk(const Skeleton& skeleton, const LegChain& chain, const Eigen::Ve
   const Eigen::Quaterniond hipWorld = (swing * hipTurn * pose.jointRotations[chain.hip]).normalized();
   const Eigen::Quaterniond kneeWorld =
       (swing * hipTurn * kneeTurn * pose.jointRotations[chain.knee]).normalized();
-  posture.rotations[chain.hip] = (parentWorld.conjugate() * hipWorld).normalized();
-  posture.rotations[chain.knee] = (hipWorld.conjugate() * kneeWorld).normalized();
-  posture.rotations[chain.ankle] =
-      (kneeWorld.conjugate() * pose.jointRotations[chain.ankle]).normalized();
+  // Keep each local rotation on the same side (sign) as before, so tracks stay sign-continuous.
+  const auto keepSign = [&](int joint, Eigen::Quaterniond q) {
+    q.normalize();
+    if (q.dot(posture.rotations[joint]) < 0.0) q.coeffs() = -q.coeffs();
+    posture.rotations[joint] = q;
+  };
+  keepSign(chain.hip, parentWorld.conjugate() * hipWorld);
+  keepSign(chain.knee, hipWorld.conjugate() * kneeWorld);
+  keepSign(chain.ankle, kneeWorld.conjugate() * pose.jointRotations[chain.ankle]);
   return true;
 }
 

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "core/search/bounded_node_store.h"
 #include "core/search/goal_heuristic.h"
 #include "core/search/search_space.h"
 #include "core/search/successor_beam.h"
+#include "core/search/synchronised_heuristic.h"
 
 namespace chaoreo {
 
@@ -25,6 +28,9 @@ void validate(const BodyStateSearch& job) {
   if (s.beamWidth < 1) throw std::invalid_argument("search: the beam width must be >= 1");
   if (s.maxNodes < 2) throw std::invalid_argument("search: the node bound must be >= 2");
   if (s.maxExpansions < 0) throw std::invalid_argument("search: the expansion budget is negative");
+  if (s.exactSteps < 0 || s.exactSteps > 65535) {
+    throw std::invalid_argument("search: the exact length must lie in 0..65535 steps");
+  }
 }
 
 double priority(const SearchSettings& s, double g, double h) {
@@ -50,20 +56,63 @@ SearchResult BodyStateSearch::run() const {
   const auto began = Clock::now();
   const SearchSpace space(*model, start, goal);
   const GoalHeuristic heuristic(space);
-  SuccessorBeam beam(space, heuristic, settings);
-  BoundedNodeStore store(settings.maxNodes, space.activeCount());
+  const int activeCount = space.activeCount();
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  // The synchronised heuristic is used when the start can reach the goal within its horizon;
+  // otherwise (or with horizon 0) the plain Dijkstra sum ranks and guides alone.
+  const int target = settings.exactSteps;
+  std::optional<SynchronisedHeuristic> synchronised;
+  if ((settings.horizon > 0 || target > 0) && heuristic.firstUnreachableJoint(space.start()) < 0) {
+    synchronised.emplace(space, std::max(settings.horizon, target));
+  }
+  // With an exact length the depth is part of the state (the last entry of a stored state).
+  bool exact = target > 0 && synchronised.has_value();
+  if (exact) {
+    double h = 0.0;
+    for (int a = 0; a < activeCount; ++a) h += synchronised->exact(a, target, space.start()[a]);
+    exact = h < kInfinity;
+  }
+  if (synchronised && !exact && (*synchronised)(space.start()).h == kInfinity) synchronised.reset();
+  const int width = activeCount + (exact ? 1 : 0);
+  const auto jointsOf = [&](std::span<const CompactState> state) { return state.first(activeCount); };
+  const auto depthOf = [&](std::span<const CompactState> state) { return exact ? state[activeCount] : 0; };
+  // h and the relaxed plan's length (steps left) of a stored state.
+  const auto estimate = [&](std::span<const CompactState> state) -> SynchronisedHeuristic::Value {
+    const auto joints = jointsOf(state);
+    if (exact) {
+      const int left = target - depthOf(state);
+      if (left < 0) return {kInfinity, 0};
+      double h = 0.0;
+      for (int a = 0; a < activeCount && h < kInfinity; ++a) h += synchronised->exact(a, left, joints[a]);
+      return {h, left};
+    }
+    if (synchronised) {
+      const auto v = (*synchronised)(joints);
+      if (v.h < kInfinity) return v;
+    }
+    return {heuristic(joints), 0};
+  };
+  const auto isGoal = [&](std::span<const CompactState> state) {
+    return equalStates(jointsOf(state), space.goal()) && (!exact || depthOf(state) == target);
+  };
+  SuccessorBeam beam(space, heuristic, settings, synchronised ? &*synchronised : nullptr);
+  BoundedNodeStore store(settings.maxNodes, width);
+  std::vector<CompactState> startState(space.start().begin(), space.start().end());
+  if (exact) startState.push_back(0);
+  std::vector<CompactState> successorState(static_cast<std::size_t>(width));
   const auto elapsedMs = [&] {
     return std::chrono::duration<double, std::milli>(Clock::now() - began).count();
   };
 
   SearchResult result;
-  const double h0 = heuristic(space.start());
+  const double h0 = estimate(startState).h;
+  result.exactLength = exact;
   result.startHeuristic = h0;
   const auto finish = [&](int last, SearchStop stop, std::string reason) {
     std::vector<int> chain;
     for (int id = last; id >= 0; id = store.node(id).parent) chain.push_back(id);
     std::reverse(chain.begin(), chain.end());
-    for (int id : chain) result.path.push_back(space.expand(store.state(id)));
+    for (int id : chain) result.path.push_back(space.expand(jointsOf(store.state(id))));
     result.cost = store.node(last).g;
     result.remainingHeuristic = store.node(last).h;
     result.stop = stop;
@@ -75,7 +124,7 @@ SearchResult BodyStateSearch::run() const {
     return result;
   };
 
-  const int startId = store.add(space.start(), -1, 0.0, h0, priority(settings, 0.0, h0));
+  const int startId = store.add(startState, -1, 0.0, h0, priority(settings, 0.0, h0));
   store.node(startId).pinned = true;
   if (const int a = heuristic.firstUnreachableJoint(space.start()); a >= 0) {
     const int j = space.joint(a);
@@ -84,7 +133,7 @@ SearchResult BodyStateSearch::run() const {
                               "transition graph",
                               model->skeleton().joints[j].name, goal[j], start[j]));
   }
-  if (equalStates(space.start(), space.goal())) {
+  if (isGoal(startState)) {
     return finish(startId, SearchStop::ReachedGoal, "the start is the goal");
   }
 
@@ -101,7 +150,6 @@ SearchResult BodyStateSearch::run() const {
   const bool goalAtGeneration = settings.strategy == SearchStrategy::Greedy;
   bool memoryExhausted = false;
   SuccessorSet successors;
-  const int activeCount = space.activeCount();
 
   while (true) {
     if (!store.hasOpen()) {
@@ -127,20 +175,25 @@ SearchResult BodyStateSearch::run() const {
     }
 
     const int current = store.popBest();
-    if (equalStates(store.state(current), space.goal())) {
+    if (isGoal(store.state(current))) {
       return finish(current, SearchStop::ReachedGoal, "reached the goal");
     }
     ++result.expansions;
     store.beginExpansion(current);
     const bool wasPinned = store.node(current).pinned;
     store.node(current).pinned = true;
-    beam.expand(store.state(current), successors);
+    beam.expand(jointsOf(store.state(current)), successors, estimate(store.state(current)).steps);
+    const int childDepth = depthOf(store.state(current)) + 1;
     result.generated += successors.size();
     int reached = -1;
     for (int i = 0; i < successors.size(); ++i) {
-      const auto state = successors.state(i, activeCount);
+      const auto moved = successors.state(i, activeCount);
+      std::copy(moved.begin(), moved.end(), successorState.begin());
+      if (exact) successorState[activeCount] = static_cast<CompactState>(childDepth);
+      const std::span<const CompactState> state = successorState;
       const double g = store.node(current).g + successors.costs[i];
-      const double h = successors.heuristics[i];
+      const double h = synchronised ? estimate(state).h : successors.heuristics[i];
+      if (h == kInfinity) continue;  // cannot finish (in the exact number of steps)
       // Pathmax keeps f monotone along a path, which SMA*'s backed-up values rely on.
       const double f = goalAtGeneration ? h
                                         : std::max(priority(settings, g, h), store.node(current).f);
@@ -162,7 +215,7 @@ SearchResult BodyStateSearch::run() const {
       }
       const int id = store.add(state, current, g, h, f);
       improveBest(id);
-      if (goalAtGeneration && reached < 0 && equalStates(state, space.goal())) reached = id;
+      if (goalAtGeneration && reached < 0 && isGoal(state)) reached = id;
     }
     store.node(current).pinned = wasPinned;
     store.endExpansion(current);

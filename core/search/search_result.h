@@ -29,6 +29,7 @@ struct SearchResult {
   double cost = 0.0;                  // g of the last path state: sum of edge weights
   double remainingHeuristic = 0.0;    // h of the last path state; 0 when the goal was reached
   double startHeuristic = 0.0;        // h of the start state
+  bool exactLength = false;           // searched for SearchSettings::exactSteps steps exactly
 
   long expansions = 0;
   long generated = 0;    // successors produced by the beam

@@ -23,6 +23,13 @@ struct SearchSettings {
   // minInfluence in the influence diagram (falling back to all of the child's moves when that
   // would leave none). 0 keeps every move the graphs allow.
   int beamWidth = 8;
+  // Longest path the synchronised heuristic plans for (SynchronisedHeuristic); 0 uses the plain
+  // sum of per-joint Dijkstra distances (GoalHeuristic) alone.
+  int horizon = 240;
+  // > 0: look for a path of exactly this many steps (in-between frames + 1 at the model's rate),
+  // so the fill needs no time warping; when no such path exists for the joints' graphs the
+  // search falls back to free length (SearchResult::exactLength says which).
+  int exactSteps = 0;
   double minInfluence = 1e-9;
 
   // Hard bounds. maxNodes bounds the nodes held in memory at any moment (open + closed); when it

@@ -10,9 +10,11 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 }
 
 SuccessorBeam::SuccessorBeam(const SearchSpace& space, const GoalHeuristic& heuristic,
-                             const SearchSettings& settings)
+                             const SearchSettings& settings,
+                             const SynchronisedHeuristic* synchronised)
     : space_(space),
       heuristic_(heuristic),
+      synchronised_(synchronised),
       strategy_(settings.strategy),
       weight_(settings.weight),
       beamWidth_(std::max(1, settings.beamWidth)),
@@ -39,7 +41,8 @@ double SuccessorBeam::increment(double weight, double distance) const {
   return weight + distance;
 }
 
-void SuccessorBeam::expand(std::span<const CompactState> state, SuccessorSet& out) {
+void SuccessorBeam::expand(std::span<const CompactState> state, SuccessorSet& out, int steps) {
+  const bool onPlan = synchronised_ != nullptr && steps > 0;
   const int activeCount = space_.activeCount();
   const InfluenceDiagram& influence = space_.model().influence();
   out.states.clear();
@@ -68,8 +71,20 @@ void SuccessorBeam::expand(std::span<const CompactState> state, SuccessorSet& ou
           allowed_[e.childState] = 1;
         }
       }
+      // On the relaxed plan a move must let the joint finish in the remaining steps; if no
+      // move can (the plan's length does not suit this partial state), rank by Dijkstra.
+      bool planFits = false;
+      if (onPlan) {
+        for (const Transition& edge : edges) {
+          if (synchronised_->exact(a, steps - 1, edge.to) < kInfinity) {
+            planFits = true;
+            break;
+          }
+        }
+      }
       for (const Transition& edge : edges) {
-        const double distance = heuristic_.distance(a, edge.to);
+        const double distance = planFits ? synchronised_->exact(a, steps - 1, edge.to)
+                                         : heuristic_.distance(a, edge.to);
         if (distance == kInfinity) continue;
         const bool allowed = conditional.empty() || allowed_[edge.to] != 0;
         anyAllowed = anyAllowed || allowed;

@@ -10,6 +10,9 @@
 //  3. each partial state is scored by the strategy's f increment of the joints chosen so far
 //     (greedy: sum d_j; A*: sum w_j + d_j; weighted A*: sum w_j + W d_j, with w_j the edge weight
 //     and d_j the joint's distance to its goal), and only the `beamWidth` best are extended.
+//     With a SynchronisedHeuristic and the current state's best length k, d_j is E_j[k - 1]:
+//     the joint's cost to the goal in exactly the remaining steps of the relaxed plan; moves
+//     that cannot finish in k - 1 steps are dropped unless a partial state has no other.
 // The result is the beamWidth body states of least f among those the rule allows, best first.
 
 #include <span>
@@ -18,6 +21,7 @@
 #include "core/search/goal_heuristic.h"
 #include "core/search/search_settings.h"
 #include "core/search/search_space.h"
+#include "core/search/synchronised_heuristic.h"
 
 namespace chaoreo {
 
@@ -36,11 +40,14 @@ struct SuccessorSet {
 class SuccessorBeam {
  public:
   // Keeps references: space and heuristic must outlive the beam.
+  // `synchronised` may be null (rank by Dijkstra distances only).
   SuccessorBeam(const SearchSpace& space, const GoalHeuristic& heuristic,
-                const SearchSettings& settings);
+                const SearchSettings& settings, const SynchronisedHeuristic* synchronised = nullptr);
 
   // Replaces `out` with the successors of `state`, sorted by f increment (best first).
-  void expand(std::span<const CompactState> state, SuccessorSet& out);
+  // `steps` is the state's best length under the synchronised heuristic (0: not used).
+  // out.heuristics holds the ranking distances' sums (the Dijkstra h when steps is 0).
+  void expand(std::span<const CompactState> state, SuccessorSet& out, int steps = 0);
 
  private:
   struct Candidate {
@@ -54,6 +61,7 @@ class SuccessorBeam {
 
   const SearchSpace& space_;
   const GoalHeuristic& heuristic_;
+  const SynchronisedHeuristic* synchronised_;
   SearchStrategy strategy_;
   double weight_;
   int beamWidth_;

@@ -164,6 +164,29 @@ TEST(BodyStateSearch, StopsOnTheExpansionBudgetWithTheBestPartialPath) {
   EXPECT_LT(r.remainingHeuristic, r.startHeuristic);
 }
 
+TEST(BodyStateSearch, FindsAPathOfExactlyTheRequestedLength) {
+  const GrammarModel model = ringGrammar();
+  const std::vector<int> start{0, 0, 0};
+  const std::vector<int> goal{3, 2, 5};
+  for (int steps : {5, 11, 17, 29}) {  // joint 2 has no self-loop: 0 -> 5 takes 5 + 6 m steps
+    BodyStateSearch search{.model = &model, .start = start, .goal = goal};
+    search.settings.exactSteps = steps;
+    const SearchResult r = search.run();
+    ASSERT_TRUE(r.reachedGoal) << steps << ": " << r.reason;
+    EXPECT_TRUE(r.exactLength);
+    EXPECT_EQ(r.path.size(), static_cast<std::size_t>(steps) + 1);
+    EXPECT_EQ(r.path.back(), goal);
+    expectValidPath(model, r, start);
+  }
+  // Joint 2 needs at least 5 steps from 0 to 5: a shorter exact length falls back to free length.
+  BodyStateSearch tooShort{.model = &model, .start = start, .goal = goal};
+  tooShort.settings.exactSteps = 2;
+  const SearchResult r = tooShort.run();
+  EXPECT_TRUE(r.reachedGoal);
+  EXPECT_FALSE(r.exactLength);
+  EXPECT_GT(r.path.size(), 3u);
+}
+
 TEST(BodyStateSearch, StopsWhenCancelled) {
   const GrammarModel model = ringGrammar();
   std::atomic<bool> cancel{true};
