@@ -17,6 +17,7 @@ void addExportCommand(CLI::App& app);
 void addInterpolateCommand(CLI::App& app);
 void addEvalInbetweenCommand(CLI::App& app);
 void addVaryCommand(CLI::App& app);
+void addSmoothCommand(CLI::App& app);
 
 // The --positions option shared by every command that reads BVH: auto|additive|replace.
 struct PositionOption {

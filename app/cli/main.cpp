@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   chaoreo::cli::addInterpolateCommand(app);
   chaoreo::cli::addEvalInbetweenCommand(app);
   chaoreo::cli::addVaryCommand(app);
+  chaoreo::cli::addSmoothCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

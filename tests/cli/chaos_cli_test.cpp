@@ -118,5 +118,48 @@ TEST(VaryCli, BadArgumentsFailClearly) {
   EXPECT_THAT(r.err, HasSubstr(badBvh.string() + ":4:"));
 }
 
+TEST(SmoothCli, FillsEveryJarringTransition) {
+  const auto dance = testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh");
+  const auto model = scratchDir() / "dance.model";
+  const auto varied = scratchDir() / "to-smooth.bvh";
+  const auto smoothed = scratchDir() / "smoothed.bvh";
+  auto r = runCommand(cli() + " train " + shellQuote(dance.string()) + " -o " +
+                      shellQuote(model.string()));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = runCommand(cli() + " vary " + shellQuote(dance.string()) + " -o " +
+                 shellQuote(varied.string()) + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto variation = nlohmann::json::parse(r.out);
+  const int jarring = variation["jarring_count"].get<int>();
+  ASSERT_GT(jarring, 0);
+  r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
+                 shellQuote(model.string()) + " --transitions jarring -o " +
+                 shellQuote(smoothed.string()) + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json["filled"].get<int>(), jarring);
+  int inserted = 0;
+  for (const auto& t : json["transitions"]) {
+    EXPECT_TRUE(t["jarring"].get<bool>());
+    EXPECT_GT(t["frames"].get<int>(), 0) << t.dump();
+    inserted += t["frames"].get<int>();
+  }
+  const Clip out = loadBvh(smoothed);
+  EXPECT_EQ(out.motion.frameCount(), static_cast<int>(variation["order"].size()) + inserted);
+  EXPECT_EQ(json["frames"].get<int>(), out.motion.frameCount());
+  // Choosing one transition by its index fills just that one; an index that is none is refused.
+  const int first = variation["transitions"][0]["index"].get<int>();
+  r = runCommand(cli() + " smooth " + shellQuote(varied.string() + ".variation.json") +
+                 " --model " + shellQuote(model.string()) + " --transitions " +
+                 std::to_string(first) + " -o " + shellQuote(smoothed.string()) + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["filled"], 1);
+  r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
+                 shellQuote(model.string()) + " --transitions 0 -o " +
+                 shellQuote(smoothed.string()));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_THAT(r.err, HasSubstr("no abrupt transition at frame 0"));
+}
+
 }  // namespace
 }  // namespace chaoreo
