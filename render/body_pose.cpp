@@ -29,6 +29,14 @@ BodyPose bodyPoseFrom(const Skeleton& skeleton, const WorldPose& world, const gl
     const int parent = skeleton.joints[j].parent;
     if (parent >= 0) addBone(pose, pose.joints[parent], pose.joints[j]);
   }
+  const float height = std::max(static_cast<float>(skeleton.restHeight()), 1e-6f);
+  pose.jointScale.assign(pose.joints.size(), 1.0f);
+  for (int j = 0; j < skeleton.jointCount(); ++j) {
+    const float length = static_cast<float>(skeleton.joints[j].offset.norm());
+    if (skeleton.joints[j].parent >= 0) {
+      pose.jointScale[j] = std::clamp(length / (0.12f * height), 0.3f, 1.0f);
+    }
+  }
   for (std::size_t e = 0; e < skeleton.endSites.size() && e < world.endSitePositions.size(); ++e) {
     const int joint = skeleton.endSites[e].joint;
     addBone(pose, pose.joints[joint], toGlm(world.endSitePositions[e], offset));

@@ -18,6 +18,9 @@ struct BoneSegment {
 struct BodyPose {
   std::vector<glm::vec3> joints;    // one per skeleton joint, same order, world space
   std::vector<BoneSegment> bones;   // parent→child and joint→end site; zero-length ones left out
+  // Per joint, in (0, 1]: joints at the end of short bones (fingers, toes) are drawn smaller,
+  // so hands do not turn into clusters of balls.
+  std::vector<float> jointScale;
 };
 
 // Converts forward-kinematics output; `offset` shifts the whole body (side-by-side layout).

@@ -1,6 +1,6 @@
 #pragma once
-// Which joint a click means: the joint sphere nearest the eye that the mouse ray passes
-// through, with a tolerance so small joints stay clickable.
+// Which joint a click means: of the joints the mouse ray passes within a tolerance of (so
+// small joints stay clickable), the one nearest the ray.
 
 #include "render/orbit_camera.h"
 #include "render/render_scene.h"

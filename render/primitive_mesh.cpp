@@ -84,8 +84,14 @@ PrimitiveMesh makeLathe(std::span<const float> heights, std::span<const float> r
 }
 
 PrimitiveMesh makeBoneSpindle(int slices) {
-  const float heights[] = {0.0f, 0.08f, 0.2f, 0.6f, 1.0f};
-  const float radii[] = {0.55f, 0.9f, 1.0f, 0.78f, 0.5f};
+  const float heights[] = {0.0f, 0.2f, 0.6f, 1.0f};
+  const float radii[] = {0.6f, 1.0f, 0.78f, 0.5f};
+  return makeLathe(heights, radii, slices);
+}
+
+PrimitiveMesh makeGhostSpindle(int slices) {
+  const float heights[] = {0.0f, 0.2f, 1.0f};
+  const float radii[] = {0.6f, 1.0f, 0.5f};
   return makeLathe(heights, radii, slices);
 }
 

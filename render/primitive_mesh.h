@@ -28,6 +28,8 @@ PrimitiveMesh makeLathe(std::span<const float> heights, std::span<const float> r
 
 // The bone shape: thick just below the parent joint, tapering towards the child.
 PrimitiveMesh makeBoneSpindle(int slices);
+// The same outline with fewer rings, for translucent onion skins where detail is not seen.
+PrimitiveMesh makeGhostSpindle(int slices);
 
 // Constant radius 1, for trails.
 PrimitiveMesh makeTube(int slices);

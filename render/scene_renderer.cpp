@@ -78,19 +78,18 @@ struct SceneRenderer::Batches {
     int first = 0;
     int count = 0;
   };
-  Range bones, joints, trail, ghostBones, ghostJoints;
+  Range bones, joints, trail, ghostBones;
 };
 
 SceneRenderer::SceneRenderer() = default;
 
 SceneRenderer::~SceneRenderer() {
   if (!initialized_) return;
-  for (Mesh* mesh : {&sphere_, &spindle_, &tube_}) {
+  for (Mesh* mesh : {&sphere_, &spindle_, &ghostSpindle_, &tube_}) {
     mesh->vao.destroy();
     mesh->vertices.destroy();
     mesh->indices.destroy();
   }
-  emptyVao_.destroy();
   groundVao_.destroy();
   groundCorners_.destroy();
   instanceBuffer_.destroy();
@@ -100,15 +99,16 @@ void SceneRenderer::initialize() {
   initializeOpenGLFunctions();
   solid_ = buildProgram("solid.vert", "solid.frag");
   ground_ = buildProgram("ground.vert", "ground.frag");
-  background_ = buildProgram("background.vert", "background.frag");
 
   instanceBuffer_.create();
   instanceBuffer_.setUsagePattern(QOpenGLBuffer::StreamDraw);
-  uploadMesh(sphere_, makeSphere(14, 9));
-  uploadMesh(spindle_, makeBoneSpindle(12));
-  uploadMesh(tube_, makeTube(6));
+  // Few vertices: Mesa's llvmpipe shades vertices on one thread, so the vertex count, not the
+  // pixel count, decides whether software rendering keeps 60 frames per second.
+  uploadMesh(sphere_, makeSphere(10, 6));
+  uploadMesh(spindle_, makeBoneSpindle(9));
+  uploadMesh(ghostSpindle_, makeGhostSpindle(5));
+  uploadMesh(tube_, makeTube(4));
 
-  emptyVao_.create();
   groundVao_.create();
   groundVao_.bind();
   const float corners[] = {-1, -1, 1, -1, 1, 1, -1, -1, 1, 1, -1, 1};
@@ -165,12 +165,23 @@ void SceneRenderer::drawInstances(Mesh& mesh, int first, int count) {
   ++stats_.drawCalls;
 }
 
-void SceneRenderer::drawBackground() {
-  background_->bind();
-  emptyVao_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  emptyVao_.release();
-  ++stats_.drawCalls;
+void SceneRenderer::drawBackground(const glm::ivec2& viewport) {
+  // A studio backdrop, lighter at the top: drawn as scissored clears in thin bands, which a
+  // software renderer fills at memset speed, unlike a full-screen shaded pass.
+  constexpr int kBands = 48;
+  const glm::vec3 bottom(0.105f, 0.11f, 0.12f);
+  const glm::vec3 top(0.24f, 0.25f, 0.27f);
+  glEnable(GL_SCISSOR_TEST);
+  for (int band = 0; band < kBands; ++band) {
+    const int y0 = viewport.y * band / kBands;
+    const int y1 = viewport.y * (band + 1) / kBands;
+    const float t = (static_cast<float>(band) + 0.5f) / kBands;
+    const glm::vec3 c = glm::mix(bottom, top, t * t * (3.0f - 2.0f * t));
+    glScissor(0, y0, viewport.x, y1 - y0);
+    glClearColor(c.r, c.g, c.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+  }
+  glDisable(GL_SCISSOR_TEST);
 }
 
 void SceneRenderer::drawGround(const RenderScene& scene, const glm::mat4& viewProjection) {
@@ -181,8 +192,10 @@ void SceneRenderer::drawGround(const RenderScene& scene, const glm::mat4& viewPr
   glUniform3fv(ground_->uniformLocation("uCenter"), 1, glm::value_ptr(scene.focus));
   glUniform1f(ground_->uniformLocation("uFloor"), scene.floorHeight);
   glUniform1f(ground_->uniformLocation("uStep"), step);
-  glUniform1f(ground_->uniformLocation("uHalfSize"), step * 40.0f);
-  glUniform1f(ground_->uniformLocation("uFadeRadius"), std::max(scene.bodyHeight * 4.0f, step * 12.0f));
+  // The square ends where the grid has faded out: pixels beyond would cost shading for nothing.
+  const float fadeRadius = std::max(scene.bodyHeight * 5.0f, step * 12.0f);
+  glUniform1f(ground_->uniformLocation("uHalfSize"), fadeRadius);
+  glUniform1f(ground_->uniformLocation("uFadeRadius"), fadeRadius);
   groundVao_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 6);
   groundVao_.release();
@@ -213,8 +226,10 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
     const glm::vec4 jointColor(glm::mix(character.color, glm::vec3(0.95f), 0.55f), 1.0f);
     for (std::size_t j = 0; j < character.pose.joints.size(); ++j) {
       const bool highlighted = static_cast<int>(j) == character.highlightedJoint;
+      const float scale = j < character.pose.jointScale.size() ? character.pose.jointScale[j] : 1.0f;
       instances_.push_back(sphereInstance(
-          character.pose.joints[j], h * BodyProportions::jointRadius * (highlighted ? 1.9f : 1.0f),
+          character.pose.joints[j],
+          h * BodyProportions::jointRadius * (highlighted ? 1.9f : scale),
           highlighted ? glm::vec4(kHighlight, 1.0f) : jointColor));
     }
   }
@@ -243,27 +258,19 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
     }
   }
   end(batches.ghostBones);
-  begin(batches.ghostJoints);
-  for (const auto& character : scene.characters) {
-    for (const auto& ghost : character.ghosts) {
-      for (const auto& joint : ghost.pose.joints) {
-        instances_.push_back(sphereInstance(joint, h * BodyProportions::jointRadius * 0.8f, ghost.color));
-      }
-    }
-  }
-  end(batches.ghostJoints);
+  // Ghosts are bones only: their joint spheres would double the vertex work and add nothing
+  // a translucent silhouette needs.
   stats_.instances = static_cast<int>(instances_.size());
 
   glViewport(0, 0, viewport.x, viewport.y);
-  glClearColor(0.14f, 0.15f, 0.16f, 1.0f);
   glClearStencil(0);
   glClearDepthf(1.0f);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  drawBackground();
+  drawBackground(viewport);
 
   const float aspect = static_cast<float>(viewport.x) / static_cast<float>(std::max(viewport.y, 1));
   const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
@@ -298,6 +305,8 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   }
 
   glUniform1i(shadowLocation, 0);
+  const int ghostLocation = solid_->uniformLocation("uGhost");
+  glUniform1i(ghostLocation, 0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
@@ -310,8 +319,9 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   drawInstances(tube_, batches.trail.first, batches.trail.count);
   // Ghosts do not write depth: they neither hide each other nor the live body behind them.
   glDepthMask(GL_FALSE);
-  drawInstances(spindle_, batches.ghostBones.first, batches.ghostBones.count);
-  drawInstances(sphere_, batches.ghostJoints.first, batches.ghostJoints.count);
+  glUniform1i(ghostLocation, 1);
+  drawInstances(ghostSpindle_, batches.ghostBones.first, batches.ghostBones.count);
+  glUniform1i(ghostLocation, 0);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);

@@ -58,14 +58,13 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
 
   void uploadMesh(Mesh& mesh, const PrimitiveMesh& data);
   void drawInstances(Mesh& mesh, int first, int count);
-  void drawBackground();
+  void drawBackground(const glm::ivec2& viewport);
   void drawGround(const RenderScene& scene, const glm::mat4& viewProjection);
 
   bool initialized_ = false;
   Stats stats_;
-  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_, background_;
-  Mesh sphere_, spindle_, tube_;
-  QOpenGLVertexArrayObject emptyVao_;  // core profile needs a bound VAO even without attributes
+  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_;
+  Mesh sphere_, spindle_, ghostSpindle_, tube_;
   QOpenGLVertexArrayObject groundVao_;
   QOpenGLBuffer groundCorners_{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer instanceBuffer_{QOpenGLBuffer::VertexBuffer};

@@ -107,7 +107,8 @@ void MainWindow::createActions() {
   a.undo->setShortcut(QKeySequence::Undo);
   a.redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
   a.redo->setIcon(editorIcon("redo"));
-  a.redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence::Redo});
+  // Not QKeySequence::Redo: on Linux it holds Ctrl+Shift+Z too, and a duplicate is ambiguous.
+  a.redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
   a.addMarker = makeAction(this, tr("Add &Marker"), "marker", Qt::Key_M, tr("Add a marker at the playhead"));
   a.setInPoint = makeAction(this, tr("Set &In Point"), "in-point", Qt::Key_I, tr("Start the play range here"));
   a.setOutPoint = makeAction(this, tr("Set &Out Point"), "out-point", Qt::Key_O, tr("End the play range here"));
@@ -216,7 +217,7 @@ void MainWindow::createDocks() {
   // The timeline spans the full width under the side docks, as in animation tools.
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
-  resizeDocks({corpus_, inspector_}, {360, 300}, Qt::Horizontal);
+  resizeDocks({corpus_, inspector_}, {420, 300}, Qt::Horizontal);
 }
 
 void MainWindow::createMenus() {
@@ -315,8 +316,7 @@ void MainWindow::updateStatus() {
     setWindowTitle(tr("Chaoreo"));
     return;
   }
-  clipStatus_->setText(tr("%1 · %2 clips open").arg(QString::fromStdString(active->clip->name))
-                           .arg(document_.clipCount()));
+  clipStatus_->setText(QString::fromStdString(active->clip->name));
   frameStatus_->setText(tr("Frame %1 / %2").arg(document_.currentFrame())
                             .arg(std::max(document_.frameCount() - 1, 0)));
   setWindowTitle(tr("%1 — Chaoreo").arg(QString::fromStdString(active->clip->name)));
@@ -362,7 +362,9 @@ void MainWindow::onClipLoaded(const LoadedClip& clip) {
 void MainWindow::onBatchFinished() {
   if (progress_) progress_->reset();
   if (batchErrors_.isEmpty()) {
-    statusBar()->showMessage(tr("%1 clips open").arg(document_.clipCount()), 4000);
+    statusBar()->showMessage(document_.clipCount() == 1 ? tr("1 clip open")
+                                                        : tr("%1 clips open").arg(document_.clipCount()),
+                             4000);
     return;
   }
   const QString message = batchErrors_.join("\n\n");

@@ -5,6 +5,7 @@
 
 #include "ui/app/dark_theme.h"
 #include "ui/app/scripted_run.h"
+#include "ui/app/software_rendering.h"
 #include "ui/app/surface_format.h"
 #include "ui/main_window.h"
 
@@ -22,6 +23,7 @@ QSize parseSize(const QString& text, bool* ok) {
 }  // namespace
 
 int main(int argc, char* argv[]) {
+  chaoreo::keepFreedMemoryForRendering();
   chaoreo::useEditorSurfaceFormat();
   QApplication app(argc, argv);
   QApplication::setOrganizationName("Chaoreo");

@@ -14,12 +14,13 @@ float gridLine(vec2 p, float step) {
 }
 
 void main() {
+  float fade = 1.0 - smoothstep(uFadeRadius * 0.3, uFadeRadius, length(vGround - uCenter.xz));
+  if (fade <= 0.0) discard;
   float minor = gridLine(vGround, uStep);
   float major = gridLine(vGround, uStep * 5.0);
   vec2 axis = abs(vGround) / fwidth(vGround);
   float xAxis = 1.0 - min(axis.y, 1.0);
   float zAxis = 1.0 - min(axis.x, 1.0);
-  float fade = 1.0 - smoothstep(uFadeRadius * 0.3, uFadeRadius, length(vGround - uCenter.xz));
 
   vec3 color = vec3(0.25, 0.26, 0.28);
   color = mix(color, vec3(0.36, 0.37, 0.40), minor);

@@ -9,6 +9,7 @@ in float vHeight;
 uniform vec3 uEye;
 uniform int uShadow;
 uniform float uShadowAlpha;
+uniform int uGhost;  // translucent onion skins: plain diffuse, the cheapest shading that reads
 
 out vec4 fragColor;
 
@@ -18,8 +19,12 @@ void main() {
     return;
   }
   vec3 n = normalize(vNormal);
-  vec3 v = normalize(uEye - vWorld);
   vec3 key = normalize(vec3(0.45, 0.85, 0.55));
+  if (uGhost == 1) {
+    fragColor = vec4(vColor.rgb * (0.55 + 0.45 * max(dot(n, key), 0.0)), vColor.a);
+    return;
+  }
+  vec3 v = normalize(uEye - vWorld);
   vec3 fill = normalize(vec3(-0.6, 0.25, -0.4));
   float diffuse = max(dot(n, key), 0.0);
   float fillAmount = max(dot(n, fill), 0.0);

@@ -114,6 +114,8 @@ class MainWindowTest : public QObject {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));  // shortcuts go to the active window
     openAndWait(window, {salsaPath()});
     window.document()->setCurrentFrame(50);
     window.viewer()->setFocus();

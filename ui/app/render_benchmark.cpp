@@ -84,7 +84,7 @@ int runRenderBenchmark(const ScriptedRunOptions& options) {
 
   const int frames = options.frames > 0 ? options.frames : 300;
   const int warmup = 20;
-  std::vector<double> milliseconds;
+  std::vector<double> milliseconds, sceneMilliseconds;
   QElapsedTimer total;
   total.start();
   for (int i = 0; i < warmup + frames; ++i) {
@@ -93,15 +93,21 @@ int runRenderBenchmark(const ScriptedRunOptions& options) {
     // Every frame does what the viewer does: forward kinematics of all postures, then draw.
     document.setCurrentFrame(i % std::max(document.frameCount(), 1));
     const RenderScene scene = buildScene(document, view);
+    const double sceneMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
     renderer.render(scene, camera, glm::ivec2(options.size.width(), options.size.height()));
     gl->glFinish();  // count the rasterisation, not just the command submission
-    if (i >= warmup) milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    if (i >= warmup) {
+      milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+      sceneMilliseconds.push_back(sceneMs);
+    }
   }
   std::vector<double> sorted = milliseconds;
   std::sort(sorted.begin(), sorted.end());
   const double median = sorted[sorted.size() / 2];
   const double p90 = sorted[sorted.size() * 9 / 10];
   const auto stats = renderer.lastStats();
+  std::sort(sceneMilliseconds.begin(), sceneMilliseconds.end());
+  const double sceneMedian = sceneMilliseconds[sceneMilliseconds.size() / 2];
   out << "bench-render: " << options.size.width() << "x" << options.size.height() << ", "
       << "2 characters, " << view.onionCount << " onion skins each side, trail "
       << (view.showTrail ? "on" : "off") << ", " << QSurfaceFormat::defaultFormat().samples()
@@ -112,7 +118,8 @@ int runRenderBenchmark(const ScriptedRunOptions& options) {
       << "  frames timed: " << frames << " (after " << warmup << " warm-up)\n"
       << "  median frame: " << QString::number(median, 'f', 2) << " ms -> "
       << QString::number(1000.0 / median, 'f', 1) << " fps (p90 "
-      << QString::number(p90, 'f', 2) << " ms)\n";
+      << QString::number(p90, 'f', 2) << " ms), of which building the scene (forward kinematics) "
+      << QString::number(sceneMedian, 'f', 2) << " ms\n";
   framebuffer.release();
   return 0;
 }

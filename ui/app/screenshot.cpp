@@ -18,6 +18,8 @@ int runScreenshot(const ScriptedRunOptions& options) {
   window.show();
   if (!openForScript(window, options)) return 1;
   window.document()->setCurrentFrame(options.frame);
+  waitForPaint(window);
+  window.viewer()->frameCharacters();  // the dancer may have travelled since frame 0
   if (options.selectJoint) {
     const Clip& clip = *window.document()->activeClip()->clip;
     for (const char* name : {"head", "Head"}) {

@@ -49,11 +49,11 @@ QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
       case FrameRate:
         return clip.motion.frameTime() > 0 ? QString::number(1.0 / clip.motion.frameTime(), 'f', 0)
                                            : QString("–");
-      case Skeleton: return tr("%1 joints").arg(clip.skeleton.jointCount());
+      case Skeleton: return clip.skeleton.jointCount();
       default: return {};
     }
   }
-  if (role == Qt::TextAlignmentRole && index.column() >= Frames && index.column() <= FrameRate) {
+  if (role == Qt::TextAlignmentRole && index.column() >= Frames) {
     return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
   }
   if (role == Qt::ToolTipRole) {
@@ -83,7 +83,7 @@ QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, in
     case Frames: return tr("Frames");
     case Duration: return tr("Length");
     case FrameRate: return tr("fps");
-    case Skeleton: return tr("Skeleton");
+    case Skeleton: return tr("Joints");
     default: return {};
   }
 }

@@ -18,6 +18,7 @@ namespace chaoreo {
 CorpusBrowserDock::CorpusBrowserDock(EditorDocument* document, QAction* openAction, QWidget* parent)
     : QDockWidget(tr("Corpus"), parent), document_(document) {
   setObjectName("CorpusBrowserDock");
+  setMinimumWidth(300);
   auto* body = new QWidget(this);
   auto* column = new QVBoxLayout(body);
   column->setContentsMargins(6, 4, 6, 6);
@@ -50,8 +51,16 @@ CorpusBrowserDock::CorpusBrowserDock(EditorDocument* document, QAction* openActi
   view_->setWordWrap(false);
   view_->verticalHeader()->hide();
   view_->verticalHeader()->setDefaultSectionSize(24);
-  view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  view_->horizontalHeader()->setSectionResizeMode(ClipTableModel::Name, QHeaderView::Stretch);
+  // Fixed narrow number columns leave the clip name the room it needs.
+  QHeaderView* header = view_->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::Fixed);
+  header->setSectionResizeMode(ClipTableModel::Name, QHeaderView::Stretch);
+  const std::pair<int, int> widths[] = {{ClipTableModel::Training, 48}, {ClipTableModel::Frames, 58},
+                                        {ClipTableModel::Duration, 60}, {ClipTableModel::FrameRate, 40},
+                                        {ClipTableModel::Skeleton, 50}};
+  for (const auto& [section, width] : widths) header->resizeSection(section, width);
+  view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  view_->setTextElideMode(Qt::ElideMiddle);
   view_->setContextMenuPolicy(Qt::CustomContextMenu);
   view_->setToolTip(tr("Double-click a clip to view it; right-click to show one beside it"));
   column->addWidget(view_, 1);

@@ -1,6 +1,7 @@
 #include "ui/viewer/viewer_widget.h"
 
 #include <QKeyEvent>
+#include <QResizeEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -14,10 +15,29 @@
 
 namespace chaoreo {
 
+class ViewerOverlay : public QWidget {
+ public:
+  explicit ViewerOverlay(ViewerWidget* viewer) : QWidget(viewer), viewer_(viewer) {
+    setAttribute(Qt::WA_TransparentForMouseEvents);
+    setAttribute(Qt::WA_NoSystemBackground);
+    setAttribute(Qt::WA_TranslucentBackground);
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter painter(this);
+    viewer_->paintOverlay(painter);
+  }
+
+ private:
+  ViewerWidget* viewer_;
+};
+
 ViewerWidget::ViewerWidget(EditorDocument* document, QWidget* parent)
     : QOpenGLWidget(parent), document_(document) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 200);
+  overlay_ = new ViewerOverlay(this);
   auto repaint = [this] { update(); };
   connect(document_, &EditorDocument::currentFrameChanged, this, repaint);
   connect(document_, &EditorDocument::playRangeChanged, this, repaint);
@@ -146,11 +166,15 @@ void ViewerWidget::paintGL() {
     gl->glClear(GL_COLOR_BUFFER_BIT);
   }
   ++paintCount_;
-  paintOverlay();
+  overlay_->update();
 }
 
-void ViewerWidget::paintOverlay() {
-  QPainter painter(this);
+void ViewerWidget::resizeEvent(QResizeEvent* event) {
+  QOpenGLWidget::resizeEvent(event);
+  overlay_->setGeometry(rect());
+}
+
+void ViewerWidget::paintOverlay(QPainter& painter) {
   painter.setRenderHint(QPainter::Antialiasing);
   painter.setRenderHint(QPainter::TextAntialiasing);
   QFont font = painter.font();

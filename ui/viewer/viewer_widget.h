@@ -5,6 +5,7 @@
 // Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the root.
 
 #include <QOpenGLWidget>
+#include <QPainter>
 #include <QPoint>
 #include <memory>
 
@@ -17,6 +18,7 @@
 namespace chaoreo {
 
 class SceneRenderer;
+class ViewerOverlay;
 
 class ViewerWidget : public QOpenGLWidget {
   Q_OBJECT
@@ -60,16 +62,21 @@ class ViewerWidget : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
+  friend class ViewerOverlay;
   void releaseGl();
-  void paintOverlay();
+  // The heads-up text and joint label, painted by a transparent child widget on top of the
+  // OpenGL picture (window grabs and every platform compose child widgets reliably).
+  void paintOverlay(QPainter& painter);
   void followRoot();
 
   EditorDocument* document_;
   ViewOptions options_;
   OrbitCamera camera_;
   std::unique_ptr<SceneRenderer> renderer_;
+  QWidget* overlay_ = nullptr;
   RenderScene lastScene_;
   JointPick selection_;
   QString rendererName_;
