@@ -91,7 +91,8 @@ void fillGapFromStatePath(const GrammarModel& model, std::span<const std::vector
   for (int j = 0; j < motion.jointCount(); ++j) {
     auto rotations = motion.rotations(j);
     const Eigen::Quaterniond before = rotations[gap.before];
-    if (!model.isModelled(j)) {
+    // Joints the path leaves out (unmodelled, or the root when it was not searched) interpolate.
+    if (!model.isModelled(j) || path.front()[j] == kUnmodelledState) {
       const Eigen::Quaterniond after = rotations[gap.after];
       for (int f = gap.before + 1; f < gap.after; ++f) {
         rotations[f] = before.slerp(gap.weight(f), after);

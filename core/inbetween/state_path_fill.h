@@ -32,7 +32,8 @@ struct PathFillOptions {
 // Modelled joints: state rotations (GrammarModel::stateRotation), each key offset so that the
 // path starts exactly at frame `before` and ends exactly at frame `after`: the offset rotation
 // blends by SLERP from (q_before * key_0^-1) to (q_after * key_last^-1) across the gap.
-// Unmodelled joints and non-root translations: SLERP / LERP between the two frames. Every
+// Unmodelled joints, joints whose path state is kUnmodelledState (the root when the search left
+// it out) and non-root translations: SLERP / LERP between the two frames. Every
 // rotation is sign-aligned to the frame before it. Throws std::invalid_argument for an empty
 // path, a body state of the wrong size, or a gap outside the motion.
 void fillGapFromStatePath(const GrammarModel& model, std::span<const std::vector<int>> path,

@@ -54,7 +54,7 @@ bool equalStates(std::span<const CompactState> a, std::span<const CompactState> 
 SearchResult BodyStateSearch::run() const {
   validate(*this);
   const auto began = Clock::now();
-  const SearchSpace space(*model, start, goal);
+  const SearchSpace space(*model, start, goal, settings.searchRoot);
   const GoalHeuristic heuristic(space);
   const int activeCount = space.activeCount();
   constexpr double kInfinity = std::numeric_limits<double>::infinity();

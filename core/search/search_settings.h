@@ -30,6 +30,10 @@ struct SearchSettings {
   // so the fill needs no time warping; when no such path exists for the joints' graphs the
   // search falls back to free length (SearchResult::exactLength says which).
   int exactSteps = 0;
+  // Search the skeleton root's rotation too. Off by default: the root's rotation holds the
+  // heading in the room, and its corpus graph rarely links the headings of two random frames
+  // (docs/search.md); the fill then SLERPs the root across the gap.
+  bool searchRoot = false;
   double minInfluence = 1e-9;
 
   // Hard bounds. maxNodes bounds the nodes held in memory at any moment (open + closed); when it

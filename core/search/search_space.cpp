@@ -30,7 +30,7 @@ void checkBodyState(const GrammarModel& model, std::span<const int> state, const
 }  // namespace
 
 SearchSpace::SearchSpace(const GrammarModel& model, std::span<const int> start,
-                         std::span<const int> goal)
+                         std::span<const int> goal, bool searchRoot)
     : model_(&model) {
   checkBodyState(model, start, "start");
   checkBodyState(model, goal, "goal");
@@ -47,6 +47,7 @@ SearchSpace::SearchSpace(const GrammarModel& model, std::span<const int> start,
       template_[j] = 0;
       continue;
     }
+    if (!searchRoot && model.skeleton().joints[j].parent < 0) continue;  // stays kUnmodelledState
     activeIndex[j] = static_cast<int>(active_.size());
     active_.push_back(j);
     graphs_.push_back(&model.graph(j));
@@ -55,9 +56,11 @@ SearchSpace::SearchSpace(const GrammarModel& model, std::span<const int> start,
   }
   for (int j : active_) {
     const int parent = model.influence().parentOf(j);
-    parentJoint_.push_back(parent);
-    parentActive_.push_back(parent >= 0 ? activeIndex[parent] : -1);
-    parentFixedState_.push_back(parent >= 0 && activeIndex[parent] < 0 ? template_[parent] : -1);
+    // A parent left out of the search (the root when it is not searched) conditions nothing.
+    const bool known = parent >= 0 && (activeIndex[parent] >= 0 || template_[parent] >= 0);
+    parentJoint_.push_back(known ? parent : -1);
+    parentActive_.push_back(known ? activeIndex[parent] : -1);
+    parentFixedState_.push_back(known && activeIndex[parent] < 0 ? template_[parent] : -1);
   }
 }
 

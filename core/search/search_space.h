@@ -19,7 +19,11 @@ class SearchSpace {
   // Throws std::invalid_argument when `start` or `goal` does not have one entry per skeleton
   // joint, or a modelled joint's state is outside its vocabulary (the message names the joint),
   // or a vocabulary has more states than CompactState holds.
-  SearchSpace(const GrammarModel& model, std::span<const int> start, std::span<const int> goal);
+  // `searchRoot` false leaves the skeleton root's rotation out of the search (its state is
+  // kUnmodelledState along the path, and the fill interpolates it): the root's rotation holds
+  // the dancer's heading in the room, whose corpus graph is a few disconnected chains.
+  SearchSpace(const GrammarModel& model, std::span<const int> start, std::span<const int> goal,
+              bool searchRoot = true);
 
   const GrammarModel& model() const { return *model_; }
   int activeCount() const { return static_cast<int>(active_.size()); }

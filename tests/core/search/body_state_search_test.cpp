@@ -79,6 +79,7 @@ TEST(BodyStateSearch, AStarFindsTheLeastCostPathWhenNothingIsPruned) {
   for (const auto& [start, goal] : std::vector<std::pair<std::vector<int>, std::vector<int>>>{
            {{0, 0, 0}, {3, 2, 5}}, {{5, 4, 1}, {1, 1, 1}}, {{2, 0, 3}, {0, 5, 2}}}) {
     BodyStateSearch search{.model = &model, .start = start, .goal = goal};
+    search.settings.searchRoot = true;
     search.settings.strategy = SearchStrategy::AStar;
     search.settings.beamWidth = 1000;
     search.settings.minInfluence = 0.0;
@@ -101,6 +102,7 @@ TEST(BodyStateSearch, EveryStrategyReachesTheGoalWithAValidPath) {
   for (SearchStrategy strategy :
        {SearchStrategy::AStar, SearchStrategy::WeightedAStar, SearchStrategy::Greedy}) {
     BodyStateSearch search{.model = &model, .start = start, .goal = goal};
+    search.settings.searchRoot = true;
     search.settings.strategy = strategy;
     const SearchResult r = search.run();
     ASSERT_TRUE(r.reachedGoal) << searchStrategyName(strategy) << ": " << r.reason;
@@ -119,6 +121,7 @@ TEST(BodyStateSearch, NeverHoldsMoreNodesThanTheBoundAndForgetsToStayWithinIt) {
   bool anyForgot = false;
   for (int bound : {3, 5, 8, 12, 20, 40}) {
     BodyStateSearch search{.model = &model, .start = start, .goal = goal};
+    search.settings.searchRoot = true;
     search.settings.strategy = SearchStrategy::AStar;
     search.settings.maxNodes = bound;
     search.settings.maxExpansions = 20000;
@@ -140,6 +143,7 @@ TEST(BodyStateSearch, ReportsAnUnreachableJointByName) {
   std::vector<std::vector<std::vector<int>>> sequences{{{0, 1, 0, 1, 0, 1}}, {{0, 1, 2, 1, 2, 1}}};
   const GrammarModel model = makeTinyGrammar({2, 3}, sequences);
   BodyStateSearch search{.model = &model, .start = {0, 2}, .goal = {1, 0}};
+  search.settings.searchRoot = true;
   const SearchResult r = search.run();
   EXPECT_FALSE(r.reachedGoal);
   EXPECT_EQ(r.stop, SearchStop::Unreachable);
@@ -154,6 +158,7 @@ TEST(BodyStateSearch, StopsOnTheExpansionBudgetWithTheBestPartialPath) {
       {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9}}};
   const GrammarModel model = makeTinyGrammar({10}, sequences);
   BodyStateSearch search{.model = &model, .start = {0}, .goal = {9}};
+  search.settings.searchRoot = true;
   search.settings.maxExpansions = 3;
   const SearchResult r = search.run();
   EXPECT_FALSE(r.reachedGoal);
@@ -170,6 +175,7 @@ TEST(BodyStateSearch, FindsAPathOfExactlyTheRequestedLength) {
   const std::vector<int> goal{3, 2, 5};
   for (int steps : {5, 11, 17, 29}) {  // joint 2 has no self-loop: 0 -> 5 takes 5 + 6 m steps
     BodyStateSearch search{.model = &model, .start = start, .goal = goal};
+    search.settings.searchRoot = true;
     search.settings.exactSteps = steps;
     const SearchResult r = search.run();
     ASSERT_TRUE(r.reachedGoal) << steps << ": " << r.reason;
@@ -180,6 +186,7 @@ TEST(BodyStateSearch, FindsAPathOfExactlyTheRequestedLength) {
   }
   // Joint 2 needs at least 5 steps from 0 to 5: a shorter exact length falls back to free length.
   BodyStateSearch tooShort{.model = &model, .start = start, .goal = goal};
+  tooShort.settings.searchRoot = true;
   tooShort.settings.exactSteps = 2;
   const SearchResult r = tooShort.run();
   EXPECT_TRUE(r.reachedGoal);
@@ -191,6 +198,7 @@ TEST(BodyStateSearch, StopsWhenCancelled) {
   const GrammarModel model = ringGrammar();
   std::atomic<bool> cancel{true};
   BodyStateSearch search{.model = &model, .start = {0, 0, 0}, .goal = {3, 2, 5}};
+  search.settings.searchRoot = true;
   search.progress.cancelRequested = &cancel;
   const SearchResult r = search.run();
   EXPECT_EQ(r.stop, SearchStop::Cancelled);
@@ -198,9 +206,21 @@ TEST(BodyStateSearch, StopsWhenCancelled) {
   EXPECT_FALSE(r.path.empty());
 }
 
+TEST(BodyStateSearch, LeavesTheRootOutByDefault) {
+  const GrammarModel model = ringGrammar();
+  BodyStateSearch search{.model = &model, .start = {0, 0, 0}, .goal = {3, 2, 5}};
+  const SearchResult r = search.run();
+  ASSERT_TRUE(r.reachedGoal) << r.reason;
+  for (const auto& body : r.path) EXPECT_EQ(body[0], kUnmodelledState);
+  EXPECT_EQ(r.path.front()[2], 0);
+  EXPECT_EQ(r.path.back()[1], 2);
+  EXPECT_EQ(r.path.back()[2], 5);
+}
+
 TEST(BodyStateSearch, StartEqualToGoalIsAOneStatePath) {
   const GrammarModel model = ringGrammar();
   BodyStateSearch search{.model = &model, .start = {1, 2, 3}, .goal = {1, 2, 3}};
+  search.settings.searchRoot = true;
   const SearchResult r = search.run();
   EXPECT_TRUE(r.reachedGoal);
   EXPECT_EQ(r.path.size(), 1u);
@@ -215,9 +235,11 @@ TEST(BodyStateSearch, RejectsBadInput) {
   EXPECT_THROW((BodyStateSearch{.model = &model, .start = {0, 0, 6}, .goal = {0, 0, 0}}.run()),
                std::invalid_argument);
   BodyStateSearch badWeight{.model = &model, .start = {0, 0, 0}, .goal = {1, 1, 1}};
+  badWeight.settings.searchRoot = true;
   badWeight.settings.weight = 0.5;
   EXPECT_THROW(badWeight.run(), std::invalid_argument);
   BodyStateSearch badBound{.model = &model, .start = {0, 0, 0}, .goal = {1, 1, 1}};
+  badBound.settings.searchRoot = true;
   badBound.settings.maxNodes = 1;
   EXPECT_THROW(badBound.run(), std::invalid_argument);
 }
