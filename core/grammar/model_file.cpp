@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -106,6 +107,42 @@ json payloadJson(const GrammarModel& model) {
           {"joints", joints}};
 }
 
+// Integers are read through these: nlohmann's get<int>() converts a float or an out-of-range
+// integer unchecked (undefined behaviour), so a hostile file could smuggle values past the
+// range checks.
+std::int64_t integerIn(const json& j, std::int64_t lowest, std::int64_t highest,
+                       std::string_view what) {
+  if (!j.is_number_integer())
+    throw std::invalid_argument(fmt::format("{} is not an integer", what));
+  if (j.is_number_unsigned() && j.get<std::uint64_t>() > static_cast<std::uint64_t>(highest)) {
+    throw std::invalid_argument(fmt::format("{} is over {}", what, highest));
+  }
+  const auto value = j.get<std::int64_t>();
+  if (value < lowest || value > highest) {
+    throw std::invalid_argument(
+        fmt::format("{} = {} is outside [{}, {}]", what, value, lowest, highest));
+  }
+  return value;
+}
+
+int intIn(const json& j, int lowest, int highest, std::string_view what) {
+  return static_cast<int>(integerIn(j, lowest, highest, what));
+}
+
+int anyInt(const json& j, std::string_view what) {
+  return intIn(j, std::numeric_limits<int>::min(), std::numeric_limits<int>::max(), what);
+}
+
+// An array of at most `limit` elements, checked before the caller allocates from its size.
+const json& arrayAtMost(const json& j, std::size_t limit, std::string_view what) {
+  if (!j.is_array()) throw std::invalid_argument(fmt::format("{} is not an array", what));
+  if (j.size() > limit) {
+    throw std::invalid_argument(
+        fmt::format("{} has {} entries, over the limit of {}", what, j.size(), limit));
+  }
+  return j;
+}
+
 Eigen::Vector3d vector3(const json& j) {
   if (!j.is_array() || j.size() != 3) throw std::invalid_argument("expected [x, y, z]");
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
@@ -113,24 +150,26 @@ Eigen::Vector3d vector3(const json& j) {
 
 Skeleton skeletonFrom(const json& j) {
   Skeleton s;
-  for (const json& jj : j.at("joints")) {
+  const json& joints = arrayAtMost(j.at("joints"), kMaxModelJoints, "skeleton joints");
+  s.joints.reserve(joints.size());
+  for (const json& jj : joints) {
     Joint joint;
     joint.name = jj.at("name").get<std::string>();
-    joint.parent = jj.at("parent").get<int>();
+    joint.parent = anyInt(jj.at("parent"), "joint parent");
     if (joint.parent >= static_cast<int>(s.joints.size()) || joint.parent < -1 ||
         (joint.parent == -1) != s.joints.empty()) {
       throw std::invalid_argument(fmt::format("joint '{}' has a bad parent", joint.name));
     }
     joint.offset = vector3(jj.at("offset"));
-    for (const json& c : jj.at("channels")) {
+    for (const json& c : arrayAtMost(jj.at("channels"), kMaxModelChannelsPerJoint, "channels")) {
       const auto channel = parseChannel(c.get<std::string>());
       if (!channel) throw std::invalid_argument(fmt::format("unknown channel in '{}'", joint.name));
       joint.channels.push_back(*channel);
     }
     s.joints.push_back(std::move(joint));
   }
-  for (const json& e : j.at("end_sites")) {
-    EndSite site{e.at("joint").get<int>(), vector3(e.at("offset"))};
+  for (const json& e : arrayAtMost(j.at("end_sites"), kMaxModelJoints, "end sites")) {
+    EndSite site{anyInt(e.at("joint"), "end site joint"), vector3(e.at("offset"))};
     if (site.joint < 0 || site.joint >= s.jointCount()) throw std::invalid_argument("bad end site");
     s.endSites.push_back(site);
   }
@@ -148,9 +187,11 @@ TrainingSettings settingsFrom(const json& j) {
   TrainingSettings s;
   s.vocabulary.errorBoundDeg = j.at("error_bound_deg").get<double>();
   s.vocabulary.coverage = j.at("coverage").get<double>();
-  s.vocabulary.maxStates = j.at("max_states").get<int>();
-  s.vocabulary.maxLloydIterations = j.at("max_lloyd_iterations").get<int>();
-  s.vocabulary.seed = j.at("seed").get<std::uint64_t>();
+  s.vocabulary.maxStates = anyInt(j.at("max_states"), "max_states");
+  s.vocabulary.maxLloydIterations = anyInt(j.at("max_lloyd_iterations"), "max_lloyd_iterations");
+  const json& seed = j.at("seed");
+  if (!seed.is_number_unsigned()) throw std::invalid_argument("seed is not an unsigned integer");
+  s.vocabulary.seed = seed.get<std::uint64_t>();
   const auto policy = parseSelfLoopPolicy(j.at("self_loops").get<std::string>());
   if (!policy) throw std::invalid_argument("unknown self-loop policy");
   s.transitions.selfLoops = *policy;
@@ -184,8 +225,10 @@ GrammarModel modelFrom(const json& payload) {
     mask.modelled[j] = entry.at("modelled").get<bool>();
     if (!mask.modelled[j]) continue;
     try {
+      const json& stateList = arrayAtMost(entry.at("states"), kMaxModelStatesPerJoint, "states");
       std::vector<Eigen::Quaterniond> states;
-      for (const json& q : entry.at("states")) {
+      states.reserve(stateList.size());
+      for (const json& q : stateList) {
         if (!q.is_array() || q.size() != 4)
           throw std::invalid_argument("a state is not [w, x, y, z]");
         states.emplace_back(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(),
@@ -196,29 +239,43 @@ GrammarModel modelFrom(const json& payload) {
       vocabularies[j] = Vocabulary(std::move(states), std::move(labels));
       if (vocabularies[j].empty()) throw std::invalid_argument("no states");
       stateCounts[j] = vocabularies[j].size();
+      const json& transitionList =
+          arrayAtMost(entry.at("transitions"), kMaxModelEdgesPerJoint, "transitions");
       std::vector<Transition> counts;
-      for (const json& t : entry.at("transitions")) {
+      counts.reserve(transitionList.size());
+      for (const json& t : transitionList) {
         if (!t.is_array() || t.size() != 3)
           throw std::invalid_argument("a transition is not [from, to, count]");
-        counts.push_back({t[0].get<int>(), t[1].get<int>(), t[2].get<std::int64_t>(), 0});
+        counts.push_back({anyInt(t[0], "transition source"), anyInt(t[1], "transition target"),
+                          integerIn(t[2], 0, kMaxModelCount, "transition count"), 0});
       }
       graphs[j] = TransitionGraph::fromCounts(stateCounts[j], counts, settings.transitions);
-      for (const json& e : entry.at("influence")) {
+      const json& influenceList =
+          arrayAtMost(entry.at("influence"), kMaxModelEdgesPerJoint, "influence entries");
+      influence[j].reserve(influenceList.size());
+      for (const json& e : influenceList) {
         if (!e.is_array() || e.size() != 3)
           throw std::invalid_argument("an influence entry is not [q, r, count]");
-        influence[j].push_back({e[0].get<int>(), e[1].get<int>(), e[2].get<std::int64_t>()});
+        influence[j].push_back({anyInt(e[0], "influence parent state"),
+                                anyInt(e[1], "influence child state"),
+                                integerIn(e[2], 0, kMaxModelCount, "influence count")});
       }
       JointTrainingStats& st = stats[j];
       st.isStatic = entry.at("static").get<bool>();
-      st.samples = entry.at("samples").get<long long>();
+      constexpr std::int64_t kMaxSamples = std::numeric_limits<std::int64_t>::max();
+      st.samples = integerIn(entry.at("samples"), 0, kMaxSamples, "samples");
       const json& error = entry.at("error");
       st.error = {error.at("mean_deg").get<double>(), error.at("p95_deg").get<double>(),
-                  error.at("max_deg").get<double>(), error.at("samples").get<long long>()};
+                  error.at("max_deg").get<double>(),
+                  integerIn(error.at("samples"), 0, kMaxSamples, "error samples")};
     } catch (const std::exception& e) {
       throw std::invalid_argument(fmt::format("joint '{}': {}", name, e.what()));
     }
   }
-  InfluenceTopology topology{payload.at("topology").get<std::vector<int>>()};
+  InfluenceTopology topology;
+  for (const json& parent : arrayAtMost(payload.at("topology"), kMaxModelJoints, "topology")) {
+    topology.parent.push_back(anyInt(parent, "topology parent"));
+  }
   topology.validate(skeleton, mask);
   InfluenceDiagram diagram = InfluenceDiagram::fromCounts(topology, influence, stateCounts);
   return GrammarModel(std::move(skeleton), std::move(mask), std::move(vocabularies),
@@ -239,17 +296,29 @@ std::string_view nextLine(std::string_view text, std::size_t& at) {
 
 }  // namespace
 
-void saveGrammarModel(const std::filesystem::path& path, const GrammarModel& model) {
+std::string formatGrammarModel(const GrammarModel& model) {
   const std::string payload = payloadJson(model).dump();
-  const std::string contents =
-      fmt::format("{} {}\nbytes {} fnv1a64 {:016x}\n{}", kMagic, kGrammarModelFormatVersion,
-                  payload.size(), fnv1a64(payload), payload);
-  writeFileAtomically(path, contents);
+  return fmt::format("{} {}\nbytes {} fnv1a64 {:016x}\n{}", kMagic, kGrammarModelFormatVersion,
+                     payload.size(), fnv1a64(payload), payload);
+}
+
+void saveGrammarModel(const std::filesystem::path& path, const GrammarModel& model) {
+  writeFileAtomically(path, formatGrammarModel(model));
 }
 
 GrammarModel loadGrammarModel(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  const std::string text = readWholeFile(path);
+  const std::string text = readWholeFile(path, kMaxGrammarModelBytes);
+  return parseGrammarModel(std::as_bytes(std::span(text)), path.string());
+}
+
+GrammarModel parseGrammarModel(std::span<const std::byte> contents, const std::string& file,
+                               ChecksumPolicy checksumPolicy) {
+  if (contents.size() > kMaxGrammarModelBytes) {
+    throw FileError(
+        file, 0,
+        fmt::format("{} bytes, over the limit of {}", contents.size(), kMaxGrammarModelBytes));
+  }
+  const std::string_view text(reinterpret_cast<const char*>(contents.data()), contents.size());
   std::size_t at = 0;
   const std::string_view first = nextLine(text, at);
   if (first.substr(0, kMagic.size()) != kMagic || first.size() < kMagic.size() + 2 ||
@@ -292,7 +361,7 @@ GrammarModel loadGrammarModel(const std::filesystem::path& path) {
         file, 0,
         fmt::format("corrupt: {} bytes after the declared payload", payload.size() - bytes));
   }
-  if (fnv1a64(payload) != checksum) {
+  if (checksumPolicy == ChecksumPolicy::Verify && fnv1a64(payload) != checksum) {
     throw FileError(file, 0, "corrupt: payload checksum does not match");
   }
   try {
