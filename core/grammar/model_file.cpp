@@ -365,7 +365,16 @@ GrammarModel parseGrammarModel(std::span<const std::byte> contents, const std::s
     throw FileError(file, 0, "corrupt: payload checksum does not match");
   }
   try {
-    return modelFrom(json::parse(payload));
+    // Nesting is refused while parsing: a payload of nested brackets must not become a
+    // tree of millions of empty arrays before modelFrom sees it.
+    const json::parser_callback_t depthLimit = [](int depth, json::parse_event_t, json&) {
+      if (depth > kMaxModelJsonDepth) {
+        throw std::invalid_argument(
+            fmt::format("JSON nested deeper than {} levels", kMaxModelJsonDepth));
+      }
+      return true;
+    };
+    return modelFrom(json::parse(payload, depthLimit));
   } catch (const std::exception& e) {
     throw FileError(file, 0, fmt::format("corrupt model: {}", e.what()));
   }

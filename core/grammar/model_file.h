@@ -18,12 +18,13 @@ inline constexpr int kGrammarModelFormatVersion = 1;
 
 // Limits a model file must respect (docs/limits.md); each count is checked before anything
 // is allocated from it, so a hostile file fails with a FileError instead of exhausting memory.
-inline constexpr std::uintmax_t kMaxGrammarModelBytes = std::uintmax_t{1} << 30;  // 1 GiB
+inline constexpr std::uintmax_t kMaxGrammarModelBytes = std::uintmax_t{256} << 20;  // 256 MiB
 inline constexpr int kMaxModelJoints = 10'000;             // as kMaxBvhJoints
 inline constexpr int kMaxModelChannelsPerJoint = 6;        // as in BVH
 inline constexpr int kMaxModelStatesPerJoint = 100'000;    // vocabulary states
 inline constexpr int kMaxModelEdgesPerJoint = 10'000'000;  // transition / influence entries
 inline constexpr std::int64_t kMaxModelCount = std::int64_t{1} << 40;  // one edge's count
+inline constexpr int kMaxModelJsonDepth = 16;  // nesting of the payload (it needs 5)
 
 // Whether the payload's checksum is verified. The application always verifies; only a fuzz
 // target skips it, so that mutated payloads reach the JSON and model checks behind it.

@@ -11,7 +11,9 @@
 #include <map>
 #include <set>
 
+#include "core/io/bvh_document.h"
 #include "core/io/file_error.h"
+#include "core/io/text_file.h"
 
 namespace chaoreo {
 
@@ -187,6 +189,14 @@ Clip loadWithAssimp(const std::filesystem::path& path, const AssimpImportOptions
   const std::string name = path.string();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw FileError(name, 0, "no such file");
+  // Assimp reads the whole file (and builds its scene) before we see a count: refuse what is
+  // over the input limit first (docs/limits.md).
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw FileError(name, 0, "cannot read size: " + ec.message());
+  if (bytes > kMaxInputFileBytes) {
+    throw FileError(
+        name, 0, fmt::format("file is {} bytes, over the limit of {}", bytes, kMaxInputFileBytes));
+  }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
@@ -245,8 +255,19 @@ Clip loadWithAssimp(const std::filesystem::path& path, const AssimpImportOptions
     clip.warnings.push_back("non-uniform scale above the skeleton replaced by its mean");
   }
 
+  // Same limits as a BVH clip (bvh_document.h), checked before the motion is allocated.
+  if (nodes.joints.size() > static_cast<std::size_t>(kMaxBvhJoints)) {
+    throw FileError(name, 0,
+                    fmt::format("skeleton has {} joints, over the limit of {}", nodes.joints.size(),
+                                kMaxBvhJoints));
+  }
   const Timing timing = timingOf(animation, options.framesPerSecond, name);
   const int joints = static_cast<int>(nodes.joints.size());
+  if (static_cast<long long>(timing.frames) * joints > kMaxBvhJointFrames) {
+    throw FileError(name, 0,
+                    fmt::format("animation of {} frames x {} joints is over the limit of {}",
+                                timing.frames, joints, kMaxBvhJointFrames));
+  }
   std::vector<Transform> rest(joints);
   std::vector<bool> translated(joints, false);
   bool scaledJoint = false;

@@ -11,7 +11,7 @@
 namespace chaoreo {
 
 struct BvhDocument {
-  Skeleton skeleton;        // positionConvention is unset here: see detectPositionConvention
+  Skeleton skeleton;  // positionConvention is unset here: see detectPositionConvention
   int frameCount = 0;
   double frameTime = 0.0;
   std::vector<double> values;  // frame-major: frameCount rows of skeleton.channelCount() values
@@ -26,5 +26,8 @@ struct BvhDocument {
 inline constexpr int kMaxBvhJoints = 10'000;
 inline constexpr int kMaxBvhFrames = 10'000'000;
 inline constexpr int kMaxBvhDepth = 256;
+// Frames x joints: the clip holds one quaternion (32 bytes) per joint per frame, so this caps
+// a loaded clip near 1.6 GB even when a few channels make each row short (docs/limits.md).
+inline constexpr long long kMaxBvhJointFrames = 50'000'000;
 
 }  // namespace chaoreo

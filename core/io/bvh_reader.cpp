@@ -220,6 +220,10 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
     if (!isBlank(*p)) lex.fail(fmt::format("unexpected text after Frame Time"));
     ++p;
   }
+  // A row can be a couple of bytes while the clip built from it holds every joint: bound the
+  // frames by the joints too, so a small file cannot demand terabytes downstream.
+  const long long maxRows =
+      std::min<long long>(kMaxBvhFrames, kMaxBvhJointFrames / doc.skeleton.jointCount());
   int rows = 0;
   while (p != end) {
     ++p;  // the '\n'
@@ -255,8 +259,10 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
                       fmt::format("motion row has {} values, the hierarchy declares {}", found,
                                   channels));
     }
-    if (++rows > kMaxBvhFrames) {
-      throw FileError(std::string(source), line, fmt::format("more than {} frames", kMaxBvhFrames));
+    if (++rows > maxRows) {
+      throw FileError(std::string(source), line,
+                      fmt::format("more than {} frames (limits: {} frames, {} frames x joints)",
+                                  maxRows, kMaxBvhFrames, kMaxBvhJointFrames));
     }
   }
   if (rows != doc.frameCount) {

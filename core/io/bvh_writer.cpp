@@ -29,7 +29,7 @@ std::vector<Channel> withRotationOrder(const std::vector<Channel>& channels, con
 
 }  // namespace
 
-std::string formatBvh(const BvhDocument& doc) {
+std::string formatBvh(const BvhDocument& doc, const Progress& progress) {
   const Skeleton& s = doc.skeleton;
   std::string out;
   out.reserve(64 * s.joints.size() + doc.values.size() * 11);
@@ -79,6 +79,7 @@ std::string formatBvh(const BvhDocument& doc) {
                  doc.frameTime);
   const std::size_t stride = static_cast<std::size_t>(s.channelCount());
   for (int f = 0; f < doc.frameCount; ++f) {
+    if (f % 256 == 0) progress.check();  // a 10,000-frame clip takes ~100 ms or more
     const double* row = doc.values.data() + static_cast<std::size_t>(f) * stride;
     for (std::size_t c = 0; c < stride; ++c) {
       if (c) out += ' ';
@@ -89,7 +90,8 @@ std::string formatBvh(const BvhDocument& doc) {
   return out;
 }
 
-BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options) {
+BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options,
+                        const Progress& progress) {
   BvhDocument doc;
   doc.skeleton = clip.skeleton;
   if (options.rotationOrder) {
@@ -118,6 +120,7 @@ BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options) {
 
   int column = 0;
   for (int j = 0; j < s.jointCount(); ++j) {
+    progress.check();
     const Joint& joint = s.joints[j];
     std::array<int, 3> axes{};
     std::array<int, 3> rotationColumns{};

@@ -7,11 +7,13 @@
 
 #include "core/io/bvh_document.h"
 #include "core/motion/motion.h"
+#include "core/util/progress.h"
 
 namespace chaoreo {
 
 // Text of `doc`: tab-indented hierarchy, LF line endings, values with 6 decimals.
-std::string formatBvh(const BvhDocument& doc);
+// Throws Cancelled when `progress` is cancelled (polled every few hundred rows).
+std::string formatBvh(const BvhDocument& doc, const Progress& progress = {});
 
 struct BvhExportOptions {
   // Replace every joint's rotation channels with this order (e.g. "ZXY"); nullopt keeps each
@@ -22,7 +24,9 @@ struct BvhExportOptions {
 // Channel values for `clip` in its skeleton's layout (or the chosen rotation order). Euler
 // angles are picked frame by frame closest to the previous frame's, so curves stay
 // continuous (no ±180° flips) in the tools that read them.
-BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options = {});
+// Throws Cancelled when `progress` is cancelled (polled per joint).
+BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options = {},
+                        const Progress& progress = {});
 
 // formatBvh(bvhFromClip(clip)) written atomically.
 void saveBvh(const std::filesystem::path& path, const Clip& clip, const BvhExportOptions& options = {});

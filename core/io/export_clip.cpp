@@ -35,7 +35,8 @@ ExportResult exportClip(const Clip& clip, const std::filesystem::path& path,
   if (*format == ExportFormat::Bvh) {
     progress.report(0.1, "writing");
     const std::string text =
-        formatBvh(bvhFromClip(prepared, {.rotationOrder = options.rotationOrder}));
+        formatBvh(bvhFromClip(prepared, {.rotationOrder = options.rotationOrder}, progress),
+                  progress);
     progress.check();
     writeFileAtomically(path, text);
     result.files.push_back(path);

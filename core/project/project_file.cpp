@@ -136,6 +136,18 @@ const json& arrayMember(const json& object, std::string_view key, const std::str
   return v;
 }
 
+// An array of at most `limit` entries (docs/limits.md), checked before anything is built
+// from it.
+const json& arrayMemberAtMost(const json& object, std::string_view key, const std::string& where,
+                              std::size_t limit) {
+  const json& v = arrayMember(object, key, where);
+  if (v.size() > limit) {
+    throw FormatProblem(
+        fmt::format("{} has {} entries, over the limit of {}", child(where, key), v.size(), limit));
+  }
+  return v;
+}
+
 long long asInteger(const json& v, const std::string& where) {
   if (!v.is_number_integer()) throw FormatProblem(where + " is not an integer");
   return v.get<long long>();
@@ -237,8 +249,8 @@ ProjectFill fillFromJson(const json& o, const std::string& where) {
   fill.transitionIndex = intMember(o, "transitionIndex", where);
   fill.begin = intMember(o, "begin", where);
   fill.end = intMember(o, "end", where);
-  const json& rotations = arrayMember(o, "rotations", where);
-  const json& translations = arrayMember(o, "translations", where);
+  const json& rotations = arrayMemberAtMost(o, "rotations", where, kMaxVariationFrames);
+  const json& translations = arrayMemberAtMost(o, "translations", where, kMaxVariationFrames);
   if (rotations.size() != translations.size()) {
     throw FormatProblem(where + ": rotations and translations have different frame counts");
   }
@@ -249,6 +261,10 @@ ProjectFill fillFromJson(const json& o, const std::string& where) {
     const json& t = translations[f];
     if (!r.is_array() || r.size() % 4 != 0)
       throw FormatProblem(rAt + " is not 4 numbers per joint");
+    if (r.size() / 4 > kMaxFillJoints) {
+      throw FormatProblem(
+          fmt::format("{} has {} joints, over the limit of {}", rAt, r.size() / 4, kMaxFillJoints));
+    }
     if (!t.is_array() || t.size() != r.size() / 4 * 3) {
       throw FormatProblem(tAt + " is not 3 numbers per joint");
     }
@@ -282,8 +298,9 @@ ProjectVariation variationFromJson(const json& o, const std::string& where) {
   v.name = stringMember(o, "name", where);
   v.sourceClip = intMember(o, "sourceClip", where);
   v.parameters = parametersFromJson(member(o, "parameters", where), child(where, "parameters"));
+  arrayMemberAtMost(o, "order", where, kMaxVariationFrames);
   v.order = intArrayMember(o, "order", where);
-  const json& transitions = arrayMember(o, "transitions", where);
+  const json& transitions = arrayMemberAtMost(o, "transitions", where, kMaxVariationFrames);
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     const std::string at = element(child(where, "transitions"), i);
     const json& t = transitions[i];
@@ -400,7 +417,7 @@ Project projectFromJson(const json& document, const fs::path& baseDir,
     if (version < 1) throw FormatProblem(fmt::format("unknown project format version {}", version));
 
     Project project;
-    const json& clips = arrayMember(document, "clips", "");
+    const json& clips = arrayMemberAtMost(document, "clips", "", kMaxProjectClips);
     for (std::size_t i = 0; i < clips.size(); ++i) {
       const std::string at = element("clips", i);
       ProjectClip clip;
@@ -431,11 +448,11 @@ Project projectFromJson(const json& document, const fs::path& baseDir,
       project.training.maskedJoints.push_back(masked[i].get<std::string>());
     }
 
-    const json& variations = arrayMember(document, "variations", "");
+    const json& variations = arrayMemberAtMost(document, "variations", "", kMaxProjectVariations);
     for (std::size_t i = 0; i < variations.size(); ++i) {
       project.variations.push_back(variationFromJson(variations[i], element("variations", i)));
     }
-    const json& edits = arrayMember(document, "vocabularyEdits", "");
+    const json& edits = arrayMemberAtMost(document, "vocabularyEdits", "", kMaxProjectEdits);
     for (std::size_t i = 0; i < edits.size(); ++i) {
       project.vocabularyEdits.push_back(editFromJson(edits[i], element("vocabularyEdits", i)));
     }
@@ -452,14 +469,30 @@ std::string formatProject(const Project& project, const fs::path& baseDir) {
 }
 
 Project parseProject(std::string_view text, const fs::path& baseDir, const std::string& fileName) {
+  if (text.size() > kMaxProjectBytes) {
+    throw FileError(fileName, 0,
+                    fmt::format("{} bytes, over the limit of {}", text.size(), kMaxProjectBytes));
+  }
+  // Nesting is refused while parsing (the free-form "editor" object could otherwise hold
+  // brackets nested so deep that writing the project back recurses off the stack).
+  const json::parser_callback_t depthLimit = [](int depth, json::parse_event_t, json&) {
+    if (depth > kMaxProjectJsonDepth) throw FormatProblem("too deep");
+    return true;
+  };
   json document;
   try {
-    document = json::parse(text.begin(), text.end());
+    document = json::parse(text.begin(), text.end(), depthLimit);
+  } catch (const FormatProblem&) {
+    throw FileError(fileName, 0,
+                    fmt::format("JSON nested deeper than {} levels", kMaxProjectJsonDepth));
   } catch (const json::parse_error& e) {
     const bool truncated = e.byte >= text.size();
     throw FileError(fileName, lineOfByte(text, e.byte == 0 ? 0 : e.byte - 1),
                     truncated ? "truncated: the JSON ends before the project does"
                               : std::string("corrupt JSON: ") + e.what());
+  } catch (const json::exception& e) {
+    // Not a syntax error: a number too large for a double ("1e999"), found by fuzzing.
+    throw FileError(fileName, 0, std::string("corrupt JSON: ") + e.what());
   }
   return projectFromJson(document, baseDir, fileName);
 }
@@ -476,7 +509,7 @@ void saveProject(const fs::path& path, const Project& project) {
 }
 
 Project loadProject(const fs::path& path) {
-  const std::string text = readWholeFile(path);
+  const std::string text = readWholeFile(path, kMaxProjectBytes);
   return parseProject(text, fs::absolute(path).parent_path(), path.string());
 }
 

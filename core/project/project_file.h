@@ -4,6 +4,8 @@
 // Paths are stored twice, relative to the project's folder and absolute; on load the relative
 // one wins when it exists, so a project folder moved together with its clips still opens.
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,6 +18,15 @@ namespace chaoreo {
 inline constexpr int kProjectFormatVersion = 1;
 inline constexpr std::string_view kProjectFormatName = "chaoreo-project";
 inline constexpr std::string_view kProjectFileExtension = ".chaoreo";
+
+// Limits a project file must respect (docs/limits.md), checked before the project is built.
+inline constexpr std::uintmax_t kMaxProjectBytes = std::uintmax_t{256} << 20;  // 256 MiB
+inline constexpr int kMaxProjectJsonDepth = 64;  // the schema needs 6; the rest is "editor"
+inline constexpr std::size_t kMaxProjectClips = 10'000;
+inline constexpr std::size_t kMaxProjectVariations = 10'000;
+inline constexpr std::size_t kMaxProjectEdits = 1'000'000;
+inline constexpr std::size_t kMaxVariationFrames = 10'000'000;  // order entries, as kMaxBvhFrames
+inline constexpr std::size_t kMaxFillJoints = 10'000;           // as kMaxBvhJoints
 
 // The document, paths made relative to `baseDir` where possible (absolute copies kept too).
 // Throws std::invalid_argument when project.validate() fails.
