@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/search_options.h"
 #include "core/grammar/corpus.h"
 #include "core/grammar/training_job.h"
 #include "core/inbetween/baseline_fill.h"
@@ -29,8 +30,7 @@ struct EvalArgs {
   std::vector<int> lengths{5, 15, 30, 45};
   double fps = 30.0;
   double sourceFps = 0.0;
-  std::string strategy = "wastar";
-  SearchSettings settings;
+  SearchOptions search;
   std::string root = "hermite";
   bool freeLength = false;
   double plantTolerance = PathFillOptions{}.plantTolerance;
@@ -49,7 +49,6 @@ std::vector<Clip> loadAt(const std::vector<std::string>& files, const EvalArgs& 
 }
 
 void run(EvalArgs& args) {
-  args.settings.strategy = *parseSearchStrategy(args.strategy);  // CLI11 checked membership
   const std::vector<Clip> training = loadAt(args.train, args);
   const std::vector<Clip> test = loadAt(args.test, args);
   const Corpus corpus(training);
@@ -72,7 +71,7 @@ void run(EvalArgs& args) {
     BodyStateSearch search{.model = &model,
                            .start = model.snapPosture(motion.posture(skeleton, gap.before)),
                            .goal = model.snapPosture(motion.posture(skeleton, gap.after)),
-                           .settings = args.settings};
+                           .settings = args.search.resolved()};
     // The model was trained at the evaluation's rate: one step per frame, target included.
     if (!args.freeLength) search.settings.exactSteps = gap.length() + 1;
     const SearchResult result = search.run();
@@ -106,7 +105,7 @@ void run(EvalArgs& args) {
                                 {"test", args.test},
                                 {"training_seconds", trained.seconds},
                                 {"modelled_joints", model.mask().modelledCount()},
-                                {"strategy", args.strategy},
+                                {"strategy", args.search.strategy},
                                 {"search_expansions", expansions},
                                 {"search_peak_nodes", peakNodes},
                                 {"rows", out}}
@@ -146,17 +145,7 @@ void addEvalInbetweenCommand(CLI::App& app) {
   cmd->add_option("--source-fps", args->sourceFps,
                   "True capture rate of the files when their Frame Time is wrong (0 = trust it)")
       ->capture_default_str();
-  cmd->add_option("--strategy", args->strategy, "greedy|astar|wastar")
-      ->check(CLI::IsMember({"greedy", "astar", "wastar"}))
-      ->capture_default_str();
-  cmd->add_option("--weight", args->settings.weight, "Weight of h in weighted A* (>= 1)")
-      ->capture_default_str();
-  cmd->add_option("--beam", args->settings.beamWidth, "Successors kept per expansion")
-      ->capture_default_str();
-  cmd->add_option("--max-nodes", args->settings.maxNodes, "Most search nodes held in memory")
-      ->capture_default_str();
-  cmd->add_option("--time-ms", args->settings.timeLimitMs, "Wall-time budget per search in ms")
-      ->capture_default_str();
+  args->search.addTo(*cmd, "per search");
   cmd->add_option("--root", args->root, "Root translation across the gap: hermite|linear")
       ->check(CLI::IsMember({"hermite", "linear"}))
       ->capture_default_str();

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/search_options.h"
 #include "core/grammar/model_file.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
@@ -27,8 +28,7 @@ struct InterpolateArgs {
   std::string to;
   int frames = -1;
   bool freeLength = false;
-  std::string strategy = "wastar";
-  SearchSettings settings;
+  SearchOptions search;
   std::string output;
   bool json = false;
   PositionOption positions;
@@ -69,7 +69,6 @@ Clip loadChecked(const FrameRef& ref, const GrammarModel& model, const PositionO
 }
 
 void run(InterpolateArgs& args) {
-  args.settings.strategy = *parseSearchStrategy(args.strategy);  // CLI11 checked membership
   const GrammarModel model = loadGrammarModel(args.model);
   const FrameRef fromRef = parseFrameRef(args.from, "--from");
   const FrameRef toRef = parseFrameRef(args.to, "--to");
@@ -80,7 +79,7 @@ void run(InterpolateArgs& args) {
   BodyStateSearch search{.model = &model,
                          .start = model.snapPosture(from.motion.posture(skeleton, fromRef.frame)),
                          .goal = model.snapPosture(to.motion.posture(skeleton, toRef.frame)),
-                         .settings = args.settings};
+                         .settings = args.search.resolved()};
   if (args.frames >= 0 && !args.freeLength) search.settings.exactSteps = args.frames + 1;
   const SearchResult result = search.run();
   const int frames = args.frames >= 0 ? args.frames : result.naturalFrames();
@@ -112,6 +111,7 @@ void run(InterpolateArgs& args) {
                                 {"frames", frames},
                                 {"natural_frames", result.naturalFrames()},
                                 {"exact_length", result.exactLength},
+                                {"relaxed_influence", result.relaxedInfluence},
                                 {"path_states", result.path.size()},
                                 {"cost", result.cost},
                                 {"remaining_heuristic", result.remainingHeuristic},
@@ -148,20 +148,7 @@ void addInterpolateCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--free-length", args->freeLength,
                 "With --frames: let the search choose the path length and resample it");
-  cmd->add_option("--strategy", args->strategy, "greedy|astar|wastar")
-      ->check(CLI::IsMember({"greedy", "astar", "wastar"}))
-      ->capture_default_str();
-  cmd->add_option("--weight", args->settings.weight, "Weight of h in weighted A* (>= 1)")
-      ->capture_default_str();
-  cmd->add_option("--beam", args->settings.beamWidth, "Successors kept per expansion")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--max-nodes", args->settings.maxNodes, "Most search nodes held in memory")
-      ->capture_default_str();
-  cmd->add_option("--max-expansions", args->settings.maxExpansions, "Expansion budget")
-      ->capture_default_str();
-  cmd->add_option("--time-ms", args->settings.timeLimitMs, "Wall-time budget in ms (0 = none)")
-      ->capture_default_str();
+  args->search.addTo(*cmd, "per search");
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);

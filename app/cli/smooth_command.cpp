@@ -15,6 +15,7 @@
 #include <set>
 
 #include "app/cli/commands.h"
+#include "app/cli/search_options.h"
 #include "core/chaos/variation.h"
 #include "core/grammar/model_file.h"
 #include "core/inbetween/baseline_fill.h"
@@ -34,8 +35,7 @@ struct SmoothArgs {
   std::string transitions = "jarring";
   int frames = -1;
   int fallbackFrames = -1;
-  std::string strategy = "wastar";
-  SearchSettings settings;
+  SearchOptions search;
   std::string output;
   bool json = false;
   PositionOption positions;
@@ -98,7 +98,7 @@ Fill fillTransition(const GrammarModel& model, const Clip& varied, const AbruptT
   BodyStateSearch search{.model = &model,
                          .start = model.snapPosture(varied.motion.posture(skeleton, t.index - 1)),
                          .goal = model.snapPosture(varied.motion.posture(skeleton, t.index)),
-                         .settings = args.settings};
+                         .settings = args.search.resolved()};
   fill.result = search.run();
   int frames = args.frames >= 0 ? args.frames : fill.result.naturalFrames();
   // A joint whose graph cannot reach its goal leaves no path; the seam is then still filled,
@@ -132,7 +132,6 @@ Fill fillTransition(const GrammarModel& model, const Clip& varied, const AbruptT
 }
 
 void run(SmoothArgs& args) {
-  args.settings.strategy = *parseSearchStrategy(args.strategy);  // CLI11 checked membership
   const std::filesystem::path sidecar = sidecarOf(args.variation);
   const VariationRecord record = loadVariationRecord(sidecar);
   const GrammarModel model = loadGrammarModel(args.model);
@@ -255,22 +254,7 @@ void addSmoothCommand(CLI::App& app) {
                   "Frames for a transition the search cannot connect, filled by interpolation "
                   "(default: 0.25 s)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--strategy", args->strategy, "greedy|astar|wastar")
-      ->check(CLI::IsMember({"greedy", "astar", "wastar"}))
-      ->capture_default_str();
-  cmd->add_option("--weight", args->settings.weight, "Weight of h in weighted A* (>= 1)")
-      ->capture_default_str();
-  cmd->add_option("--beam", args->settings.beamWidth, "Successors kept per expansion")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--max-nodes", args->settings.maxNodes, "Most search nodes held in memory")
-      ->capture_default_str();
-  cmd->add_option("--max-expansions", args->settings.maxExpansions,
-                  "Expansion budget per transition")
-      ->capture_default_str();
-  cmd->add_option("--time-ms", args->settings.timeLimitMs,
-                  "Wall-time budget per transition in ms (0 = none)")
-      ->capture_default_str();
+  args->search.addTo(*cmd, "per transition");
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);

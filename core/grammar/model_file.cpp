@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "core/grammar/kinematic_bridges.h"
 #include "core/io/file_error.h"
 #include "core/io/text_file.h"
 
@@ -61,6 +62,8 @@ json settingsJson(const TrainingSettings& s) {
           {"self_loops", selfLoopPolicyName(s.transitions.selfLoops)},
           {"self_loop_weight", s.transitions.selfLoopWeight},
           {"smoothing", s.transitions.smoothing},
+          {"bridge_mass", s.transitions.bridgeMass},
+          {"bridge_nearest", s.transitions.bridgeNearest},
           {"static_threshold_deg", s.staticThresholdDeg},
           {"source_files", s.sourceFiles}};
 }
@@ -197,6 +200,17 @@ TrainingSettings settingsFrom(const json& j) {
   s.transitions.selfLoops = *policy;
   s.transitions.selfLoopWeight = j.at("self_loop_weight").get<double>();
   s.transitions.smoothing = j.at("smoothing").get<double>();
+  // Version 1 files predate the kinematic prior: they load with its defaults (the bridges are
+  // derived from the stored vocabularies, the stored counts are the same evidence).
+  if (j.contains("bridge_mass")) s.transitions.bridgeMass = j.at("bridge_mass").get<double>();
+  if (j.contains("bridge_nearest")) {
+    const json& nearest = j.at("bridge_nearest");
+    if (!nearest.is_number_integer() || nearest.get<std::int64_t>() < 0 ||
+        nearest.get<std::int64_t>() > 1000) {
+      throw std::invalid_argument("bridge_nearest is not an integer in 0..1000");
+    }
+    s.transitions.bridgeNearest = nearest.get<int>();
+  }
   s.staticThresholdDeg = j.at("static_threshold_deg").get<double>();
   s.sourceFiles = j.at("source_files").get<std::vector<std::string>>();
   return s;
@@ -249,7 +263,12 @@ GrammarModel modelFrom(const json& payload) {
         counts.push_back({anyInt(t[0], "transition source"), anyInt(t[1], "transition target"),
                           integerIn(t[2], 0, kMaxModelCount, "transition count"), 0});
       }
-      graphs[j] = TransitionGraph::fromCounts(stateCounts[j], counts, settings.transitions);
+      const std::vector<std::vector<int>> bridges =
+          settings.transitions.bridgeMass > 0.0
+              ? kinematicBridges(vocabularies[j], settings.transitions.bridgeNearest)
+              : std::vector<std::vector<int>>{};
+      graphs[j] =
+          TransitionGraph::fromCounts(stateCounts[j], counts, settings.transitions, bridges);
       const json& influenceList =
           arrayAtMost(entry.at("influence"), kMaxModelEdgesPerJoint, "influence entries");
       influence[j].reserve(influenceList.size());
@@ -332,11 +351,11 @@ GrammarModel parseGrammarModel(std::span<const std::byte> contents, const std::s
   if (parsed.ec != std::errc() || parsed.ptr != versionText.data() + versionText.size()) {
     throw FileError(file, 1, fmt::format("bad format version '{}'", versionText));
   }
-  if (version < kGrammarModelFormatVersion) {
+  if (version < kOldestGrammarModelFormatVersion) {
     throw FileError(file, 1,
                     fmt::format("format version {} is older than this Chaoreo reads ({}); "
                                 "retrain the model",
-                                version, kGrammarModelFormatVersion));
+                                version, kOldestGrammarModelFormatVersion));
   }
   if (version > kGrammarModelFormatVersion) {
     throw FileError(file, 1,

@@ -14,7 +14,10 @@
 
 namespace chaoreo {
 
-inline constexpr int kGrammarModelFormatVersion = 1;
+// 2: settings gain bridge_mass and bridge_nearest (the kinematic prior, docs/grammar.md).
+inline constexpr int kGrammarModelFormatVersion = 2;
+// Version 1 still loads, with the kinematic prior's defaults.
+inline constexpr int kOldestGrammarModelFormatVersion = 1;
 
 // Limits a model file must respect (docs/limits.md); each count is checked before anything
 // is allocated from it, so a hostile file fails with a FileError instead of exhausting memory.

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "core/grammar/kinematic_bridges.h"
 #include "core/grammar/rotation_distance.h"
 
 namespace chaoreo {
@@ -103,8 +104,12 @@ JointOutcome trainJoint(const Corpus& corpus, int joint, const TrainingOptions& 
     out.stats.error.p95Deg = angles[rank] * kDeg;
     out.stats.error.maxDeg = *std::max_element(angles.begin(), angles.end()) * kDeg;
   }
-  out.graph =
-      TransitionGraph::fromSequences(out.vocabulary.size(), out.states, options.transitions);
+  const std::vector<std::vector<int>> bridges =
+      options.transitions.bridgeMass > 0.0
+          ? kinematicBridges(out.vocabulary, options.transitions.bridgeNearest)
+          : std::vector<std::vector<int>>{};
+  out.graph = TransitionGraph::fromSequences(out.vocabulary.size(), out.states,
+                                             options.transitions, bridges);
   return out;
 }
 

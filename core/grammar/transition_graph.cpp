@@ -42,6 +42,14 @@ void validatePolicy(const TransitionPolicy& policy) {
     throw std::invalid_argument(
         fmt::format("self-loop weight must be finite and >= 0, got {}", policy.selfLoopWeight));
   }
+  if (!(policy.bridgeMass >= 0) || !std::isfinite(policy.bridgeMass)) {
+    throw std::invalid_argument(
+        fmt::format("bridge mass must be finite and >= 0, got {}", policy.bridgeMass));
+  }
+  if (policy.bridgeNearest < 0) {
+    throw std::invalid_argument(
+        fmt::format("bridge neighbour count must be >= 0, got {}", policy.bridgeNearest));
+  }
 }
 
 void checkState(int state, int stateCount) {
@@ -55,7 +63,8 @@ void checkState(int state, int stateCount) {
 
 TransitionGraph TransitionGraph::fromSequences(int stateCount,
                                                std::span<const std::vector<int>> sequences,
-                                               const TransitionPolicy& policy) {
+                                               const TransitionPolicy& policy,
+                                               std::span<const std::vector<int>> bridges) {
   std::vector<Transition> counts;
   const bool countStays = policy.selfLoops == SelfLoopPolicy::Counted;
   std::map<std::pair<int, int>, std::int64_t> pairs;
@@ -70,13 +79,18 @@ TransitionGraph TransitionGraph::fromSequences(int stateCount,
   }
   counts.reserve(pairs.size());
   for (const auto& [pair, n] : pairs) counts.push_back({pair.first, pair.second, n, 0});
-  return fromCounts(stateCount, counts, policy);
+  return fromCounts(stateCount, counts, policy, bridges);
 }
 
 TransitionGraph TransitionGraph::fromCounts(int stateCount, std::span<const Transition> counts,
-                                            const TransitionPolicy& policy) {
+                                            const TransitionPolicy& policy,
+                                            std::span<const std::vector<int>> bridges) {
   if (stateCount < 0) throw std::invalid_argument("negative state count");
   validatePolicy(policy);
+  if (!bridges.empty() && static_cast<int>(bridges.size()) != stateCount) {
+    throw std::invalid_argument(fmt::format("{} bridge lists for {} states", bridges.size(),
+                                            stateCount));
+  }
   TransitionGraph graph;
   graph.stateCount_ = stateCount;
   graph.policy_ = policy;
@@ -97,14 +111,36 @@ TransitionGraph TransitionGraph::fromCounts(int stateCount, std::span<const Tran
     graph.outCounts_[pair.first] += n;
     ++degree[pair.first];
   }
+  // Per state, its unobserved kinematic neighbours: they share the bridge pseudo-count.
+  const bool bridging = policy.bridgeMass > 0.0 && !bridges.empty();
+  std::vector<std::vector<int>> unobserved(bridging ? stateCount : 0);
+  if (bridging) {
+    for (int q = 0; q < stateCount; ++q) {
+      for (int r : bridges[q]) {
+        checkState(r, stateCount);
+        if (r != q && !pairs.contains({q, r})) unobserved[q].push_back(r);
+      }
+    }
+  }
   const double alpha = policy.smoothing;
+  const auto denominator = [&](int q) {
+    const double mass = bridging && !unobserved[q].empty() ? policy.bridgeMass : 0.0;
+    return static_cast<double>(graph.outCounts_[q]) + alpha * degree[q] + mass;
+  };
   for (const auto& [pair, n] : pairs) {
     const double numerator = static_cast<double>(n) + alpha;
-    const double denominator =
-        static_cast<double>(graph.outCounts_[pair.first]) + alpha * degree[pair.first];
-    // log C(q) - log C(q, r), exactly 0 when q has a single successor.
-    const double weight = std::max(0.0, std::log(denominator) - std::log(numerator));
+    // log C(q) - log C(q, r), exactly 0 when q has a single successor and no bridge.
+    const double weight = std::max(0.0, std::log(denominator(pair.first)) - std::log(numerator));
     graph.edges_.push_back({pair.first, pair.second, n, weight});
+  }
+  for (std::size_t q = 0; q < unobserved.size(); ++q) {
+    const std::vector<int>& targets = unobserved[q];
+    if (targets.empty()) continue;
+    const double share = policy.bridgeMass / static_cast<double>(targets.size());
+    const double weight =
+        std::max(0.0, std::log(denominator(static_cast<int>(q))) - std::log(share));
+    for (int r : targets) graph.edges_.push_back({static_cast<int>(q), r, 0, weight, true});
+    graph.bridgeCount_ += static_cast<int>(targets.size());
   }
   if (policy.selfLoops == SelfLoopPolicy::Collapsed) {
     // Staying is allowed everywhere at a fixed price; unvisited states are unreachable anyway,

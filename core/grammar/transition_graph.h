@@ -2,7 +2,10 @@
 // One joint's transition graph G^lambda over its vocabulary states (the seed's section 2.2.1):
 // an edge q -> r for each transition seen in the corpus between consecutive frames, with
 // weight w(q, r) = -log P(r | q) = log C(q) - log C(q, r). Unseen transitions have no edge
-// (infinite weight). Self-loops and smoothing follow TransitionPolicy (docs/grammar.md).
+// (infinite weight), except kinematic bridges: when the builder is given a state's kinematic
+// neighbours (kinematic_bridges.h) and the policy's bridgeMass > 0, each unobserved
+// neighbour gets an edge of low probability. Self-loops, smoothing and bridges follow
+// TransitionPolicy (docs/grammar.md).
 
 #include <cstdint>
 #include <limits>
@@ -37,6 +40,14 @@ struct TransitionPolicy {
   // P(r|q) = (C(q,r) + alpha) / (C(q) + alpha * outDegree(q)). It flattens the estimate
   // for rarely seen states without inventing transitions (unseen stays infinite). 0 = none.
   double smoothing = 0.0;
+  // Kinematic prior: a pseudo-count `bridgeMass` >= 0 shared equally by the unobserved
+  // kinematic neighbours u(q) of q (bridges), P(r|q) = (bridgeMass / u(q)) / D(q) for them and
+  // D(q) = C(q) + alpha * outDegree(q) + bridgeMass the denominator of every edge of q.
+  // 0 = no bridges. Only used when the builder is given the neighbours.
+  double bridgeMass = 0.01;
+  // How many nearest states each state is linked to besides its spanning-tree neighbours
+  // (kinematicBridges' `nearest`); >= 0.
+  int bridgeNearest = 3;
 };
 
 // One edge with its evidence. In successors(q) `from == q`; in predecessors(r) `to == r`.
@@ -45,6 +56,7 @@ struct Transition {
   int to = 0;
   std::int64_t count = 0;  // C(from, to) after the self-loop policy (0 for a policy self-loop)
   double weight = 0;       // -log P(to | from) >= 0
+  bool bridge = false;     // a kinematic bridge: never observed (count 0), from != to
 };
 
 // A path through one graph and its total weight (sum of edge weights).
@@ -60,16 +72,21 @@ class TransitionGraph {
   // Counts the transitions of each state sequence (one per clip: nothing is counted across
   // clip boundaries). States must be in [0, stateCount); throws std::invalid_argument
   // otherwise or for an invalid policy.
+  // `bridges[q]` (empty, or one list per state, as kinematicBridges returns) are the states q
+  // may bridge to when policy.bridgeMass > 0.
   static TransitionGraph fromSequences(int stateCount, std::span<const std::vector<int>> sequences,
-                                       const TransitionPolicy& policy);
+                                       const TransitionPolicy& policy,
+                                       std::span<const std::vector<int>> bridges = {});
   // From raw counts C(from, to) (the model file stores these; weights are recomputed).
   // Duplicate pairs are summed; counts must be > 0; self-loop pairs are ignored under the
   // Collapsed/Excluded policies. Throws std::invalid_argument for bad input.
   static TransitionGraph fromCounts(int stateCount, std::span<const Transition> counts,
-                                    const TransitionPolicy& policy);
+                                    const TransitionPolicy& policy,
+                                    std::span<const std::vector<int>> bridges = {});
 
   int stateCount() const { return stateCount_; }
-  int edgeCount() const { return static_cast<int>(edges_.size()); }
+  int edgeCount() const { return static_cast<int>(edges_.size()); }  // bridges included
+  int bridgeCount() const { return bridgeCount_; }
   const TransitionPolicy& policy() const { return policy_; }
 
   // Out-edges of `state`, sorted by `to`. Empty for a state never left (a dead end).
@@ -106,6 +123,7 @@ class TransitionGraph {
   std::vector<Transition> reversed_;     // sorted by (to, from)
   std::vector<int> inOffsets_;           // stateCount_ + 1
   std::vector<std::int64_t> outCounts_;  // C(q)
+  int bridgeCount_ = 0;
 };
 
 }  // namespace chaoreo

@@ -49,11 +49,14 @@ bool equalStates(std::span<const CompactState> a, std::span<const CompactState> 
   return std::equal(a.begin(), a.end(), b.begin(), b.end());
 }
 
-}  // namespace
-
-SearchResult BodyStateSearch::run() const {
-  validate(*this);
-  const auto began = Clock::now();
+// One best-first search under `settings` (the job's own, or relaxed ones); the clock started
+// at `began` for the whole job, so every stage shares the time budget.
+SearchResult searchStage(const BodyStateSearch& job, const SearchSettings& settings,
+                         Clock::time_point began) {
+  const GrammarModel* model = job.model;
+  const std::vector<int>& start = job.start;
+  const std::vector<int>& goal = job.goal;
+  const Progress& progress = job.progress;
   const SearchSpace space(*model, start, goal, settings.searchRoot);
   const GoalHeuristic heuristic(space);
   const int activeCount = space.activeCount();
@@ -221,6 +224,38 @@ SearchResult BodyStateSearch::run() const {
     store.endExpansion(current);
     if (reached >= 0) return finish(reached, SearchStop::ReachedGoal, "reached the goal");
   }
+}
+
+}  // namespace
+
+SearchResult BodyStateSearch::run() const {
+  validate(*this);
+  const auto began = Clock::now();
+  // Stage 1 honours the influence diagram; if that has not reached the goal within
+  // relaxInfluenceAfter expansions (the diagram's pruning and the heuristic, which ignores it,
+  // disagree), stage 2 searches again without the pruning in what is left of the budgets.
+  const bool twoStages = settings.relaxInfluenceAfter > 0 && settings.minInfluence > 0.0;
+  SearchSettings strict = settings;
+  if (twoStages) strict.maxExpansions = std::min(settings.maxExpansions, settings.relaxInfluenceAfter);
+  SearchResult first = searchStage(*this, strict, began);
+  if (!twoStages || first.reachedGoal || first.expansions >= settings.maxExpansions) return first;
+  if (first.stop == SearchStop::Unreachable || first.stop == SearchStop::Cancelled ||
+      first.stop == SearchStop::TimeBudget) {
+    return first;
+  }
+  SearchSettings relaxed = settings;
+  relaxed.minInfluence = 0.0;
+  relaxed.maxExpansions = settings.maxExpansions - first.expansions;
+  SearchResult second = searchStage(*this, relaxed, began);
+  second.expansions += first.expansions;
+  second.generated += first.generated;
+  second.forgotten += first.forgotten;
+  second.peakNodes = std::max(second.peakNodes, first.peakNodes);
+  second.relaxedInfluence = true;
+  second.reason = fmt::format("{}, without the influence pruning (which stopped after {} "
+                              "expansions: {})",
+                              second.reason, first.expansions, first.reason);
+  return second;
 }
 
 }  // namespace chaoreo

@@ -30,6 +30,8 @@ struct SearchResult {
   double remainingHeuristic = 0.0;    // h of the last path state; 0 when the goal was reached
   double startHeuristic = 0.0;        // h of the start state
   bool exactLength = false;           // searched for SearchSettings::exactSteps steps exactly
+  // The path was found with the influence pruning relaxed (SearchSettings::relaxInfluenceAfter).
+  bool relaxedInfluence = false;
 
   long expansions = 0;
   long generated = 0;    // successors produced by the beam

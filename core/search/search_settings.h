@@ -35,6 +35,16 @@ struct SearchSettings {
   // (docs/search.md); the fill then SLERPs the root across the gap.
   bool searchRoot = false;
   double minInfluence = 1e-9;
+  // 1: a child's move to r is also allowed when r is one edge (observed or kinematic bridge) of
+  // the child's graph away from a state the diagram allows, so the diagram keeps the body near
+  // the coordination seen in the corpus without cutting every route the bridges open. 0: only
+  // the states the diagram allows (strict).
+  int influenceReach = 1;
+  // > 0: when the search honouring the diagram has not reached the goal after this many
+  // expansions (budget, node bound or exhausted frontier), it starts again without the
+  // diagram's pruning (minInfluence 0) in what is left of the budgets, and says so
+  // (SearchResult::relaxedInfluence). 0: never relax.
+  long relaxInfluenceAfter = 1000;
 
   // Hard bounds. maxNodes bounds the nodes held in memory at any moment (open + closed); when it
   // is reached the worst leaf is forgotten SMA*-style (its f is backed up into its parent, which

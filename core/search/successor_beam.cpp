@@ -18,7 +18,8 @@ SuccessorBeam::SuccessorBeam(const SearchSpace& space, const GoalHeuristic& heur
       strategy_(settings.strategy),
       weight_(settings.weight),
       beamWidth_(std::max(1, settings.beamWidth)),
-      minInfluence_(settings.minInfluence) {
+      minInfluence_(settings.minInfluence),
+      influenceReach_(settings.influenceReach) {
   const std::size_t rows = static_cast<std::size_t>(beamWidth_) * space.activeCount();
   partials_.resize(rows);
   nextPartials_.resize(rows);
@@ -65,10 +66,18 @@ void SuccessorBeam::expand(std::span<const CompactState> state, SuccessorSet& ou
         const int parentState =
             space_.parentActive(a) >= 0 ? row[space_.parentActive(a)] : space_.parentFixedState(a);
         conditional = influence.childGiven(space_.joint(a), parentState);
-        // Rows are sorted by probability, so the allowed moves are a prefix.
+        // Rows are sorted by probability, so the allowed moves are a prefix; with a reach of 1
+        // each one's successors in the child's graph are allowed too.
         for (const ConditionalEntry& e : conditional) {
           if (e.probability < minInfluence_) break;
+          if (!allowed_[e.childState]) touched_.push_back(e.childState);
           allowed_[e.childState] = 1;
+          if (influenceReach_ > 0) {
+            for (const Transition& t : space_.graph(a).successors(e.childState)) {
+              if (!allowed_[t.to]) touched_.push_back(t.to);
+              allowed_[t.to] = 1;
+            }
+          }
         }
       }
       // On the relaxed plan a move must let the joint finish in the remaining steps; if no
@@ -92,10 +101,8 @@ void SuccessorBeam::expand(std::span<const CompactState> state, SuccessorSet& ou
                                costs_[p] + edge.weight, heuristics_[p] + distance, allowed ? p : -1 - p,
                                static_cast<CompactState>(edge.to)});
       }
-      for (const ConditionalEntry& e : conditional) {
-        if (e.probability < minInfluence_) break;
-        allowed_[e.childState] = 0;
-      }
+      for (int t : touched_) allowed_[t] = 0;
+      touched_.clear();
       // Drop the disallowed moves of this partial unless they are all it has.
       if (anyAllowed) {
         auto begin = candidates_.begin() + static_cast<std::ptrdiff_t>(first);

@@ -66,6 +66,7 @@ class SuccessorBeam {
   double weight_;
   int beamWidth_;
   double minInfluence_;
+  int influenceReach_;
   // Double-buffered partial states (beamWidth rows of activeCount) and their scores.
   std::vector<CompactState> partials_;
   std::vector<CompactState> nextPartials_;
@@ -73,6 +74,7 @@ class SuccessorBeam {
   std::vector<double> nextScores_, nextCosts_, nextHeuristics_;
   std::vector<Candidate> candidates_;
   std::vector<char> allowed_;  // scratch marks of the moves the diagram allows, per state
+  std::vector<int> touched_;   // the states marked in allowed_, to clear them
 };
 
 }  // namespace chaoreo

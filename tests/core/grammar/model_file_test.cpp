@@ -87,7 +87,7 @@ TEST_F(ModelFileTest, RejectsOlderAndNewerVersionsAndOtherFiles) {
   const std::string body = text_.substr(text_.find('\n'));
   write("CHAOREO-GRAMMAR 0" + body);
   EXPECT_NE(loadError().find("older"), std::string::npos) << loadError();
-  write("CHAOREO-GRAMMAR 2" + body);
+  write(fmt::format("CHAOREO-GRAMMAR {}", kGrammarModelFormatVersion + 1) + body);
   EXPECT_NE(loadError().find("newer"), std::string::npos) << loadError();
   write("HIERARCHY\nROOT Hips\n");
   EXPECT_NE(loadError().find("not a Chaoreo grammar model"), std::string::npos) << loadError();
@@ -106,6 +106,37 @@ TEST_F(ModelFileTest, RejectsValidChecksumOverInconsistentContent) {
   for (unsigned char c : payload) h = (h ^ c) * 0x100000001b3ULL;
   write(fmt::format("CHAOREO-GRAMMAR 1\nbytes {} fnv1a64 {:016x}\n{}", payload.size(), h, payload));
   EXPECT_NE(loadError().find("9999"), std::string::npos) << loadError();
+}
+
+// Version 1 predates the kinematic prior's settings: such a file loads with the prior's
+// defaults, the bridges derived from its vocabularies, so it equals a freshly trained model.
+TEST_F(ModelFileTest, LoadsVersionOneWithTheDefaultKinematicPrior) {
+  ASSERT_EQ(kGrammarModelFormatVersion, 2);
+  std::string payload = text_.substr(text_.find('\n', text_.find('\n') + 1) + 1);
+  for (const std::string key : {"\"bridge_mass\":", "\"bridge_nearest\":"}) {
+    const std::size_t at = payload.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    payload.erase(at, payload.find(',', at) + 1 - at);
+  }
+  ASSERT_EQ(payload.find("bridge"), std::string::npos);
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : payload) h = (h ^ c) * 0x100000001b3ULL;
+  write(fmt::format("CHAOREO-GRAMMAR 1\nbytes {} fnv1a64 {:016x}\n{}", payload.size(), h, payload));
+  const GrammarModel loaded = loadGrammarModel(path_);
+  EXPECT_EQ(loaded.settings().transitions.bridgeMass, TransitionPolicy{}.bridgeMass);
+  long long bridges = 0;
+  for (int j : model_.modelledJoints()) {
+    const auto a = model_.graph(j).edges();
+    const auto b = loaded.graph(j).edges();
+    ASSERT_EQ(a.size(), b.size()) << j;
+    for (std::size_t e = 0; e < a.size(); ++e) {
+      EXPECT_EQ(a[e].to, b[e].to);
+      EXPECT_EQ(a[e].bridge, b[e].bridge);
+      EXPECT_DOUBLE_EQ(a[e].weight, b[e].weight);
+    }
+    bridges += loaded.graph(j).bridgeCount();
+  }
+  EXPECT_GT(bridges, 0);
 }
 
 TEST_F(ModelFileTest, VocabularyJsonRoundTripsWithLabels) {

@@ -152,6 +152,35 @@ TEST(BodyStateSearch, ReportsAnUnreachableJointByName) {
   EXPECT_EQ(r.path.front(), (std::vector<int>{0, 2}));
 }
 
+// Joint 2 reaches state 2 only while joint 1 is in 1, and joint 1 never returns to 0: honouring
+// the influence diagram, no path leads to (j1 = 0, j2 = 2). The search then relaxes the
+// pruning and says so.
+TEST(BodyStateSearch, RelaxesTheInfluencePruningWhenItCutsEveryRoute) {
+  std::vector<std::vector<std::vector<int>>> sequences(3);
+  sequences[0] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0}};
+  sequences[1] = {{0, 0, 0, 0}, {1, 1, 1, 1}, {0, 1}};
+  sequences[2] = {{0, 1, 0, 1}, {1, 2, 1, 2}, {1, 1}};
+  const GrammarModel model = makeTinyGrammar({1, 2, 3}, sequences);
+  BodyStateSearch search{.model = &model, .start = {0, 0, 0}, .goal = {0, 0, 2}};
+  search.settings.influenceReach = 0;
+  search.settings.relaxInfluenceAfter = 0;
+  const SearchResult strict = search.run();
+  EXPECT_FALSE(strict.reachedGoal);
+  EXPECT_EQ(strict.stop, SearchStop::FrontierExhausted);
+  EXPECT_FALSE(strict.relaxedInfluence);
+
+  search.settings.relaxInfluenceAfter = 100;
+  const SearchResult relaxed = search.run();
+  ASSERT_TRUE(relaxed.reachedGoal) << relaxed.reason;
+  EXPECT_TRUE(relaxed.relaxedInfluence);
+  EXPECT_NE(relaxed.reason.find("without the influence pruning"), std::string::npos)
+      << relaxed.reason;
+  EXPECT_GT(relaxed.expansions, strict.expansions - 1);
+  EXPECT_EQ(relaxed.path.front(), (std::vector<int>{0, 0, 0}));
+  EXPECT_EQ(relaxed.path.back(), (std::vector<int>{0, 0, 2}));
+  for (const auto& body : relaxed.path) EXPECT_EQ(body[1], 0);
+}
+
 TEST(BodyStateSearch, StopsOnTheExpansionBudgetWithTheBestPartialPath) {
   // A chain with dwelling, so that every forward move has a positive weight.
   std::vector<std::vector<std::vector<int>>> sequences{

@@ -21,12 +21,14 @@ GrammarModel coupledGrammar() {
 }
 
 std::set<std::vector<int>> successorsOf(const GrammarModel& model, std::vector<int> from,
-                                        std::vector<int> goal, double minInfluence, int beam = 16) {
+                                        std::vector<int> goal, double minInfluence, int beam = 16,
+                                        int reach = 0) {
   const SearchSpace space(model, from, goal);
   const GoalHeuristic heuristic(space);
   SearchSettings settings;
   settings.minInfluence = minInfluence;
   settings.beamWidth = beam;
+  settings.influenceReach = reach;
   SuccessorBeam successorBeam(space, heuristic, settings);
   SuccessorSet out;
   successorBeam.expand(space.start(), out);
@@ -40,6 +42,14 @@ TEST(SuccessorBeam, TheInfluenceDiagramPrunesMovesNeverSeenWithTheParentsNewStat
   // The child may go 1 -> 0 or 1 -> 2, but state 2 was never seen while the root was in 0.
   EXPECT_EQ(successorsOf(model, {0, 1}, {0, 0}, 1e-9), (std::set<std::vector<int>>{{0, 0}}));
   EXPECT_EQ(successorsOf(model, {0, 1}, {0, 0}, 0.0),
+            (std::set<std::vector<int>>{{0, 0}, {0, 2}}));
+}
+
+TEST(SuccessorBeam, AReachOfOneAlsoAllowsOneGraphStepFromWhatTheDiagramAllows) {
+  const GrammarModel model = coupledGrammar();
+  // With the root in 0 the diagram allows child states {0, 1}; 1 -> 2 is an edge of the child's
+  // graph, so with reach 1 the move to 2 is allowed too.
+  EXPECT_EQ(successorsOf(model, {0, 1}, {0, 0}, 1e-9, 16, 1),
             (std::set<std::vector<int>>{{0, 0}, {0, 2}}));
 }
 
