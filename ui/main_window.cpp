@@ -25,9 +25,18 @@
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
 #include "ui/corpus/corpus_browser_dock.h"
+#include "ui/document/project_session.h"
+#include "ui/graph/transition_graph_dock.h"
 #include "ui/inspector/inspector_dock.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
+#include "ui/vocabulary/vocabulary_dock.h"
+#include "ui/workflow/attractor_dock.h"
+#include "ui/workflow/grammar_dock.h"
+#include "ui/workflow/variation_inspector_dock.h"
+#include "ui/workflow/variation_track_dock.h"
+#include "ui/workflow/background_task.h"
+#include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
 namespace {
@@ -57,6 +66,8 @@ MainWindow::MainWindow(Options options)
 
   viewer_ = new ViewerWidget(&document_, this);
   setCentralWidget(viewer_);
+  workflow_ = new WorkflowController(&document_, this);
+  project_ = new ProjectSession(&document_, workflow_, this);
   createActions();
   createDocks();
   createMenus();
@@ -89,6 +100,16 @@ MainWindow::MainWindow(Options options)
   connect(viewer_, &ViewerWidget::renderFailed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("3D view unavailable: %1").arg(message));
   });
+  auto showMessage = [this](const QString& message) { statusBar()->showMessage(message, 8000); };
+  connect(workflow_, &WorkflowController::statusMessage, this, showMessage);
+  connect(project_, &ProjectSession::statusMessage, this, showMessage);
+  connect(project_, &ProjectSession::titleChanged, this, &MainWindow::updateTitle);
+  // A picked joint's label in the viewer names its grammar state.
+  connect(workflow_->session(), &WorkflowSession::modelChanged, this,
+          [this] { viewer_->setGrammarModel(workflow_->session()->sharedModel()); });
+  connect(workflow_, &WorkflowController::trainingFinished, this, [this](bool ok) {
+    if (ok) grammarDock_->raise();
+  });
   if (options_.useSettings) restoreSettings();
   updateStatus();
 }
@@ -97,9 +118,15 @@ MainWindow::~MainWindow() = default;
 
 void MainWindow::createActions() {
   EditorActions& a = actions_;
+  a.newProject = makeAction(this, tr("&New Project"), "", QKeySequence::New);
+  a.openProject = makeAction(this, tr("Open &Project…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_O,
+                             tr("Open a Chaoreo project"));
+  a.saveProject = makeAction(this, tr("&Save Project"), "save", QKeySequence::Save,
+                             tr("Save the project"));
+  a.saveProjectAs = makeAction(this, tr("Save Project &As…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_S);
   a.open = makeAction(this, tr("&Open…"), "open", QKeySequence::Open, tr("Open BVH motion files"));
   a.openDemo = makeAction(this, tr("Open &Demo Clips"), "demo", {});
-  a.saveClipAs = makeAction(this, tr("&Save Clip As BVH…"), "save", QKeySequence::Save,
+  a.saveClipAs = makeAction(this, tr("Save Clip As &BVH…"), "", {},
                             tr("Save the shown clip as a BVH file"));
   a.quit = makeAction(this, tr("&Quit"), "", QKeySequence::Quit);
   a.undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
@@ -137,6 +164,17 @@ void MainWindow::createActions() {
   a.resetLayout = makeAction(this, tr("Reset &Layout"), "", {});
   a.about = makeAction(this, tr("&About Chaoreo"), "", {});
 
+  connect(a.newProject, &QAction::triggered, this, [this] {
+    if (project_->isModified() &&
+        QMessageBox::question(this, tr("New Project"), tr("Discard the unsaved changes?")) !=
+            QMessageBox::Yes) {
+      return;
+    }
+    project_->newProject();
+  });
+  connect(a.openProject, &QAction::triggered, this, &MainWindow::openProjectDialog);
+  connect(a.saveProject, &QAction::triggered, this, [this] { saveProjectDialog(false); });
+  connect(a.saveProjectAs, &QAction::triggered, this, [this] { saveProjectDialog(true); });
   connect(a.open, &QAction::triggered, this, &MainWindow::showOpenDialog);
   connect(a.openDemo, &QAction::triggered, this, &MainWindow::openDemo);
   connect(a.saveClipAs, &QAction::triggered, this, &MainWindow::saveClipAs);
@@ -217,11 +255,41 @@ void MainWindow::createDocks() {
   // The timeline spans the full width under the side docks, as in animation tools.
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
-  resizeDocks({corpus_, inspector_}, {420, 300}, Qt::Horizontal);
+  grammarDock_ = new GrammarDock(workflow_, this);
+  addDockWidget(Qt::LeftDockWidgetArea, grammarDock_);
+  tabifyDockWidget(corpus_, grammarDock_);
+  vocabularyDock_ = new VocabularyDock(workflow_, this);
+  addDockWidget(Qt::LeftDockWidgetArea, vocabularyDock_);
+  tabifyDockWidget(grammarDock_, vocabularyDock_);
+  corpus_->raise();
+  variationInspector_ = new VariationInspectorDock(workflow_, this);
+  addDockWidget(Qt::RightDockWidgetArea, variationInspector_);
+  tabifyDockWidget(inspector_, variationInspector_);
+  attractorDock_ = new AttractorDock(workflow_, &document_, this);
+  addDockWidget(Qt::RightDockWidgetArea, attractorDock_);
+  splitDockWidget(inspector_, attractorDock_, Qt::Vertical);
+  graphDock_ = new TransitionGraphDock(workflow_->session(), &document_, this);
+  addDockWidget(Qt::RightDockWidgetArea, graphDock_);
+  tabifyDockWidget(attractorDock_, graphDock_);
+  attractorDock_->raise();
+  inspector_->raise();
+  variationTrack_ = new VariationTrackDock(workflow_, &document_, this);
+  addDockWidget(Qt::BottomDockWidgetArea, variationTrack_);
+  splitDockWidget(timeline_, variationTrack_, Qt::Vertical);
+  resizeDocks({corpus_, inspector_}, {420, 360}, Qt::Horizontal);
+  // A new variation brings its views forward.
+  connect(workflow_->session(), &WorkflowSession::variationsChanged, this, [this] {
+    if (workflow_->session()->activeVariation() >= 0) variationInspector_->raise();
+  });
 }
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(actions_.newProject);
+  file->addAction(actions_.openProject);
+  file->addAction(actions_.saveProject);
+  file->addAction(actions_.saveProjectAs);
+  file->addSeparator();
   file->addAction(actions_.open);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addAction(actions_.openDemo);
@@ -250,10 +318,25 @@ void MainWindow::createMenus() {
   viewMenu_->addAction(actions_.sideBySide);
   viewMenu_->addSeparator();
   QMenu* panels = viewMenu_->addMenu(tr("&Panels"));
-  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{corpus_, inspector_, timeline_}) {
+  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{
+           corpus_, inspector_, timeline_, grammarDock_, variationInspector_, attractorDock_,
+           graphDock_, vocabularyDock_, variationTrack_}) {
     panels->addAction(dock->toggleViewAction());
   }
   viewMenu_->addAction(actions_.resetLayout);
+
+  const WorkflowActions& w = workflow_->actions();
+  QMenu* grammar = menuBar()->addMenu(tr("&Grammar"));
+  grammar->addAction(w.trainGrammar);
+  grammar->addSeparator();
+  grammar->addAction(w.loadModel);
+  grammar->addAction(w.saveModel);
+  QMenu* variation = menuBar()->addMenu(tr("&Variation"));
+  variation->addAction(w.generateVariation);
+  variation->addSeparator();
+  for (QAction* action : {w.selectJarring, w.smooth, w.acceptFills, w.rejectFills}) {
+    variation->addAction(action);
+  }
 
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   for (QAction* action : {actions_.playPause, actions_.stepBackward, actions_.stepForward,
@@ -297,6 +380,16 @@ void MainWindow::createToolBar() {
                           actions_.trail}) {
     bar->addAction(action);
   }
+  // The workflow's steps in the order a dancer takes them, as words (they have no icons).
+  QToolBar* steps = addToolBar(tr("Workflow"));
+  steps->setObjectName("WorkflowToolBar");
+  steps->setMovable(false);
+  steps->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  const WorkflowActions& w = workflow_->actions();
+  for (QAction* action : {w.trainGrammar, w.generateVariation, w.selectJarring, w.smooth,
+                          w.acceptFills, w.rejectFills}) {
+    steps->addAction(action);
+  }
 }
 
 void MainWindow::createStatusBar() {
@@ -313,13 +406,42 @@ void MainWindow::updateStatus() {
   if (!active) {
     clipStatus_->setText(tr("No clip"));
     frameStatus_->clear();
-    setWindowTitle(tr("Chaoreo"));
+    updateTitle();
     return;
   }
   clipStatus_->setText(QString::fromStdString(active->clip->name));
   frameStatus_->setText(tr("Frame %1 / %2").arg(document_.currentFrame())
                             .arg(std::max(document_.frameCount() - 1, 0)));
-  setWindowTitle(tr("%1 — Chaoreo").arg(QString::fromStdString(active->clip->name)));
+  updateTitle();
+}
+
+// "name[*] — Chaoreo": Qt draws the [*] as the modified mark while the undo stack is not at
+// its clean state.
+void MainWindow::updateTitle() {
+  setWindowTitle(tr("%1[*] — Chaoreo").arg(project_->displayName()));
+  setWindowModified(project_->isModified());
+}
+
+void MainWindow::openProjectDialog() {
+  if (project_->isModified() &&
+      QMessageBox::question(this, tr("Open Project"), tr("Discard the unsaved changes?")) !=
+          QMessageBox::Yes) {
+    return;
+  }
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), {},
+                                                    tr("Chaoreo project (*.chaoreo);;All files (*)"));
+  if (!path.isEmpty()) project_->open(path);
+}
+
+bool MainWindow::saveProjectDialog(bool askForPath) {
+  QString path = project_->path();
+  if (askForPath || path.isEmpty()) {
+    path = QFileDialog::getSaveFileName(this, tr("Save Project"), project_->displayName() + ".chaoreo",
+                                        tr("Chaoreo project (*.chaoreo)"));
+    if (path.isEmpty()) return false;
+    if (!path.endsWith(".chaoreo")) path += ".chaoreo";
+  }
+  return project_->save(path);
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
@@ -443,7 +565,9 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::resetLayout() {
   restoreState(defaultState_);
-  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{corpus_, inspector_, timeline_}) {
+  for (QDockWidget* dock : std::initializer_list<QDockWidget*>{
+           corpus_, inspector_, timeline_, grammarDock_, variationInspector_, attractorDock_,
+           graphDock_, vocabularyDock_, variationTrack_}) {
     dock->show();
   }
 }
@@ -493,9 +617,23 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (options_.confirmClose && project_->isModified()) {
+    const auto answer = QMessageBox::question(
+        this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(project_->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveProjectDialog(false))) {
+      event->ignore();
+      return;
+    }
+  }
   playback_.pause();
   loader_.cancel();
+  if (workflow_->runningTask()) {
+    workflow_->runningTask()->cancel();
+    workflow_->waitForTask();
+  }
   saveSettings();
+  project_->discardAutosaveOnClose();  // a clean close needs no recovery
   event->accept();
 }
 

@@ -18,10 +18,18 @@ class QProgressDialog;
 
 namespace chaoreo {
 
+class AttractorDock;
 class CorpusBrowserDock;
+class GrammarDock;
 class InspectorDock;
+class ProjectSession;
 class TimelineDock;
+class TransitionGraphDock;
+class VariationInspectorDock;
+class VariationTrackDock;
 class ViewerWidget;
+class VocabularyDock;
+class WorkflowController;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -31,6 +39,8 @@ class MainWindow : public QMainWindow {
     // Scripted runs (screenshots, smoke tests, benchmarks) neither read nor write QSettings,
     // so they look the same on every machine and leave the user's settings alone.
     bool useSettings = true;
+    // Ask "save the project?" when closing with unsaved edits (the application, not tests).
+    bool confirmClose = false;
   };
 
   explicit MainWindow(Options options);
@@ -45,6 +55,14 @@ class MainWindow : public QMainWindow {
   CorpusBrowserDock* corpusBrowser() { return corpus_; }
   InspectorDock* inspector() { return inspector_; }
   const EditorActions& actions() const { return actions_; }
+  WorkflowController* workflow() { return workflow_; }
+  ProjectSession* project() { return project_; }
+  GrammarDock* grammarDock() { return grammarDock_; }
+  VariationInspectorDock* variationInspector() { return variationInspector_; }
+  AttractorDock* attractorDock() { return attractorDock_; }
+  VariationTrackDock* variationTrackDock() { return variationTrack_; }
+  TransitionGraphDock* graphDock() { return graphDock_; }
+  VocabularyDock* vocabularyDock() { return vocabularyDock_; }
   QStringList recentFiles() const { return recentFiles_; }
 
  public slots:
@@ -74,6 +92,9 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void showOpenDialog();
   void saveClipAs();
+  void openProjectDialog();
+  bool saveProjectDialog(bool askForPath);
+  void updateTitle();
   void showAbout();
   void updateStatus();
   void onClipLoaded(const LoadedClip& clip);
@@ -88,6 +109,14 @@ class MainWindow : public QMainWindow {
   CorpusBrowserDock* corpus_ = nullptr;
   InspectorDock* inspector_ = nullptr;
   TimelineDock* timeline_ = nullptr;
+  WorkflowController* workflow_ = nullptr;
+  ProjectSession* project_ = nullptr;
+  GrammarDock* grammarDock_ = nullptr;
+  VariationInspectorDock* variationInspector_ = nullptr;
+  AttractorDock* attractorDock_ = nullptr;
+  VariationTrackDock* variationTrack_ = nullptr;
+  TransitionGraphDock* graphDock_ = nullptr;
+  VocabularyDock* vocabularyDock_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
   QLabel* frameStatus_ = nullptr;

@@ -7,6 +7,7 @@
 #include "ui/app/scripted_run.h"
 #include "ui/app/software_rendering.h"
 #include "ui/app/surface_format.h"
+#include "ui/document/project_session.h"
 #include "ui/main_window.h"
 
 namespace {
@@ -48,8 +49,14 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption sameSpace("same-space", "The compared clip shares the first one's space.");
   const QCommandLineOption selectHead("select-head", "Screenshot: pick the head joint.");
   const QCommandLineOption frames("frames", "Frames to play (smoke test) or time (benchmark).", "N", "0");
+  const QCommandLineOption project("project", "Open a Chaoreo project.", "FILE.chaoreo");
+  const QCommandLineOption workflow(
+      "workflow", "Screenshot: train, generate a variation, select its jarring transitions and "
+                  "smooth N of them first.", "N");
+  const QCommandLineOption panel("panel", "Screenshot: bring this dock forward (attractor, variation, grammar).",
+                                 "NAME");
   parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail, compare,
-                     sameSpace, selectHead, frames});
+                     sameSpace, selectHead, frames, project, workflow, panel});
   parser.addPositionalArgument("files", "BVH files to open.", "[FILE...]");
   parser.process(app);
 
@@ -64,6 +71,9 @@ int main(int argc, char* argv[]) {
   options.sameSpace = parser.isSet(sameSpace);
   options.selectJoint = parser.isSet(selectHead);
   options.frames = parser.value(frames).toInt();
+  options.project = parser.value(project);
+  options.workflowSmooth = parser.isSet(workflow) ? parser.value(workflow).toInt() : -1;
+  options.panel = parser.value(panel);
   if (parser.isSet(size)) {
     bool ok = false;
     options.size = parseSize(parser.value(size), &ok);
@@ -80,9 +90,13 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(screenshot)) return chaoreo::runScreenshot(options);
   if (parser.isSet(smoke)) return chaoreo::runSmokeTest(options);
 
-  chaoreo::MainWindow window;
+  chaoreo::MainWindow window(chaoreo::MainWindow::Options{.useSettings = true, .confirmClose = true});
   window.show();
-  if (!options.files.isEmpty()) {
+  if (!options.project.isEmpty()) {
+    window.project()->open(options.project);
+  } else if (window.project()->offerRecovery()) {
+    // The recovered session is open; files named too would be mixed into it.
+  } else if (!options.files.isEmpty()) {
     window.openFiles(options.files);
   } else if (parser.isSet(demo)) {
     window.openDemo();

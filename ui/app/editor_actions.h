@@ -8,6 +8,10 @@ namespace chaoreo {
 
 struct EditorActions {
   // File
+  QAction* newProject = nullptr;
+  QAction* openProject = nullptr;
+  QAction* saveProject = nullptr;
+  QAction* saveProjectAs = nullptr;
   QAction* open = nullptr;
   QAction* openDemo = nullptr;
   QAction* saveClipAs = nullptr;

@@ -6,6 +6,12 @@
 #include "core/motion/skeleton.h"
 #include "ui/app/scripted_run.h"
 #include "ui/app/window_script.h"
+#include "ui/graph/transition_graph_dock.h"
+#include "ui/vocabulary/vocabulary_dock.h"
+#include "ui/workflow/attractor_dock.h"
+#include "ui/workflow/grammar_dock.h"
+#include "ui/workflow/variation_inspector_dock.h"
+#include "ui/workflow/variation_track_dock.h"
 #include "ui/viewer/viewer_widget.h"
 
 namespace chaoreo {
@@ -17,6 +23,7 @@ int runScreenshot(const ScriptedRunOptions& options) {
   window.resize(options.size);
   window.show();
   if (!openForScript(window, options)) return 1;
+  if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth)) return 1;
   window.document()->setCurrentFrame(options.frame);
   waitForPaint(window);
   window.viewer()->frameCharacters();  // the dancer may have travelled since frame 0
@@ -31,7 +38,25 @@ int runScreenshot(const ScriptedRunOptions& options) {
   }
   // Let the layout settle and the viewer draw the final state before grabbing.
   for (int i = 0; i < 3; ++i) waitForPaint(window);
-  const QPixmap picture = window.grab();
+  QWidget* shown = &window;
+  if (!options.panel.isEmpty()) {
+    const QString name = options.panel.toLower();
+    QDockWidget* dock = name == "attractor"   ? static_cast<QDockWidget*>(window.attractorDock())
+                        : name == "variation" ? static_cast<QDockWidget*>(window.variationInspector())
+                        : name == "grammar"   ? static_cast<QDockWidget*>(window.grammarDock())
+                        : name == "track"     ? static_cast<QDockWidget*>(window.variationTrackDock())
+                        : name == "graph"     ? static_cast<QDockWidget*>(window.graphDock())
+                        : name == "vocabulary" ? static_cast<QDockWidget*>(window.vocabularyDock())
+                                              : nullptr;
+    if (!dock) {
+      err << "screenshot: --panel wants attractor, variation, grammar, graph, vocabulary or track\n";
+      return 1;
+    }
+    dock->raise();
+    waitForPaint(window);
+    shown = dock;
+  }
+  const QPixmap picture = shown->grab();
   if (picture.isNull() || !picture.save(options.output)) {
     err << "screenshot: could not write " << options.output << "\n";
     return 1;

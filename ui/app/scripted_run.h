@@ -20,6 +20,9 @@ struct ScriptedRunOptions {
   bool sameSpace = false;     // the compared clip shares the first one's space (a couple)
   bool selectJoint = false;   // screenshot: pick the head joint, to show its label
   int frames = 0;             // smoke test: frames to play; benchmark: frames to time (0: default)
+  QString project;            // a project to open instead of files
+  int workflowSmooth = -1;    // >= 0: train, generate, select jarring, smooth and accept this many
+  QString panel;              // screenshot: dock to bring forward ("attractor", "variation"...)
 };
 
 // Opens the files (or the demo), plays `frames` frames drawing each, plays in real time for

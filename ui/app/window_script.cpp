@@ -6,12 +6,20 @@
 #include <QThread>
 
 #include "ui/app/demo_files.h"
+#include "ui/document/project_session.h"
 #include "ui/viewer/viewer_widget.h"
+#include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
 
 bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
   QTextStream err(stderr);
+  if (!options.project.isEmpty()) {
+    window.project()->prompts().showError = [&err](const QString& title, const QString& m) {
+      err << "chaoreo: " << title << ": " << m << "\n";
+    };
+    return window.project()->open(options.project);
+  }
   QStringList files = options.files;
   if (files.isEmpty()) {
     const DemoFiles demo = findDemoFiles();
@@ -39,6 +47,41 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
   view.sideBySide = !options.sameSpace;
   window.viewer()->setOptions(view);
   return errors.isEmpty();
+}
+
+bool runWorkflowForScript(MainWindow& window, int smoothCount) {
+  QTextStream err(stderr);
+  WorkflowController* workflow = window.workflow();
+  QString problem;
+  QObject::connect(workflow, &WorkflowController::statusMessage, &window,
+                   [&problem](const QString& m) { problem = m; });
+  if (!workflow->startTraining()) {
+    err << "chaoreo: training did not start: " << problem << "\n";
+    return false;
+  }
+  workflow->waitForTask();
+  if (!workflow->session()->model()) {
+    err << "chaoreo: training failed: " << problem << "\n";
+    return false;
+  }
+  if (!workflow->generateVariation()) {
+    err << "chaoreo: " << problem << "\n";
+    return false;
+  }
+  WorkflowSession* session = workflow->session();
+  session->selectJarring();
+  if (smoothCount <= 0) return true;
+  std::vector<int> chosen = session->selectedTransitions();
+  if (chosen.size() > static_cast<std::size_t>(smoothCount)) chosen.resize(smoothCount);
+  session->setSelectedTransitions(chosen);
+  if (!workflow->startSmoothing()) {
+    err << "chaoreo: " << problem << "\n";
+    return false;
+  }
+  workflow->waitForTask();
+  workflow->acceptPreviews();
+  session->selectJarring();  // show what is left to smooth
+  return true;
 }
 
 bool waitForPaint(MainWindow& window, int timeoutMs) {

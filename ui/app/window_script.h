@@ -12,6 +12,11 @@ namespace chaoreo {
 // Returns false, after printing why, when nothing could be opened.
 bool openForScript(MainWindow& window, const ScriptedRunOptions& options);
 
+// The workflow as a dancer runs it: train the grammar on the marked clips, generate a variation
+// of the shown clip, select its jarring transitions and smooth (then accept) the first
+// `smoothCount` of them. Returns false, after printing why, when a step fails.
+bool runWorkflowForScript(MainWindow& window, int smoothCount);
+
 // Runs the event loop until the viewer has drawn at least once more (or `timeoutMs` passes).
 bool waitForPaint(MainWindow& window, int timeoutMs = 5000);
 

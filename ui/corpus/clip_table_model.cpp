@@ -17,6 +17,8 @@ ClipTableModel::ClipTableModel(EditorDocument* document, QObject* parent)
     if (index >= 0) emit dataChanged(this->index(index, 0), this->index(index, ColumnCount - 1));
   };
   connect(document_, &EditorDocument::clipChanged, this, rowChanged);
+  connect(document_, &EditorDocument::aboutToClear, this, [this] { beginResetModel(); });
+  connect(document_, &EditorDocument::cleared, this, [this] { endResetModel(); });
   // The active and compared clips are shown in bold / italic: repaint every row.
   auto allChanged = [this] {
     if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
@@ -38,6 +40,9 @@ QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
   const LoadedClip& loaded = document_->clip(index.row());
   const Clip& clip = *loaded.clip;
   const double seconds = clip.motion.frameCount() * clip.motion.frameTime();
+  if (role == Qt::CheckStateRole && index.column() == Training && document_->isDerived(index.row())) {
+    return {};
+  }
   if (role == Qt::CheckStateRole && index.column() == Training) {
     return document_->isTraining(index.row()) ? Qt::Checked : Qt::Unchecked;
   }
@@ -90,7 +95,10 @@ QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, in
 
 Qt::ItemFlags ClipTableModel::flags(const QModelIndex& index) const {
   Qt::ItemFlags flags = QAbstractTableModel::flags(index);
-  if (index.column() == Training) flags |= Qt::ItemIsUserCheckable;
+  // A generated variation is the editor's output, not capture: it cannot train the grammar.
+  if (index.column() == Training && !document_->isDerived(index.row())) {
+    flags |= Qt::ItemIsUserCheckable;
+  }
   return flags;
 }
 

@@ -19,8 +19,48 @@ int EditorDocument::addClip(LoadedClip clip) {
   return index;
 }
 
+int EditorDocument::addDerivedClip(LoadedClip clip) {
+  const int index = addClip(std::move(clip));
+  entries_[index].training = false;
+  entries_[index].derived = true;
+  emit clipChanged(index);
+  return index;
+}
+
+void EditorDocument::replaceClip(int index, LoadedClip clip) {
+  if (index < 0 || index >= clipCount()) return;
+  Entry& entry = entries_[index];
+  const int frames = clip.clip ? clip.clip->motion.frameCount() : 0;
+  entry.loaded = std::move(clip);
+  entry.range.in = std::clamp(entry.range.in, 0, std::max(frames - 1, 0));
+  entry.range.out = std::clamp(entry.range.out, entry.range.in, std::max(frames - 1, 0));
+  emit clipChanged(index);
+  if (index == active_ || index == compare_) {
+    if (index == active_) emit playRangeChanged(entry.range);
+    const int frame = frame_;
+    frame_ = -1;  // the posture at this frame changed: redraw
+    setCurrentFrame(frame);
+  }
+}
+
+void EditorDocument::clear() {
+  emit aboutToClear();
+  undoStack_.clear();
+  entries_.clear();
+  active_ = -1;
+  compare_ = -1;
+  frame_ = 0;
+  emit cleared();
+  emit compareClipChanged(-1);
+  emit activeClipChanged(-1);
+  emit playRangeChanged(FrameRange{});
+  emit markersChanged();
+  emit currentFrameChanged(0);
+}
+
 void EditorDocument::setTraining(int index, bool training) {
   if (index < 0 || index >= clipCount() || entries_[index].training == training) return;
+  if (training && entries_[index].derived) return;
   entries_[index].training = training;
   emit clipChanged(index);
 }

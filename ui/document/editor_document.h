@@ -30,6 +30,14 @@ class EditorDocument : public QObject {
   int addClip(LoadedClip clip);
   bool isTraining(int index) const { return entries_.at(index).training; }
   void setTraining(int index, bool training);
+  // Appends a clip the editor made (the shown variation), not a capture file: never in the
+  // training corpus and not saved as a project clip. Returns its index.
+  int addDerivedClip(LoadedClip clip);
+  bool isDerived(int index) const { return entries_.at(index).derived; }
+  // Swaps the motion of clip `index` (a variation whose fills changed), keeping its edits.
+  void replaceClip(int index, LoadedClip clip);
+  // Closes everything (a new or opened project); the undo stack is cleared too.
+  void clear();
 
   // The clip the viewer and timeline show; -1 while nothing is open.
   int activeClipIndex() const { return active_; }
@@ -56,7 +64,9 @@ class EditorDocument : public QObject {
 
  signals:
   void clipAdded(int index);
-  void clipChanged(int index);  // its training flag changed
+  void clipChanged(int index);  // its training flag or its motion (replaceClip) changed
+  void aboutToClear();          // clear() is about to close every clip
+  void cleared();               // every clip closed
   void activeClipChanged(int index);
   void compareClipChanged(int index);
   void currentFrameChanged(int frame);
@@ -67,6 +77,7 @@ class EditorDocument : public QObject {
   struct Entry {
     LoadedClip loaded;
     bool training = true;  // clips opened into the corpus train the grammar unless unmarked
+    bool derived = false;
     FrameRange range;
     std::vector<TimelineMarker> markers;
   };

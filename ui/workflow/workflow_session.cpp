@@ -24,6 +24,12 @@ std::shared_ptr<const Clip> WorkflowSession::sourceClip(int index) const {
   return sources_[index];
 }
 
+void WorkflowSession::clear() {
+  sources_.clear();
+  restore({}, -1, {});
+  setModel(nullptr);
+}
+
 void WorkflowSession::replay(Entry& entry) const {
   const auto source = sourceClip(entry.data.variation.sourceClip);
   if (!source) throw std::out_of_range("the variation's source clip is not open");
@@ -45,8 +51,15 @@ void WorkflowSession::insertVariation(int index, GeneratedVariation variation) {
 
 void WorkflowSession::removeVariation(int index) {
   variations_.erase(variations_.begin() + index);
+  // The active index is fixed before anyone hears of the removal (views read it at once).
+  const bool activeRemoved = active_ == index || active_ >= variationCount();
+  if (activeRemoved) {
+    active_ = -1;
+  } else if (active_ > index) {
+    --active_;
+  }
   emit variationsChanged();
-  if (active_ >= variationCount() || active_ == index) {
+  if (activeRemoved) {
     active_ = -2;  // force the signal
     setActiveVariation(variationCount() - 1);
   }

@@ -34,6 +34,8 @@ class WorkflowSession : public QObject {
   // --- source clips (by the project's clip index; the editor registers them) ---
   void setSourceClip(int index, std::shared_ptr<const Clip> clip);
   std::shared_ptr<const Clip> sourceClip(int index) const;
+  // Forgets the model, every clip and every variation (a new or opened project).
+  void clear();
 
   // --- variations ---
   int variationCount() const { return static_cast<int>(variations_.size()); }

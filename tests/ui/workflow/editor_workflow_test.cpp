@@ -1,0 +1,425 @@
+// The variation workflow in the real main window, as a new user meets it: open the demo,
+// train, generate a variation, see its transitions, smooth two of them, undo one, save, quit,
+// reopen and find everything as it was. Also every workflow command through the window
+// (push, undo, redo), training cancelled, and project files that are corrupt, newer or whose
+// clips moved.
+
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QLabel>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <filesystem>
+
+#include "core/io/text_file.h"
+#include "core/project/autosave.h"
+#include "core/project/project_file.h"
+#include "tests/support/corpus.h"
+#include "tests/ui/gui_test_main.h"
+#include "core/grammar/vocabulary_file.h"
+#include "ui/document/project_session.h"
+#include "ui/graph/transition_graph_dock.h"
+#include "ui/graph/transition_graph_view.h"
+#include "ui/vocabulary/vocabulary_dock.h"
+#include "ui/main_window.h"
+#include "ui/workflow/attractor_dock.h"
+#include "ui/workflow/attractor_view.h"
+#include "ui/workflow/background_task.h"
+#include "ui/workflow/grammar_dock.h"
+#include "ui/workflow/variation_track.h"
+#include "ui/workflow/variation_track_dock.h"
+#include "ui/workflow/workflow_controller.h"
+
+using namespace chaoreo;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Two short CMU salsa takes (one skeleton): quick to train, real dance.
+QStringList salsaClips() {
+  return {QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string()),
+          QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/61_01_scaled.bvh").string())};
+}
+
+void openAndWait(MainWindow& window, const QStringList& paths) {
+  window.openFiles(paths);
+  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+  QCoreApplication::processEvents();
+}
+
+// Answers every project question without a dialog; errors are recorded.
+struct ScriptedPrompts {
+  QStringList errors;
+  QString clipAnswer;
+  bool recover = false;
+  int recoveryOffers = 0;
+
+  void install(ProjectSession* project) {
+    project->prompts().showError = [this](const QString& title, const QString& m) {
+      errors << title + ": " + m;
+    };
+    project->prompts().locateClip = [this](const MissingClip&) { return clipAnswer; };
+    project->prompts().offerRecovery = [this](const RecoveryCandidate&) {
+      ++recoveryOffers;
+      return recover;
+    };
+  }
+};
+
+bool train(MainWindow& window) {
+  if (!window.workflow()->startTraining()) return false;
+  window.workflow()->waitForTask();
+  return window.workflow()->session()->model() != nullptr;
+}
+
+}  // namespace
+
+class EditorWorkflowTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir dir_;
+  QByteArray oldState_;
+
+  QString file(const QString& name) const { return dir_.filePath(name); }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    // Autosaves of this test go to its own folder, never the user's.
+    oldState_ = qgetenv("XDG_STATE_HOME");
+    qputenv("XDG_STATE_HOME", dir_.filePath("state").toLocal8Bit());
+  }
+  void cleanupTestCase() { qputenv("XDG_STATE_HOME", oldState_); }
+
+  void newUserWalkthrough() {
+    QElapsedTimer clock;
+    clock.start();
+    const QString projectPath = file("walkthrough.chaoreo");
+    std::vector<int> order;
+    std::vector<int> fillBegins;
+    int transitions = 0;
+    {
+      MainWindow window(MainWindow::Options{.useSettings = false});
+      window.resize(1400, 900);
+      window.show();
+      ScriptedPrompts prompts;
+      prompts.install(window.project());
+      openAndWait(window, salsaClips());
+      QCOMPARE(window.document()->clipCount(), 2);
+      QVERIFY(window.windowTitle().startsWith("Untitled"));
+      window.document()->setActiveClip(0);  // the user double-clicks the lead's take
+
+      // Train: the statistics table fills, one row per modelled joint.
+      QVERIFY(window.workflow()->actions().trainGrammar->isEnabled());
+      QVERIFY(train(window));
+      const GrammarModel* model = window.workflow()->session()->model();
+      QCOMPARE(window.grammarDock()->table()->rowCount(),
+               static_cast<int>(model->modelledJoints().size()));
+      QVERIFY(window.grammarDock()->summary()->text().contains("2 clips"));
+
+      // Generate: the variation is shown, the original beside it; the track marks transitions.
+      window.workflow()->parameters().perturbation = Eigen::Vector3d(0.05, 0, 0);
+      window.workflow()->actions().generateVariation->trigger();
+      WorkflowSession* session = window.workflow()->session();
+      QCOMPARE(session->variationCount(), 1);
+      const int shown = window.workflow()->shownVariationClip();
+      QCOMPARE(window.document()->activeClipIndex(), shown);
+      QCOMPARE(window.document()->compareClipIndex(), 0);
+      QVERIFY(window.document()->isDerived(shown));
+      const ProjectVariation& v = session->variation(0).variation;
+      transitions = static_cast<int>(v.transitions.size());
+      QVERIFY2(transitions >= 3, qPrintable(QString::number(transitions)));
+      order = v.order;
+
+      // Scrubbing moves the attractor marker: the highlighted cell is the played posture.
+      window.document()->setCurrentFrame(v.transitions[1].index);
+      QCOMPARE(window.attractorDock()->view()->currentCell(), v.transitions[1].to);
+
+      // Select two transitions by click and shift-click on the track, then smooth them.
+      VariationTrack* track = window.variationTrackDock()->track();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      std::vector<int> candidates;
+      for (const ProjectTransition& t : v.transitions) {
+        if (t.index > 10 && t.index + 10 < static_cast<int>(v.order.size())) candidates.push_back(t.index);
+      }
+      QVERIFY(candidates.size() >= 2);
+      const int first = candidates[0];
+      const int second = candidates[candidates.size() / 2];
+      const int y = track->height() / 2;
+      QTest::mouseClick(track, Qt::LeftButton, {}, QPoint(qRound(track->xOfFrame(first)), y));
+      QTest::mouseClick(track, Qt::LeftButton, Qt::ShiftModifier,
+                        QPoint(qRound(track->xOfFrame(second)), y));
+      const std::vector<int> expected = {first, second};
+      QCOMPARE(session->selectedTransitions(), expected);
+      QVERIFY(window.workflow()->actions().smooth->isEnabled());
+      window.workflow()->actions().smooth->trigger();
+      window.workflow()->waitForTask();
+      QVERIFY2(session->previews().size() == 2,
+               qPrintable(window.workflow()->smoothingFailures().join("; ")));
+      // The preview plays in the viewer's variation clip, not yet in the variation.
+      QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{0});
+      const int undoBefore = window.document()->undoStack()->count();
+      window.workflow()->actions().acceptFills->trigger();
+      QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{2});
+      QCOMPARE(window.document()->undoStack()->count(), undoBefore + 2);
+      QVERIFY(session->previews().empty());
+
+      // Play the result a little, then undo one smoothing.
+      window.document()->setCurrentFrame(first - 8);
+      window.playback()->play();
+      QTest::qWait(150);
+      window.playback()->pause();
+      window.document()->undoStack()->undo();
+      QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{1});
+      fillBegins = {session->variation(0).variation.fills[0].begin};
+      session->setSelectedTransitions({second});
+      QVERIFY(window.windowTitle().contains("[*]") || window.isWindowModified());
+      QVERIFY(window.isWindowModified());
+
+      // Save, then quit.
+      QVERIFY(window.project()->save(projectPath));
+      QVERIFY(!window.isWindowModified());
+      QVERIFY(window.windowTitle().startsWith("walkthrough"));
+      QVERIFY(fs::exists(fs::path(projectPath.toStdString()).replace_extension(".model")));
+      QVERIFY(prompts.errors.isEmpty());
+      window.close();
+    }
+    // Reopen: everything as it was.
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    ScriptedPrompts prompts;
+    prompts.install(window.project());
+    QVERIFY(window.project()->open(projectPath));
+    QVERIFY2(prompts.errors.isEmpty(), qPrintable(prompts.errors.join("\n")));
+    QCOMPARE(prompts.recoveryOffers, 0);
+    WorkflowSession* session = window.workflow()->session();
+    QVERIFY(session->model() != nullptr);
+    QCOMPARE(window.grammarDock()->table()->rowCount(),
+             static_cast<int>(session->model()->modelledJoints().size()));
+    QCOMPARE(window.document()->clipCount(), 3);  // two takes and the shown variation
+    QCOMPARE(session->variationCount(), 1);
+    QCOMPARE(session->variation(0).variation.order, order);
+    QCOMPARE(static_cast<int>(session->variation(0).variation.transitions.size()), transitions);
+    QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(session->variation(0).variation.fills[0].begin, fillBegins[0]);
+    QCOMPARE(session->selectedTransitions().size(), std::size_t{1});
+    QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
+    QVERIFY(!window.isWindowModified());
+    qInfo("walkthrough took %lld ms", static_cast<long long>(clock.elapsed()));
+  }
+
+  void modelCommandsUndoRedo() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    openAndWait(window, {salsaClips().front()});
+    WorkflowSession* session = window.workflow()->session();
+    QUndoStack* stack = window.document()->undoStack();
+    QVERIFY(train(window));
+    const GrammarModel* trained = session->model();
+    QCOMPARE(stack->count(), 1);
+    stack->undo();
+    QVERIFY(session->model() == nullptr);
+    QCOMPARE(window.grammarDock()->table()->rowCount(), 0);
+    stack->redo();
+    QCOMPARE(session->model(), trained);
+    // Save the model and load it back: a second model command.
+    const QString modelPath = file("one.model");
+    window.workflow()->saveModelTo(modelPath);
+    window.workflow()->loadModelFrom(modelPath);
+    QCOMPARE(stack->count(), 2);
+    QVERIFY(session->model() != trained);
+    QCOMPARE(session->model()->edgeCount(), trained->edgeCount());
+    stack->undo();
+    QCOMPARE(session->model(), trained);
+    // A corrupt model file is an error naming the file; the model stays.
+    writeFileAtomically(file("bad.model").toStdString(), "CHAOREO-GRAMMAR 1\nnonsense\n");
+    QVERIFY_THROWS_EXCEPTION(std::exception, window.workflow()->loadModelFrom(file("bad.model")));
+    QCOMPARE(session->model(), trained);
+
+    // Generate: push, undo (the original is shown again), redo.
+    window.workflow()->generateVariation();
+    QCOMPARE(session->variationCount(), 1);
+    QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
+    stack->undo();
+    QCOMPARE(session->variationCount(), 0);
+    QCOMPARE(window.document()->activeClipIndex(), 0);
+    stack->redo();
+    QCOMPARE(session->variationCount(), 1);
+    QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
+    // Reject throws previews away without an edit.
+    session->selectJarring();
+    std::vector<int> one = {session->selectedTransitions().at(session->selectedTransitions().size() / 2)};
+    session->setSelectedTransitions(one);
+    QVERIFY(window.workflow()->startSmoothing());
+    window.workflow()->waitForTask();
+    const int count = stack->count();
+    if (!session->previews().empty()) {
+      window.workflow()->actions().rejectFills->trigger();
+      QVERIFY(session->previews().empty());
+    }
+    QCOMPARE(stack->count(), count);
+    QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{0});
+  }
+
+  void graphAndVocabularyEditor() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    openAndWait(window, {salsaClips().front()});
+    QVERIFY(train(window));
+    WorkflowSession* session = window.workflow()->session();
+    QUndoStack* stack = window.document()->undoStack();
+
+    // The graph of the joint with most transitions; the lit state follows the playhead.
+    TransitionGraphView* graph = window.graphDock()->view();
+    QVERIFY(graph->joint() >= 0);
+    QVERIFY(!graph->shownStates().empty());
+    QVERIFY(graph->shownEdgeCount() > 0);
+    const int joint = graph->joint();
+    const Clip& clip = *window.document()->activeClip()->clip;
+    for (int frame : {0, 200, 400}) {
+      window.document()->setCurrentFrame(frame);
+      QCOMPARE(graph->currentState(), session->model()->snap(joint, clip.motion.rotation(joint, frame)));
+    }
+
+    // Rename, delete, merge: each a retrained model, each undoable.
+    VocabularyDock* vocabulary = window.vocabularyDock();
+    const QString name = vocabulary->jointBox()->currentText();
+    const int vj = vocabulary->jointBox()->currentData().toInt();
+    const int states = session->model()->stateCount(vj);
+    QCOMPARE(vocabulary->table()->rowCount(), states);
+    QVERIFY(states >= 4);
+    const int before = stack->count();
+    QVERIFY(vocabulary->renameState(1, "passé"));
+    window.workflow()->waitForTask();
+    QCOMPARE(QString::fromStdString(session->model()->vocabulary(vj).label(1)), QString("passé"));
+    QCOMPARE(vocabulary->jointBox()->currentText(), name);
+    QVERIFY(vocabulary->deleteStates({2}));
+    window.workflow()->waitForTask();
+    QCOMPARE(session->model()->stateCount(vj), states - 1);
+    QVERIFY(vocabulary->mergeStates({0, 1}));
+    window.workflow()->waitForTask();
+    QCOMPARE(session->model()->stateCount(vj), states - 2);
+    QCOMPARE(vocabulary->table()->rowCount(), states - 2);
+    QCOMPARE(stack->count(), before + 3);
+    stack->undo();
+    QCOMPARE(session->model()->stateCount(vj), states - 1);
+    stack->undo();
+    QCOMPARE(session->model()->stateCount(vj), states);
+    QCOMPARE(QString::fromStdString(session->model()->vocabulary(vj).label(1)), QString("passé"));
+    stack->undo();
+    QCOMPARE(QString::fromStdString(session->model()->vocabulary(vj).label(1)), QString());
+
+    // Export, then import into a fresh grammar: the labels come back.
+    stack->redo();
+    const QString json = file("vocabulary.json");
+    vocabulary->exportVocabularies(json);
+    QCOMPARE(loadVocabularies(json.toStdString()).at(name.toStdString()).label(1), std::string("passé"));
+    stack->undo();
+    QVERIFY(vocabulary->importVocabularies(json));
+    window.workflow()->waitForTask();
+    QCOMPARE(QString::fromStdString(session->model()->vocabulary(vj).label(1)), QString("passé"));
+  }
+
+  void trainingCancelledLeavesTheModel() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    openAndWait(window, salsaClips());
+    QVERIFY(window.workflow()->startTraining());
+    QVERIFY(window.workflow()->runningTask()->isRunning());
+    QVERIFY(!window.workflow()->actions().trainGrammar->isEnabled());  // one job at a time
+    window.workflow()->runningTask()->cancel();
+    window.workflow()->waitForTask();
+    QVERIFY(window.workflow()->session()->model() == nullptr);
+    QCOMPARE(window.document()->undoStack()->count(), 0);
+    QVERIFY(window.workflow()->actions().trainGrammar->isEnabled());
+  }
+
+  void badProjectFilesChangeNothing() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    ScriptedPrompts prompts;
+    prompts.install(window.project());
+    openAndWait(window, {salsaClips().front()});
+    window.workflow()->generateVariation();
+    const QString good = file("good.chaoreo");
+    QVERIFY(window.project()->save(good));
+    const std::string text = readWholeFile(good.toStdString());
+
+    // Truncated (a crash of some other program), then from a newer Chaoreo.
+    writeFileAtomically(file("truncated.chaoreo").toStdString(), text.substr(0, text.size() / 2));
+    std::string newer = text;
+    newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 99");
+    writeFileAtomically(file("newer.chaoreo").toStdString(), newer);
+    for (const QString& bad : {file("truncated.chaoreo"), file("newer.chaoreo"), file("none.chaoreo")}) {
+      prompts.errors.clear();
+      QVERIFY(!window.project()->open(bad));
+      QCOMPARE(prompts.errors.size(), 1);
+      QVERIFY2(prompts.errors[0].contains(QFileInfo(bad).fileName()), qPrintable(prompts.errors[0]));
+      QCOMPARE(window.project()->path(), good);
+      QCOMPARE(window.workflow()->session()->variationCount(), 1);
+      QCOMPARE(window.document()->clipCount(), 2);
+    }
+    QVERIFY(prompts.errors.last().contains("99") || prompts.errors.last().contains("none"));
+  }
+
+  void movedClipIsAskedFor() {
+    const QString folder = file("moved");
+    QDir().mkpath(folder + "/before");
+    QDir().mkpath(folder + "/after");
+    const QString before = folder + "/before/take.bvh";
+    QVERIFY(QFile::copy(salsaClips().front(), before));
+    const QString project = folder + "/moved.chaoreo";
+    {
+      MainWindow window(MainWindow::Options{.useSettings = false});
+      openAndWait(window, {before});
+      window.workflow()->generateVariation();
+      QVERIFY(window.project()->save(project));
+    }
+    QVERIFY(QFile::rename(before, folder + "/after/take.bvh"));
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    ScriptedPrompts prompts;
+    prompts.install(window.project());
+    // Refusing to say where it is opens nothing.
+    QVERIFY(!window.project()->open(project));
+    QCOMPARE(window.document()->clipCount(), 0);
+    prompts.clipAnswer = folder + "/after/take.bvh";
+    QVERIFY(window.project()->open(project));
+    QCOMPARE(window.workflow()->session()->variationCount(), 1);
+    QCOMPARE(QString::fromStdString(window.document()->clip(0).clip->sourcePath),
+             prompts.clipAnswer);
+    QVERIFY(window.isWindowModified());  // the new place is not saved yet
+  }
+
+  void autosaveIsOfferedAfterACrash() {
+    const QString project = file("crash.chaoreo");
+    {
+      MainWindow window(MainWindow::Options{.useSettings = false});
+      ScriptedPrompts prompts;
+      prompts.install(window.project());
+      openAndWait(window, {salsaClips().front()});
+      QVERIFY(window.project()->save(project));
+      fs::last_write_time(project.toStdString(),
+                          fs::last_write_time(project.toStdString()) - std::chrono::seconds(5));
+      window.workflow()->generateVariation();  // an edit after the save...
+      QVERIFY(!window.project()->autosaveNow().isEmpty());
+      // ...and no clean close: the window goes without closeEvent, as in a crash.
+      QVERIFY(QFile::exists(QString::fromStdString(autosavePathBeside(project.toStdString()).string())));
+    }
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    ScriptedPrompts prompts;
+    prompts.install(window.project());
+    prompts.recover = true;
+    QVERIFY(window.project()->open(project));
+    QCOMPARE(prompts.recoveryOffers, 1);
+    QCOMPARE(window.workflow()->session()->variationCount(), 1);
+    QVERIFY(window.isWindowModified());
+  }
+};
+
+CHAOREO_GUI_TEST_MAIN(EditorWorkflowTest)
+#include "editor_workflow_test.moc"

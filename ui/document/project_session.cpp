@@ -1,0 +1,269 @@
+#include "ui/document/project_session.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QWidget>
+#include <map>
+
+#include "core/grammar/model_file.h"
+#include "core/io/bvh_import.h"
+#include "core/io/file_error.h"
+#include "core/project/project_file.h"
+#include "ui/document/editor_document.h"
+#include "ui/workflow/workflow_controller.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kDefaultAutosaveMs = 3 * 60 * 1000;
+
+QString text(const std::exception& e) { return QString::fromStdString(e.what()); }
+
+}  // namespace
+
+ProjectSession::ProjectSession(EditorDocument* document, WorkflowController* workflow,
+                               QWidget* window)
+    : QObject(window), document_(document), workflow_(workflow), window_(window) {
+  prompts_.locateClip = [this](const MissingClip& missing) {
+    const QString name = QString::fromStdString(missing.path.filename().string());
+    QMessageBox::information(window_, tr("Clip Moved"),
+                             tr("The project's clip %1 is not at\n%2\nShow where it is now.")
+                                 .arg(name, QString::fromStdString(missing.path.string())));
+    return QFileDialog::getOpenFileName(window_, tr("Where is %1?").arg(name), {},
+                                        tr("BVH motion capture (*.bvh);;All files (*)"));
+  };
+  prompts_.offerRecovery = [this](const RecoveryCandidate& candidate) {
+    const QString project = candidate.projectPath.empty()
+                                ? tr("an untitled session")
+                                : QString::fromStdString(candidate.projectPath.string());
+    return QMessageBox::question(
+               window_, tr("Recover Unsaved Work?"),
+               tr("Chaoreo stopped before saving %1 (%2).\nRestore the autosaved work?")
+                   .arg(project, QString::fromStdString(candidate.reason)),
+               QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+  };
+  prompts_.showError = [this](const QString& title, const QString& message) {
+    QMessageBox::warning(window_, title, message);
+  };
+  connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &ProjectSession::titleChanged);
+  connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] {
+    autosaveCurrent_ = false;
+  });
+  connect(&autosave_, &QTimer::timeout, this, [this] { autosaveNow(); });
+  autosave_.start(kDefaultAutosaveMs);
+}
+
+QString ProjectSession::displayName() const {
+  return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).completeBaseName();
+}
+
+bool ProjectSession::isModified() const { return !document_->undoStack()->isClean(); }
+
+void ProjectSession::error(const QString& title, const QString& message) {
+  emit statusMessage(title + ": " + message);
+  if (prompts_.showError) prompts_.showError(title, message);
+}
+
+Project ProjectSession::capture() const {
+  Project project;
+  std::map<int, int> projectIndex;  // document clip -> project clip (derived clips left out)
+  for (int i = 0; i < document_->clipCount(); ++i) {
+    if (document_->isDerived(i)) continue;
+    const Clip& clip = *document_->clip(i).clip;
+    projectIndex[i] = static_cast<int>(project.clips.size());
+    project.clips.push_back({clip.name, fs::absolute(clip.sourcePath), document_->isTraining(i),
+                             clip.motion.frameCount(), clip.skeleton.jointCount()});
+  }
+  project.model.path = workflow_->modelPath().toStdString();
+  const TrainingOptions& training = workflow_->trainingOptions();
+  project.training.errorBoundDeg = training.vocabulary.errorBoundDeg;
+  project.training.maxStates = training.vocabulary.maxStates;
+  project.training.seed = static_cast<unsigned>(training.vocabulary.seed);
+  project.training.maskedJoints = training.maskedJoints;
+  WorkflowSession* session = workflow_->session();
+  project.variations = session->projectVariations();
+  for (ProjectVariation& v : project.variations) v.sourceClip = projectIndex.at(v.sourceClip);
+  ViewState& view = project.view;
+  int active = document_->activeClipIndex();
+  if (active >= 0 && document_->isDerived(active)) active = document_->compareClipIndex();
+  view.activeClip = projectIndex.contains(active) ? projectIndex[active] : -1;
+  view.activeVariation = session->activeVariation();
+  view.currentFrame = document_->currentFrame();
+  view.selectedTransitions = session->selectedTransitions();
+  view.editor["showingVariation"] = document_->activeClipIndex() >= 0 &&
+                                    document_->isDerived(document_->activeClipIndex());
+  return project;
+}
+
+bool ProjectSession::save(const QString& path) {
+  if (path.isEmpty()) return false;
+  try {
+    Project project = capture();
+    const fs::path file = fs::absolute(path.toStdString());
+    // A model trained here and never saved is the project's own: it goes beside the file.
+    if (workflow_->session()->model() && project.model.path.empty()) {
+      fs::path modelFile = file;
+      modelFile.replace_extension(".model");
+      saveGrammarModel(modelFile, *workflow_->session()->model());
+      workflow_->setModelPath(QString::fromStdString(modelFile.string()));
+      project.model = {modelFile, true};
+    }
+    saveProject(file, project);
+    if (path_.isEmpty()) discardAutosave({});  // the untitled autosave is now a real project
+    path_ = QString::fromStdString(file.string());
+    discardAutosave(file);
+    document_->undoStack()->setClean();
+    autosaveCurrent_ = true;
+    emit titleChanged();
+    emit statusMessage(tr("Saved %1").arg(path_));
+    return true;
+  } catch (const std::exception& e) {
+    error(tr("Could Not Save the Project"), text(e));
+    return false;
+  }
+}
+
+void ProjectSession::apply(const Project& project, const QString& path, bool modified) {
+  // Everything is read before anything is replaced, so a failure changes nothing.
+  std::vector<LoadedClip> clips;
+  for (const ProjectClip& clip : project.clips) {
+    Clip loaded = loadBvh(clip.path);
+    if (auto mismatch = relocatedClipMismatch(clip, loaded)) {
+      throw FileError(clip.path.string(), 0, *mismatch);
+    }
+    clips.push_back(makeLoadedClip(std::move(loaded)));
+  }
+  std::shared_ptr<const GrammarModel> model;
+  if (!project.model.path.empty()) {
+    model = std::make_shared<const GrammarModel>(loadGrammarModel(project.model.path));
+  }
+  // Check the variations replay on these clips before touching the editor.
+  WorkflowSession probe(document_->undoStack());
+  for (std::size_t i = 0; i < clips.size(); ++i) probe.setSourceClip(static_cast<int>(i), clips[i].clip);
+  probe.restore(project.variations, -1, {});
+
+  document_->clear();
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    const int index = document_->addClip(std::move(clips[i]));
+    document_->setTraining(index, project.clips[i].inCorpus);
+  }
+  WorkflowSession* session = workflow_->session();
+  session->setModel(model);
+  workflow_->setModelPath(QString::fromStdString(project.model.path.string()));
+  TrainingOptions& training = workflow_->trainingOptions();
+  training.vocabulary.errorBoundDeg = project.training.errorBoundDeg;
+  training.vocabulary.maxStates = project.training.maxStates;
+  training.vocabulary.seed = project.training.seed;
+  training.maskedJoints = project.training.maskedJoints;
+  const ViewState& view = project.view;
+  if (view.activeClip >= 0) document_->setActiveClip(view.activeClip);
+  session->restore(project.variations, view.activeVariation, view.selectedTransitions);
+  const bool showVariation = view.editor.value("showingVariation", false);
+  if (!showVariation && view.activeClip >= 0) document_->setActiveClip(view.activeClip);
+  document_->setCurrentFrame(view.currentFrame);
+  document_->undoStack()->clear();
+  path_ = path;
+  if (modified) {
+    document_->undoStack()->resetClean();
+  } else {
+    document_->undoStack()->setClean();
+  }
+  autosaveCurrent_ = !modified;
+  emit titleChanged();
+}
+
+bool ProjectSession::open(const QString& path) {
+  try {
+    Project project = loadProject(path.toStdString());
+    const QString absolute = QString::fromStdString(fs::absolute(path.toStdString()).string());
+    // Clips that moved: ask where they are; a relocated folder finds its neighbours too.
+    bool relocated = false;
+    for (auto missing = missingClips(project); !missing.empty(); missing = missingClips(project)) {
+      const QString where = prompts_.locateClip ? prompts_.locateClip(missing.front()) : QString();
+      if (where.isEmpty()) {
+        error(tr("Project Not Opened"),
+              tr("%1 needs %2, which is missing.")
+                  .arg(path, QString::fromStdString(missing.front().path.string())));
+        return false;
+      }
+      relocateClip(project, missing.front().clip, where.toStdString());
+      relocated = true;
+    }
+    bool modified = relocated;  // the new clip paths are not saved yet
+    if (auto recovery = findRecovery(absolute.toStdString())) {
+      if (prompts_.offerRecovery && prompts_.offerRecovery(*recovery)) {
+        project = recovery->project;
+        modified = true;
+      }
+    }
+    apply(project, absolute, modified);
+    emit statusMessage(tr("Opened %1").arg(absolute));
+    return true;
+  } catch (const std::exception& e) {
+    error(tr("Could Not Open the Project"), text(e));
+    return false;
+  }
+}
+
+void ProjectSession::newProject() {
+  discardAutosave(path_.toStdString());
+  document_->clear();
+  path_.clear();
+  document_->undoStack()->setClean();
+  autosaveCurrent_ = true;
+  emit titleChanged();
+}
+
+bool ProjectSession::offerRecovery() {
+  for (const RecoveryCandidate& candidate : findOrphanedAutosaves()) {
+    if (!prompts_.offerRecovery || !prompts_.offerRecovery(candidate)) continue;
+    try {
+      apply(candidate.project, QString::fromStdString(candidate.projectPath.string()), true);
+      std::error_code ignored;
+      fs::remove(candidate.autosavePath, ignored);  // this session autosaves under its own name
+      emit statusMessage(tr("Recovered the autosaved work"));
+      return true;
+    } catch (const std::exception& e) {
+      error(tr("Could Not Recover"), text(e));
+    }
+  }
+  return false;
+}
+
+void ProjectSession::setAutosaveInterval(int milliseconds) {
+  if (milliseconds <= 0) {
+    autosave_.stop();
+  } else {
+    autosave_.start(milliseconds);
+  }
+}
+
+QString ProjectSession::autosaveNow() {
+  if (autosaveCurrent_ || document_->clipCount() == 0) return {};
+  try {
+    Project project = capture();
+    const fs::path target = path_.isEmpty() ? untitledAutosavePath()
+                                            : autosavePathBeside(path_.toStdString());
+    // A model not saved anywhere yet is kept beside the autosave, so recovery finds it.
+    if (workflow_->session()->model() && project.model.path.empty()) {
+      fs::create_directories(target.parent_path());
+      fs::path modelFile = target;
+      modelFile += ".model";
+      saveGrammarModel(modelFile, *workflow_->session()->model());
+      project.model = {modelFile, true};
+    }
+    const fs::path written = writeAutosave(project, path_.toStdString());
+    autosaveCurrent_ = true;
+    emit statusMessage(tr("Autosaved"));
+    return QString::fromStdString(written.string());
+  } catch (const std::exception& e) {
+    emit statusMessage(tr("Autosave failed: %1").arg(text(e)));
+    return {};
+  }
+}
+
+void ProjectSession::discardAutosaveOnClose() { discardAutosave(path_.toStdString()); }
+
+}  // namespace chaoreo

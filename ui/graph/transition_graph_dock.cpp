@@ -1,0 +1,89 @@
+#include "ui/graph/transition_graph_dock.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include "core/grammar/grammar_model.h"
+#include "ui/document/editor_document.h"
+#include "ui/graph/transition_graph_view.h"
+#include "ui/workflow/workflow_session.h"
+
+namespace chaoreo {
+
+TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocument* document,
+                                         QWidget* parent)
+    : QDockWidget(tr("Transition Graph"), parent), session_(session), document_(document) {
+  setObjectName("TransitionGraphDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* bar = new QHBoxLayout;
+  bar->addWidget(new QLabel(tr("Joint"), body));
+  joint_ = new QComboBox(body);
+  joint_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  bar->addWidget(joint_);
+  bar->addStretch();
+  layout->addLayout(bar);
+  view_ = new TransitionGraphView(body);
+  view_->setObjectName("TransitionGraphView");
+  layout->addWidget(view_, 1);
+  setWidget(body);
+  connect(session_, &WorkflowSession::modelChanged, this, &TransitionGraphDock::fillJoints);
+  connect(joint_, &QComboBox::currentIndexChanged, this, &TransitionGraphDock::showGraph);
+  connect(document_, &EditorDocument::currentFrameChanged, this,
+          &TransitionGraphDock::showCurrentState);
+  connect(document_, &EditorDocument::activeClipChanged, this,
+          &TransitionGraphDock::showCurrentState);
+  fillJoints();
+}
+
+void TransitionGraphDock::fillJoints() {
+  const QString previous = joint_->currentText();
+  QSignalBlocker block(joint_);
+  joint_->clear();
+  const GrammarModel* model = session_->model();
+  if (model) {
+    // Moving joints only: a static joint's graph is one state with a self-loop.
+    int busiest = -1;
+    int busiestEdges = -1;
+    for (int joint : model->modelledJoints()) {
+      if (model->stats(joint).isStatic) continue;
+      joint_->addItem(QString::fromStdString(model->skeleton().joints[static_cast<std::size_t>(joint)].name),
+                      joint);
+      if (model->graph(joint).edgeCount() > busiestEdges) {
+        busiestEdges = model->graph(joint).edgeCount();
+        busiest = joint_->count() - 1;
+      }
+    }
+    const int again = joint_->findText(previous);
+    joint_->setCurrentIndex(again >= 0 ? again : std::max(busiest, 0));
+  }
+  showGraph();
+}
+
+void TransitionGraphDock::showJoint(const QString& name) {
+  const int index = joint_->findText(name);
+  if (index >= 0) joint_->setCurrentIndex(index);
+}
+
+void TransitionGraphDock::showGraph() {
+  const int joint = joint_->currentIndex() >= 0 ? joint_->currentData().toInt() : -1;
+  view_->setGraph(session_->sharedModel(), joint);
+  showCurrentState();
+}
+
+void TransitionGraphDock::showCurrentState() {
+  const GrammarModel* model = session_->model();
+  const LoadedClip* clip = document_->activeClip();
+  const int joint = view_->joint();
+  if (!model || !clip || joint < 0 || clip->clip->skeleton.jointCount() != model->jointCount() ||
+      document_->frameCount() == 0) {
+    view_->setCurrentState(-1);
+    return;
+  }
+  view_->setCurrentState(model->snap(joint, clip->clip->motion.rotation(joint, document_->currentFrame())));
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,46 @@
+#pragma once
+// The vocabulary editor: one joint's states with a posture preview each, their labels and how
+// often the corpus visits them. Rename (edit the label), delete, merge the selected states,
+// and import / export the vocabulary JSON (docs/grammar.md). A learned model is immutable, so
+// each edit retrains on the training clips with the edited vocabularies kept: the transition
+// counts then match the new states, and the new model is one undoable command.
+
+#include <QDockWidget>
+
+#include "core/grammar/vocabulary_file.h"
+
+class QComboBox;
+class QTableWidget;
+
+namespace chaoreo {
+
+class WorkflowController;
+
+class VocabularyDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  VocabularyDock(WorkflowController* controller, QWidget* parent = nullptr);
+
+  QComboBox* jointBox() { return joint_; }
+  QTableWidget* table() { return table_; }
+  // The edits; each starts a retraining (false if it could not start or is not allowed).
+  bool renameState(int state, const QString& label);
+  bool deleteStates(std::vector<int> states);
+  bool mergeStates(std::vector<int> states);  // into the first
+  bool importVocabularies(const QString& path);
+  void exportVocabularies(const QString& path) const;  // throws FileError
+
+ private:
+  void fillJoints();
+  void showJoint();
+  std::vector<int> selectedStates() const;
+  QString jointName() const;
+
+  WorkflowController* controller_;
+  QComboBox* joint_;
+  QTableWidget* table_;
+  bool filling_ = false;
+};
+
+}  // namespace chaoreo

@@ -1,0 +1,154 @@
+#include "ui/workflow/variation_inspector_dock.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSpinBox>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "ui/workflow/workflow_controller.h"
+
+namespace chaoreo {
+namespace {
+
+QDoubleSpinBox* spin(QWidget* parent, double low, double high, int decimals, double step) {
+  auto* box = new QDoubleSpinBox(parent);
+  box->setRange(low, high);
+  box->setDecimals(decimals);
+  box->setSingleStep(step);
+  return box;
+}
+
+QWidget* row(QWidget* parent, const std::array<QDoubleSpinBox*, 3>& boxes) {
+  auto* w = new QWidget(parent);
+  auto* layout = new QHBoxLayout(w);
+  layout->setContentsMargins(0, 0, 0, 0);
+  for (QDoubleSpinBox* box : boxes) layout->addWidget(box);
+  return w;
+}
+
+}  // namespace
+
+VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, QWidget* parent)
+    : QDockWidget(tr("Variation"), parent), controller_(controller) {
+  setObjectName("VariationInspectorDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  auto* form = new QFormLayout;
+  system_ = new QComboBox(body);
+  system_->addItem(tr("Rössler"), "rossler");
+  system_->addItem(tr("Lorenz"), "lorenz");
+  form->addRow(tr("System"), system_);
+  for (auto& box : abc_) box = spin(body, -100, 100, 3, 0.1);
+  form->addRow(tr("a, b, c"), row(body, abc_));
+  for (auto& box : initial_) box = spin(body, -100, 100, 3, 0.1);
+  form->addRow(tr("Initial condition"), row(body, initial_));
+  for (auto& box : perturbation_) box = spin(body, -10, 10, 3, 0.01);
+  form->addRow(tr("Perturbation"), row(body, perturbation_));
+  mapping_ = new QComboBox(body);
+  mapping_->addItem(tr("Nearest in 3D"), "nearest3d");
+  mapping_->addItem(tr("Nearest in the plane"), "nearest2d");
+  mapping_->addItem(tr("Dabby (next x)"), "dabby");
+  form->addRow(tr("Mapping"), mapping_);
+  length_ = new QSpinBox(body);
+  length_->setRange(0, 1000000);
+  length_->setSpecialValueText(tr("as the source"));
+  length_->setSuffix(tr(" frames"));
+  form->addRow(tr("Length"), length_);
+  threshold_ = spin(body, 0.0, 10.0, 3, 0.01);
+  threshold_->setToolTip(tr("Transitions scoring above this are jarring (red on the track)"));
+  form->addRow(tr("Jarring above"), threshold_);
+  layout->addLayout(form);
+  auto* generate = new QToolButton(body);
+  generate->setDefaultAction(controller_->actions().generateVariation);
+  generate->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  generate->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  layout->addWidget(generate);
+  facts_ = new QLabel(body);
+  facts_->setWordWrap(true);
+  layout->addWidget(facts_);
+  layout->addStretch();
+  setWidget(body);
+
+  showParameters(controller_->parameters());
+  auto changed = [this] { apply(); };
+  connect(system_, &QComboBox::currentIndexChanged, this, changed);
+  connect(mapping_, &QComboBox::currentIndexChanged, this, changed);
+  connect(length_, &QSpinBox::valueChanged, this, changed);
+  connect(threshold_, &QDoubleSpinBox::valueChanged, this, changed);
+  for (const auto* group : {&abc_, &initial_, &perturbation_}) {
+    for (QDoubleSpinBox* box : *group) connect(box, &QDoubleSpinBox::valueChanged, this, changed);
+  }
+  // The classic parameters of the chosen system, so switching system gives a chaotic flow.
+  connect(system_, &QComboBox::activated, this, [this] {
+    const bool lorenz = system_->currentData().toString() == "lorenz";
+    const std::array<double, 3> classic = lorenz ? std::array<double, 3>{10.0, 28.0, 8.0 / 3.0}
+                                                 : std::array<double, 3>{0.398, 2.0, 4.0};
+    for (int i = 0; i < 3; ++i) abc_[static_cast<std::size_t>(i)]->setValue(classic[static_cast<std::size_t>(i)]);
+  });
+  connect(controller_->session(), &WorkflowSession::activeVariationChanged, this,
+          &VariationInspectorDock::showActiveVariation);
+  connect(controller_->session(), &WorkflowSession::variationChanged, this,
+          &VariationInspectorDock::showActiveVariation);
+  showActiveVariation();
+}
+
+VariationParameters VariationInspectorDock::parameters() const {
+  VariationParameters p = controller_->parameters();
+  p.system = system_->currentData().toString().toStdString();
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    p.systemParameters[k] = abc_[k]->value();
+    p.initialCondition[i] = initial_[k]->value();
+    p.perturbation[i] = perturbation_[k]->value();
+  }
+  p.mapping = mapping_->currentData().toString().toStdString();
+  p.length = length_->value() > 0 ? std::optional<int>(length_->value()) : std::nullopt;
+  p.jarringThreshold = threshold_->value();
+  return p;
+}
+
+void VariationInspectorDock::showParameters(const VariationParameters& p) {
+  showing_ = true;
+  system_->setCurrentIndex(std::max(0, system_->findData(QString::fromStdString(p.system))));
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    abc_[k]->setValue(p.systemParameters[k]);
+    initial_[k]->setValue(p.initialCondition[i]);
+    perturbation_[k]->setValue(p.perturbation[i]);
+  }
+  mapping_->setCurrentIndex(std::max(0, mapping_->findData(QString::fromStdString(p.mapping))));
+  length_->setValue(p.length.value_or(0));
+  threshold_->setValue(p.jarringThreshold);
+  showing_ = false;
+  apply();
+}
+
+void VariationInspectorDock::apply() {
+  if (showing_) return;
+  controller_->parameters() = parameters();
+}
+
+void VariationInspectorDock::showActiveVariation() {
+  const WorkflowSession* session = controller_->session();
+  const int active = session->activeVariation();
+  if (active < 0) {
+    facts_->setText(tr("Generate makes a variation of the clip shown in the viewer."));
+    return;
+  }
+  const ProjectVariation& v = session->variation(active).variation;
+  showParameters(v.parameters);
+  int jarring = 0;
+  for (const ProjectTransition& t : v.transitions) jarring += t.jarring ? 1 : 0;
+  facts_->setText(tr("<b>%1</b><br>%2 frames, %3 abrupt transitions, %4 jarring, %5 smoothed.")
+                      .arg(QString::fromStdString(v.name).toHtmlEscaped())
+                      .arg(v.order.size())
+                      .arg(v.transitions.size())
+                      .arg(jarring)
+                      .arg(v.fills.size()));
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,47 @@
+#pragma once
+// The variation inspector: the chaotic system and its parameters a, b, c, the initial
+// condition, the perturbation that makes the variation, the posture mapping and the length;
+// "Generate" makes a variation with them (undoable). Selecting a variation shows its own.
+
+#include <QDockWidget>
+#include <array>
+
+#include "core/project/project.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QSpinBox;
+
+namespace chaoreo {
+
+class WorkflowController;
+
+class VariationInspectorDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  VariationInspectorDock(WorkflowController* controller, QWidget* parent = nullptr);
+
+  // The parameters the widgets show (what Generate uses).
+  VariationParameters parameters() const;
+  void showParameters(const VariationParameters& parameters);
+  QDoubleSpinBox* perturbationBox(int axis) { return perturbation_[static_cast<std::size_t>(axis)]; }
+
+ private:
+  void apply();
+  void showActiveVariation();
+
+  WorkflowController* controller_;
+  QComboBox* system_;
+  std::array<QDoubleSpinBox*, 3> abc_{};
+  std::array<QDoubleSpinBox*, 3> initial_{};
+  std::array<QDoubleSpinBox*, 3> perturbation_{};
+  QComboBox* mapping_;
+  QSpinBox* length_;
+  QDoubleSpinBox* threshold_;
+  QLabel* facts_;
+  bool showing_ = false;
+};
+
+}  // namespace chaoreo

@@ -1,0 +1,27 @@
+#pragma once
+// The variation track dock, under the timeline: the VariationTrack (transitions coloured by
+// score, fills as their own segments) and the buttons of the smoothing step: Select jarring,
+// Smooth, Accept, Reject.
+
+#include <QDockWidget>
+
+namespace chaoreo {
+
+class EditorDocument;
+class VariationTrack;
+class WorkflowController;
+
+class VariationTrackDock : public QDockWidget {
+  Q_OBJECT
+
+ public:
+  VariationTrackDock(WorkflowController* controller, EditorDocument* document,
+                     QWidget* parent = nullptr);
+
+  VariationTrack* track() { return track_; }
+
+ private:
+  VariationTrack* track_;
+};
+
+}  // namespace chaoreo
