@@ -34,6 +34,7 @@ struct EvalArgs {
   std::string root = "hermite";
   bool freeLength = false;
   double plantTolerance = PathFillOptions{}.plantTolerance;
+  int smoothingPasses = PathFillOptions{}.smoothingPasses;
   TrainingOptions training;
   bool json = false;
   PositionOption positions;
@@ -64,6 +65,7 @@ void run(EvalArgs& args) {
   PathFillOptions fillOptions;
   fillOptions.root = args.root == "linear" ? RootPath::Linear : RootPath::Hermite;
   fillOptions.plantTolerance = args.plantTolerance;
+  fillOptions.smoothingPasses = args.smoothingPasses;
   long expansions = 0;
   int peakNodes = 0;
   const auto chaoreoFill = [&](Motion& motion, const Gap& gap) {
@@ -152,6 +154,10 @@ void addEvalInbetweenCommand(CLI::App& app) {
   cmd->add_option("--plant-tolerance", args->plantTolerance,
                   "Pin feet planted at both ends within this fraction of body height (0 = off)")
       ->capture_default_str();
+  cmd->add_option("--smoothing-passes", args->smoothingPasses,
+                  "Passes of the [1/4, 1/2, 1/4] filter over the path's key rotations")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--free-length", args->freeLength,
                 "Let the search choose the path length (default: exactly the gap's frames)");
   cmd->add_option("--error-deg", args->training.vocabulary.errorBoundDeg,

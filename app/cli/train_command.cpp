@@ -59,6 +59,7 @@ nlohmann::json report(const GrammarModel& model, double seconds, long long frame
                       {"p95_error_deg", st.error.p95Deg},
                       {"max_error_deg", st.error.maxDeg},
                       {"edges", model.graph(j).edgeCount()},
+                      {"bridges", model.graph(j).bridgeCount()},
                       {"influence_entries",
                        model.influence().parentOf(j) >= 0 ? model.influence().entryCount(j) : 0}});
   }
@@ -161,6 +162,15 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--smoothing", args->options.transitions.smoothing,
                   "Additive smoothing over observed successors (0 = none)")
       ->capture_default_str();
+  cmd->add_option("--bridge-mass", args->options.transitions.bridgeMass,
+                  "Pseudo-count of a state's kinematic bridges to unobserved nearby states "
+                  "(docs/grammar.md; 0 = none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--bridge-nearest", args->options.transitions.bridgeNearest,
+                  "Nearest states each state is bridged to besides its spanning-tree neighbours")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--static-deg", args->options.staticThresholdDeg,
                   "A joint that never leaves this angle of its mean is static (one state)")
       ->capture_default_str();

@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +46,12 @@ const Trained& trained(const std::vector<std::string>& files) {
   return *slot;
 }
 
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
@@ -67,17 +74,22 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
                      b, std::uniform_int_distribution<int>(0, clips[b].motion.frameCount() - 1)(random)});
   }
   std::vector<double> ms;
+  std::vector<double> cpuMs;  // this thread's CPU time: what an idle machine's wall time would be
   std::vector<double> expansions;
   std::map<std::string, int> stops;
   int bridged = 0;
+  int relaxed = 0;
   int peakNodes = 0;
   for (auto _ : state) {
     ms.clear();
+    cpuMs.clear();
     expansions.clear();
     stops.clear();
     bridged = 0;
+    relaxed = 0;
     for (const Pair& p : pairs) {
       const auto began = std::chrono::steady_clock::now();
+      const double cpuBegan = threadCpuMs();
       const Clip& from = clips[p.fromClip];
       const Clip& to = clips[p.toClip];
       BodyStateSearch search{.model = &t.model,
@@ -91,8 +103,10 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
       fillGapFromStatePath(t.model, r.path, motion, {.before = 0, .after = kGapFrames + 1});
       benchmark::DoNotOptimize(motion.rotation(0, kGapFrames / 2));
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count());
+      cpuMs.push_back(threadCpuMs() - cpuBegan);
       expansions.push_back(static_cast<double>(r.expansions));
       peakNodes = std::max(peakNodes, r.peakNodes);
+      if (r.relaxedInfluence) ++relaxed;
       if (r.reachedGoal) ++bridged;
       else ++stops[std::string(searchStopName(r.stop)) + ": " + r.reason];
     }
@@ -101,8 +115,12 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
   getrusage(RUSAGE_SELF, &usage);
   state.counters["median_ms"] = percentile(ms, 0.5);
   state.counters["p90_ms"] = percentile(ms, 0.9);
+  state.counters["median_cpu_ms"] = percentile(cpuMs, 0.5);
+  state.counters["p90_cpu_ms"] = percentile(cpuMs, 0.9);
+  state.counters["max_cpu_ms"] = percentile(cpuMs, 1.0);
   state.counters["max_ms"] = percentile(ms, 1.0);
   state.counters["bridged_%"] = 100.0 * bridged / kPairs;
+  state.counters["relaxed_%"] = 100.0 * relaxed / kPairs;
   state.counters["median_expansions"] = percentile(expansions, 0.5);
   state.counters["max_peak_nodes"] = peakNodes;
   // Node bookkeeping + one compact state (2 bytes per active joint) + the index entry, per node.

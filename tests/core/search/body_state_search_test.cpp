@@ -152,33 +152,42 @@ TEST(BodyStateSearch, ReportsAnUnreachableJointByName) {
   EXPECT_EQ(r.path.front(), (std::vector<int>{0, 2}));
 }
 
-// Joint 2 reaches state 2 only while joint 1 is in 1, and joint 1 never returns to 0: honouring
-// the influence diagram, no path leads to (j1 = 0, j2 = 2). The search then relaxes the
-// pruning and says so.
-TEST(BodyStateSearch, RelaxesTheInfluencePruningWhenItCutsEveryRoute) {
+// Stage 2 (docs/search.md, "Relaxing the diagram"): when the search honouring the influence
+// diagram has not reached the goal after relaxInfluenceAfter expansions, it searches again
+// without the pruning in what is left of the budgets, and says so.
+TEST(BodyStateSearch, RelaxesTheInfluencePruningAfterItsExpansionShare) {
   std::vector<std::vector<std::vector<int>>> sequences(3);
   sequences[0] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0}};
   sequences[1] = {{0, 0, 0, 0}, {1, 1, 1, 1}, {0, 1}};
   sequences[2] = {{0, 1, 0, 1}, {1, 2, 1, 2}, {1, 1}};
   const GrammarModel model = makeTinyGrammar({1, 2, 3}, sequences);
   BodyStateSearch search{.model = &model, .start = {0, 0, 0}, .goal = {0, 0, 2}};
-  search.settings.influenceReach = 0;
+  search.settings.maxExpansions = 1;  // the goal is two steps away
   search.settings.relaxInfluenceAfter = 0;
-  const SearchResult strict = search.run();
-  EXPECT_FALSE(strict.reachedGoal);
-  EXPECT_EQ(strict.stop, SearchStop::FrontierExhausted);
-  EXPECT_FALSE(strict.relaxedInfluence);
+  const SearchResult once = search.run();
+  EXPECT_FALSE(once.reachedGoal);
+  EXPECT_EQ(once.stop, SearchStop::ExpansionBudget);
+  EXPECT_FALSE(once.relaxedInfluence);
 
-  search.settings.relaxInfluenceAfter = 100;
+  search.settings.maxExpansions = 100;
+  search.settings.relaxInfluenceAfter = 1;
   const SearchResult relaxed = search.run();
   ASSERT_TRUE(relaxed.reachedGoal) << relaxed.reason;
   EXPECT_TRUE(relaxed.relaxedInfluence);
   EXPECT_NE(relaxed.reason.find("without the influence pruning"), std::string::npos)
       << relaxed.reason;
-  EXPECT_GT(relaxed.expansions, strict.expansions - 1);
+  EXPECT_NE(relaxed.reason.find("after 1 expansions"), std::string::npos) << relaxed.reason;
+  EXPECT_GE(relaxed.expansions, 3);  // 1 in stage 1, then at least 2 more
+  EXPECT_LE(relaxed.peakNodes, search.settings.maxNodes);
   EXPECT_EQ(relaxed.path.front(), (std::vector<int>{0, 0, 0}));
   EXPECT_EQ(relaxed.path.back(), (std::vector<int>{0, 0, 2}));
-  for (const auto& body : relaxed.path) EXPECT_EQ(body[1], 0);
+
+  // Without pruning to relax there is no second stage.
+  search.settings.minInfluence = 0.0;
+  search.settings.maxExpansions = 1;
+  const SearchResult unpruned = search.run();
+  EXPECT_FALSE(unpruned.relaxedInfluence);
+  EXPECT_EQ(unpruned.stop, SearchStop::ExpansionBudget);
 }
 
 TEST(BodyStateSearch, StopsOnTheExpansionBudgetWithTheBestPartialPath) {
