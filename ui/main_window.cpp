@@ -262,14 +262,12 @@ void MainWindow::createDocks() {
   addDockWidget(Qt::LeftDockWidgetArea, vocabularyDock_);
   tabifyDockWidget(grammarDock_, vocabularyDock_);
   corpus_->raise();
-  variationInspector_ = new VariationInspectorDock(workflow_, this);
-  addDockWidget(Qt::RightDockWidgetArea, variationInspector_);
-  tabifyDockWidget(inspector_, variationInspector_);
+  // Right: the inspectors above, the attractor and the transition graph below them.
   attractorDock_ = new AttractorDock(workflow_, &document_, this);
-  addDockWidget(Qt::RightDockWidgetArea, attractorDock_);
-  splitDockWidget(inspector_, attractorDock_, Qt::Vertical);
+  addDockWidget(Qt::RightDockWidgetArea, attractorDock_, Qt::Vertical);
+  variationInspector_ = new VariationInspectorDock(workflow_, this);
+  tabifyDockWidget(inspector_, variationInspector_);
   graphDock_ = new TransitionGraphDock(workflow_->session(), &document_, this);
-  addDockWidget(Qt::RightDockWidgetArea, graphDock_);
   tabifyDockWidget(attractorDock_, graphDock_);
   attractorDock_->raise();
   inspector_->raise();

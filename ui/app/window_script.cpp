@@ -71,8 +71,13 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
   WorkflowSession* session = workflow->session();
   session->selectJarring();
   if (smoothCount <= 0) return true;
-  std::vector<int> chosen = session->selectedTransitions();
-  if (chosen.size() > static_cast<std::size_t>(smoothCount)) chosen.resize(smoothCount);
+  // Spread over the variation (not the first few), so the fills are seen apart on the track.
+  const std::vector<int> jarring = session->selectedTransitions();
+  std::vector<int> chosen;
+  for (int i = 0; i < smoothCount && !jarring.empty(); ++i) {
+    chosen.push_back(jarring[jarring.size() * static_cast<std::size_t>(i + 1) /
+                             static_cast<std::size_t>(smoothCount + 1)]);
+  }
   session->setSelectedTransitions(chosen);
   if (!workflow->startSmoothing()) {
     err << "chaoreo: " << problem << "\n";
@@ -80,7 +85,6 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
   }
   workflow->waitForTask();
   workflow->acceptPreviews();
-  session->selectJarring();  // show what is left to smooth
   return true;
 }
 

@@ -173,7 +173,8 @@ void AttractorView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(kReference, 1.4));
     p.drawPath(
         polyline([&](std::size_t i) { return toWidget(reference2d_[i]); }, reference2d_.size()));
-    p.setPen(QPen(kVariation, 1.4));
+    // Translucent, so the reference shows through where the two run together.
+    p.setPen(QPen(QColor(kVariation.red(), kVariation.green(), kVariation.blue(), 150), 1.0));
     p.drawPath(
         polyline([&](std::size_t i) { return toWidget(trajectory2d_[i]); }, trajectory2d_.size()));
     // Markers: the variation sample now and the reference point of the posture it plays.
@@ -183,6 +184,10 @@ void AttractorView::paintEvent(QPaintEvent*) {
     if (cell >= 0) {
       p.setBrush(kReference);
       p.drawEllipse(toWidget(reference2d_[cell]), 5, 5);
+      // The current cell can be a sliver: a ring marks where it is.
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(QColor(255, 220, 120), 2));
+      p.drawEllipse(toWidget(reference2d_[cell]), 11, 11);
     }
   } else {
     // 3D: axes, then both trajectories projected through the drag rotation.
