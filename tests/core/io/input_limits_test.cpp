@@ -165,6 +165,12 @@ TEST(InputLimitsTest, DeeplyNestedProjectJsonIsRefusedWhileParsing) {
               HasSubstr(fmt::format("nested deeper than {} levels", kMaxProjectJsonDepth)));
 }
 
+TEST(InputLimitsTest, ProjectNumberBeyondADoubleIsAFileError) {
+  // Found by fuzz_project_file: the JSON parser throws out_of_range, not parse_error, here.
+  EXPECT_THAT(projectError(R"({"format": "chaoreo-project", "version": 1e999})"),
+              HasSubstr("number overflow"));
+}
+
 TEST(InputLimitsTest, OversizedProjectFileIsRefusedBeforeReading) {
   const auto path = sparseFile("big.chaoreo", kMaxProjectBytes + 1);
   EXPECT_THROW(
