@@ -75,9 +75,10 @@ VocabularySet loadVocabularies(const std::filesystem::path& path) {
     std::vector<std::string> labels;
     bool anyLabel = false;
     int index = 0;
+    const std::string& jointName = name;  // clang 14 cannot capture a structured binding
     for (const auto& state : entry["states"]) {
       const auto bad = [&](std::string_view why) {
-        return FileError(file, 0, fmt::format("joint '{}', state {}: {}", name, index, why));
+        return FileError(file, 0, fmt::format("joint '{}', state {}: {}", jointName, index, why));
       };
       if (!state.is_object() || !state.contains("q") || !state["q"].is_array() ||
           state["q"].size() != 4) {
