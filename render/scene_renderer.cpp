@@ -25,6 +25,20 @@ enum Attribute : GLuint {
   kColor = 5
 };
 
+// Attribute locations shared with resources/shaders/capsule.vert.
+enum CapsuleAttribute : GLuint {
+  kCorner = 0,
+  kCapsuleFrom = 1,
+  kCapsuleTo = 2,
+  kCapsuleShape = 3,
+  kCapsuleColor = 4
+};
+
+// The onion-skin bone outline: thick below the parent joint, thinner at the child, as the
+// solid spindle (makeBoneSpindle) looks from the side.
+constexpr float kGhostRadiusAtParent = 0.8f;
+constexpr float kGhostRadiusAtChild = 0.55f;
+
 QString shaderSource(const QString& name) {
   QFile file(QStringLiteral(":/shaders/") + name);
   if (!file.open(QIODevice::ReadOnly)) {
@@ -65,6 +79,15 @@ SceneRenderer::Instance sphereInstance(const glm::vec3& at, float radius, const 
   return makeInstance(at, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(radius), color);
 }
 
+SceneRenderer::CapsuleInstance capsuleInstance(const glm::vec3& from, const glm::vec3& to,
+                                               float radiusFrom, float radiusTo, bool roundEnds,
+                                               const glm::vec4& color) {
+  return {{from.x, from.y, from.z},
+          {to.x, to.y, to.z},
+          {radiusFrom, radiusTo, roundEnds ? 1.0f : 0.0f},
+          {color.r, color.g, color.b, color.a}};
+}
+
 float boneRadius(const BoneSegment& bone, float bodyHeight) {
   return std::min(BodyProportions::boneRadius * bodyHeight,
                   BodyProportions::boneRadiusPerLength * glm::length(bone.to - bone.from));
@@ -72,20 +95,22 @@ float boneRadius(const BoneSegment& bone, float bodyHeight) {
 
 }  // namespace
 
-// Index ranges into instances_ for one frame; each range is one instanced draw.
+// Index ranges into instances_ (meshes) and capsules_ for one frame; each range is one
+// instanced draw.
 struct SceneRenderer::Batches {
   struct Range {
     int first = 0;
     int count = 0;
   };
-  Range bones, joints, trail, ghostBones;
+  Range bones, joints;                               // in instances_
+  Range shadows, trailPast, trailAhead, ghostBones;  // in capsules_
 };
 
 SceneRenderer::SceneRenderer() = default;
 
 SceneRenderer::~SceneRenderer() {
   if (!initialized_) return;
-  for (Mesh* mesh : {&sphere_, &spindle_, &ghostSpindle_, &tube_}) {
+  for (Mesh* mesh : {&sphere_, &spindle_}) {
     mesh->vao.destroy();
     mesh->vertices.destroy();
     mesh->indices.destroy();
@@ -93,12 +118,16 @@ SceneRenderer::~SceneRenderer() {
   groundVao_.destroy();
   groundCorners_.destroy();
   instanceBuffer_.destroy();
+  capsuleVao_.destroy();
+  capsuleCorners_.destroy();
+  capsuleBuffer_.destroy();
 }
 
 void SceneRenderer::initialize() {
   initializeOpenGLFunctions();
   solid_ = buildProgram("solid.vert", "solid.frag");
   ground_ = buildProgram("ground.vert", "ground.frag");
+  capsule_ = buildProgram("capsule.vert", "capsule.frag");
 
   instanceBuffer_.create();
   instanceBuffer_.setUsagePattern(QOpenGLBuffer::StreamDraw);
@@ -106,8 +135,22 @@ void SceneRenderer::initialize() {
   // pixel count, decides whether software rendering keeps 60 frames per second.
   uploadMesh(sphere_, makeSphere(10, 6));
   uploadMesh(spindle_, makeBoneSpindle(9));
-  uploadMesh(ghostSpindle_, makeGhostSpindle(5));
-  uploadMesh(tube_, makeTube(4));
+
+  capsuleBuffer_.create();
+  capsuleBuffer_.setUsagePattern(QOpenGLBuffer::StreamDraw);
+  capsuleVao_.create();
+  capsuleVao_.bind();
+  const float quad[] = {0, -1, 1, -1, 0, 1, 1, 1};  // a triangle strip
+  capsuleCorners_.create();
+  capsuleCorners_.bind();
+  capsuleCorners_.allocate(quad, sizeof(quad));
+  glEnableVertexAttribArray(kCorner);
+  glVertexAttribPointer(kCorner, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+  for (GLuint a : {kCapsuleFrom, kCapsuleTo, kCapsuleShape, kCapsuleColor}) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribDivisor(a, 1);
+  }
+  capsuleVao_.release();
 
   groundVao_.create();
   groundVao_.bind();
@@ -163,6 +206,26 @@ void SceneRenderer::drawInstances(Mesh& mesh, int first, int count) {
   glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
   mesh.vao.release();
   ++stats_.drawCalls;
+  stats_.triangles += mesh.indexCount / 3 * count;
+}
+
+void SceneRenderer::drawCapsules(int first, int count) {
+  if (count <= 0) return;
+  capsuleVao_.bind();
+  capsuleBuffer_.bind();
+  const std::size_t base = static_cast<std::size_t>(first) * sizeof(CapsuleInstance);
+  auto pointer = [&](GLuint attribute, int size, std::size_t offset) {
+    glVertexAttribPointer(attribute, size, GL_FLOAT, GL_FALSE, sizeof(CapsuleInstance),
+                          reinterpret_cast<const void*>(base + offset));
+  };
+  pointer(kCapsuleFrom, 3, offsetof(CapsuleInstance, from));
+  pointer(kCapsuleTo, 3, offsetof(CapsuleInstance, to));
+  pointer(kCapsuleShape, 3, offsetof(CapsuleInstance, shape));
+  pointer(kCapsuleColor, 4, offsetof(CapsuleInstance, color));
+  glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, count);
+  capsuleVao_.release();
+  ++stats_.drawCalls;
+  stats_.triangles += 2 * count;
 }
 
 void SceneRenderer::drawBackground(const glm::ivec2& viewport) {
@@ -200,6 +263,7 @@ void SceneRenderer::drawGround(const RenderScene& scene, const glm::mat4& viewPr
   glDrawArrays(GL_TRIANGLES, 0, 6);
   groundVao_.release();
   ++stats_.drawCalls;
+  stats_.triangles += 2;
 }
 
 void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
@@ -207,21 +271,24 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   stats_ = {};
   const float h = scene.bodyHeight;
   instances_.clear();
+  capsules_.clear();
   Batches batches;
-  auto begin = [&](Batches::Range& range) { range.first = static_cast<int>(instances_.size()); };
-  auto end = [&](Batches::Range& range) {
-    range.count = static_cast<int>(instances_.size()) - range.first;
+  auto begin = [&](Batches::Range& range, const auto& list) {
+    range.first = static_cast<int>(list.size());
+  };
+  auto end = [&](Batches::Range& range, const auto& list) {
+    range.count = static_cast<int>(list.size()) - range.first;
   };
 
-  begin(batches.bones);
+  begin(batches.bones, instances_);
   for (const auto& character : scene.characters) {
     const glm::vec4 color(character.color, 1.0f);
     for (const auto& bone : character.pose.bones) {
       instances_.push_back(segmentInstance(bone.from, bone.to, boneRadius(bone, h), color));
     }
   }
-  end(batches.bones);
-  begin(batches.joints);
+  end(batches.bones, instances_);
+  begin(batches.joints, instances_);
   for (const auto& character : scene.characters) {
     const glm::vec4 jointColor(glm::mix(character.color, glm::vec3(0.95f), 0.55f), 1.0f);
     for (std::size_t j = 0; j < character.pose.joints.size(); ++j) {
@@ -233,40 +300,66 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
           highlighted ? glm::vec4(kHighlight, 1.0f) : jointColor));
     }
   }
-  end(batches.joints);
-  begin(batches.trail);
-  for (const auto& character : scene.characters) {
-    const auto& trail = character.trail;
-    for (std::size_t i = 1; i < trail.size(); ++i) {
-      if (glm::length(trail[i] - trail[i - 1]) < 1e-6f) continue;
-      // The path already danced is solid, the path ahead fades out.
-      const bool past = static_cast<int>(i) <= character.trailCurrent;
-      const glm::vec4 color(glm::mix(character.color, glm::vec3(1.0f), past ? 0.25f : 0.6f),
-                            past ? 0.95f : 0.35f);
-      instances_.push_back(
-          segmentInstance(trail[i - 1], trail[i], h * BodyProportions::trailRadius, color));
-    }
-  }
-  end(batches.trail);
-  begin(batches.ghostBones);
-  for (const auto& character : scene.characters) {
-    for (const auto& ghost : character.ghosts) {
-      for (const auto& bone : ghost.pose.bones) {
-        instances_.push_back(
-            segmentInstance(bone.from, bone.to, boneRadius(bone, h) * 0.8f, ghost.color));
+  end(batches.joints, instances_);
+
+  // Shadows of the live bodies: one flattened capsule per bone; its round ends cover the
+  // joints, so the spheres need no shadow of their own.
+  begin(batches.shadows, capsules_);
+  if (scene.showShadows) {
+    for (const auto& character : scene.characters) {
+      for (const auto& bone : character.pose.bones) {
+        const float radius = boneRadius(bone, h);
+        capsules_.push_back(capsuleInstance(bone.from, bone.to, radius, radius, true, {}));
       }
     }
   }
-  end(batches.ghostBones);
-  // Ghosts are bones only: their joint spheres would double the vertex work and add nothing
-  // a translucent silhouette needs.
-  stats_.instances = static_cast<int>(instances_.size());
+  end(batches.shadows, capsules_);
+  // The path already danced is solid and drawn first; the path ahead fades out over it.
+  for (const bool past : {true, false}) {
+    Batches::Range& range = past ? batches.trailPast : batches.trailAhead;
+    begin(range, capsules_);
+    for (const auto& character : scene.characters) {
+      const auto& trail = character.trail;
+      const glm::vec4 color(glm::mix(character.color, glm::vec3(1.0f), past ? 0.25f : 0.6f),
+                            past ? 0.95f : 0.35f);
+      const float radius = h * BodyProportions::trailRadius;
+      for (std::size_t i = 1; i < trail.size(); ++i) {
+        if (glm::length(trail[i] - trail[i - 1]) < 1e-6f) continue;
+        if ((static_cast<int>(i) <= character.trailCurrent) != past) continue;
+        // Square ends: translucent segments must not overlap where they meet.
+        capsules_.push_back(capsuleInstance(trail[i - 1], trail[i], radius, radius, false, color));
+      }
+    }
+    end(range, capsules_);
+  }
+  begin(batches.ghostBones, capsules_);
+  for (const auto& character : scene.characters) {
+    for (const auto& ghost : character.ghosts) {
+      for (const auto& bone : ghost.pose.bones) {
+        const float radius = boneRadius(bone, h);
+        capsules_.push_back(capsuleInstance(bone.from, bone.to, radius * kGhostRadiusAtParent,
+                                            radius * kGhostRadiusAtChild, true, ghost.color));
+      }
+    }
+  }
+  end(batches.ghostBones, capsules_);
+  // Ghosts are bones only: their joint spheres would double the work and add nothing a
+  // translucent silhouette needs.
+  stats_.instances = static_cast<int>(instances_.size() + capsules_.size());
 
+  // Qt's paint engine may draw text into the same frame: start from a known state.
   glViewport(0, 0, viewport.x, viewport.y);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glStencilMask(0xFF);
   glClearStencil(0);
   glClearDepthf(1.0f);
   glDepthMask(GL_TRUE);
-  glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  // One whole clear first: the banded backdrop below is made of scissored clears, and a
+  // frame must never start from what the buffer held before.
+  glClearColor(0.105f, 0.11f, 0.12f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
@@ -274,39 +367,41 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
 
   const float aspect = static_cast<float>(viewport.x) / static_cast<float>(std::max(viewport.y, 1));
   const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
+  const glm::vec3 eye = camera.eye();
+  const glm::vec3 lightDirection = glm::normalize(kShadowLightDirection);
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   if (scene.showGrid) drawGround(scene, viewProjection);
 
   instanceBuffer_.bind();
   instanceBuffer_.allocate(instances_.data(), static_cast<int>(instances_.size() * sizeof(Instance)));
+  capsuleBuffer_.bind();
+  capsuleBuffer_.allocate(capsules_.data(),
+                          static_cast<int>(capsules_.size() * sizeof(CapsuleInstance)));
+
+  capsule_->bind();
+  glUniformMatrix4fv(capsule_->uniformLocation("uViewProjection"), 1, GL_FALSE,
+                     glm::value_ptr(viewProjection));
+  glUniform3fv(capsule_->uniformLocation("uEye"), 1, glm::value_ptr(eye));
+  glUniform3fv(capsule_->uniformLocation("uLightDir"), 1, glm::value_ptr(lightDirection));
+  glUniform1f(capsule_->uniformLocation("uFloor"), scene.floorHeight);
+  glUniform1f(capsule_->uniformLocation("uShadowAlpha"), kShadowAlpha);
+  const int modeLocation = capsule_->uniformLocation("uMode");
+  if (batches.shadows.count > 0) {
+    // The stencil lets every floor pixel darken once, so overlapping limbs do not make
+    // darker blotches.
+    glUniform1i(modeLocation, 1);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 0, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    drawCapsules(batches.shadows.first, batches.shadows.count);
+    glDisable(GL_STENCIL_TEST);
+  }
 
   solid_->bind();
   glUniformMatrix4fv(solid_->uniformLocation("uViewProjection"), 1, GL_FALSE,
                      glm::value_ptr(viewProjection));
-  const glm::vec3 eye = camera.eye();
   glUniform3fv(solid_->uniformLocation("uEye"), 1, glm::value_ptr(eye));
-  const glm::vec3 lightDirection = glm::normalize(kShadowLightDirection);
-  glUniform3fv(solid_->uniformLocation("uLightDir"), 1, glm::value_ptr(lightDirection));
-  glUniform1f(solid_->uniformLocation("uFloor"), scene.floorHeight);
-  glUniform1f(solid_->uniformLocation("uShadowAlpha"), kShadowAlpha);
-  const int shadowLocation = solid_->uniformLocation("uShadow");
-
-  if (scene.showShadows) {
-    // Bodies flattened onto the floor along the light; the stencil lets every floor pixel
-    // darken once, so overlapping limbs do not make darker blotches.
-    glUniform1i(shadowLocation, 1);
-    glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 0, 0xFF);
-    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
-    drawInstances(spindle_, batches.bones.first, batches.bones.count);
-    drawInstances(sphere_, batches.joints.first, batches.joints.count);
-    glDisable(GL_STENCIL_TEST);
-  }
-
-  glUniform1i(shadowLocation, 0);
-  const int ghostLocation = solid_->uniformLocation("uGhost");
-  glUniform1i(ghostLocation, 0);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_CULL_FACE);
@@ -315,16 +410,18 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   drawInstances(spindle_, batches.bones.first, batches.bones.count);
   drawInstances(sphere_, batches.joints.first, batches.joints.count);
 
+  // Translucent capsules do not write depth: they neither hide each other nor the live
+  // bodies behind them.
+  glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
-  drawInstances(tube_, batches.trail.first, batches.trail.count);
-  // Ghosts do not write depth: they neither hide each other nor the live body behind them.
   glDepthMask(GL_FALSE);
-  glUniform1i(ghostLocation, 1);
-  drawInstances(ghostSpindle_, batches.ghostBones.first, batches.ghostBones.count);
-  glUniform1i(ghostLocation, 0);
+  capsule_->bind();
+  glUniform1i(modeLocation, 0);
+  drawCapsules(batches.trailPast.first, batches.trailPast.count);
+  drawCapsules(batches.trailAhead.first, batches.trailAhead.count);
+  drawCapsules(batches.ghostBones.first, batches.ghostBones.count);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);
 }
 

@@ -2,7 +2,9 @@
 // Draws a RenderScene with OpenGL 3.3 core: gradient background, a ground grid that fades
 // out, flattened shadows as a contact cue, bones as shaded spindles, joints as spheres,
 // translucent onion skins and the root's trail. All bodies are instanced, so the cost is a
-// handful of draw calls however many characters and ghosts are shown.
+// handful of draw calls however many characters and ghosts are shown. Onion skins, trails
+// and shadows are capsule quads cut out by the fragment shader (two triangles each): Mesa's
+// llvmpipe pays per triangle, and those are most of the instances.
 
 #include <QOpenGLBuffer>
 #include <QOpenGLExtraFunctions>
@@ -36,6 +38,7 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
   struct Stats {
     int instances = 0;
     int drawCalls = 0;
+    int triangles = 0;  // submitted, all passes
   };
   Stats lastStats() const { return stats_; }
 
@@ -44,6 +47,14 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
     float translation[3];
     float rotation[4];
     float scale[3];
+    float color[4];
+  };
+
+  // One capsule quad: a segment, its radius at each end, whether the ends are rounded.
+  struct CapsuleInstance {
+    float from[3];
+    float to[3];
+    float shape[3];  // radius at `from`, radius at `to`, 1 = round ends (0: cut square)
     float color[4];
   };
 
@@ -58,13 +69,18 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
 
   void uploadMesh(Mesh& mesh, const PrimitiveMesh& data);
   void drawInstances(Mesh& mesh, int first, int count);
+  void drawCapsules(int first, int count);
   void drawBackground(const glm::ivec2& viewport);
   void drawGround(const RenderScene& scene, const glm::mat4& viewProjection);
 
   bool initialized_ = false;
   Stats stats_;
-  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_;
-  Mesh sphere_, spindle_, ghostSpindle_, tube_;
+  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_, capsule_;
+  Mesh sphere_, spindle_;
+  QOpenGLVertexArrayObject capsuleVao_;
+  QOpenGLBuffer capsuleCorners_{QOpenGLBuffer::VertexBuffer};
+  QOpenGLBuffer capsuleBuffer_{QOpenGLBuffer::VertexBuffer};
+  std::vector<CapsuleInstance> capsules_;
   QOpenGLVertexArrayObject groundVao_;
   QOpenGLBuffer groundCorners_{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer instanceBuffer_{QOpenGLBuffer::VertexBuffer};

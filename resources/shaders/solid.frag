@@ -4,26 +4,14 @@
 in vec3 vWorld;
 in vec3 vNormal;
 in vec4 vColor;
-in float vHeight;
 
 uniform vec3 uEye;
-uniform int uShadow;
-uniform float uShadowAlpha;
-uniform int uGhost;  // translucent onion skins: plain diffuse, the cheapest shading that reads
 
 out vec4 fragColor;
 
 void main() {
-  if (uShadow == 1) {
-    fragColor = vec4(0.02, 0.02, 0.03, uShadowAlpha);
-    return;
-  }
   vec3 n = normalize(vNormal);
   vec3 key = normalize(vec3(0.45, 0.85, 0.55));
-  if (uGhost == 1) {
-    fragColor = vec4(vColor.rgb * (0.55 + 0.45 * max(dot(n, key), 0.0)), vColor.a);
-    return;
-  }
   vec3 v = normalize(uEye - vWorld);
   vec3 fill = normalize(vec3(-0.6, 0.25, -0.4));
   float diffuse = max(dot(n, key), 0.0);

@@ -1,126 +1,199 @@
-// `chaoreo --bench-render [--size WxH] [--onion N] [--frames N] [FILE...]`: renderer speed.
+// `chaoreo --bench-render [--size WxH] [--onion N] [--onion-step N] [--frames N] [FILE...]`:
+// how fast the editor draws what a user sees. The main window is shown with its docks, its
+// 3D view resized to WxH (default 1280×800), two characters with onion skins and trails, and
+// every timed frame is a whole window update: scene building, rendering, Qt's composition of
+// the widgets and the swap to the X server. The renderer alone, in an offscreen framebuffer of
+// the same size, is timed as well, to tell the drawing from the composition.
+#include <QApplication>
 #include <QElapsedTimer>
+#include <QImage>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QOpenGLFramebufferObject>
+#include <QScreen>
 #include <QTextStream>
 #include <algorithm>
 #include <vector>
 
-#include "core/io/bvh_import.h"
 #include "render/scene_renderer.h"
-#include "ui/app/demo_files.h"
 #include "ui/app/scripted_run.h"
-#include "ui/document/editor_document.h"
+#include "ui/app/window_script.h"
 #include "ui/viewer/scene_builder.h"
+#include "ui/viewer/viewer_widget.h"
 
 namespace chaoreo {
+namespace {
 
-int runRenderBenchmark(const ScriptedRunOptions& options) {
-  QTextStream out(stdout);
-  QTextStream err(stderr);
-  QStringList files = options.files;
-  if (files.isEmpty()) files = findDemoFiles().paths.mid(0, 2);
-  if (files.isEmpty()) {
-    err << "bench-render: no BVH file given and no demo motion found\n";
-    return 1;
+constexpr int kWarmupFrames = 20;
+
+struct FrameTimes {
+  double median = 0.0;
+  double p90 = 0.0;
+};
+
+FrameTimes summarize(std::vector<double> milliseconds) {
+  std::sort(milliseconds.begin(), milliseconds.end());
+  return {milliseconds[milliseconds.size() / 2], milliseconds[milliseconds.size() * 9 / 10]};
+}
+
+QString describe(const FrameTimes& times) {
+  return QString::number(times.median, 'f', 2) + " ms -> " +
+         QString::number(1000.0 / times.median, 'f', 1) + " fps (p90 " +
+         QString::number(times.p90, 'f', 2) + " ms)";
+}
+
+// Grows or shrinks the window until its viewer has exactly `size` pixels.
+bool sizeViewer(MainWindow& window, const QSize& size) {
+  for (int attempt = 0; attempt < 6 && window.viewer()->size() != size; ++attempt) {
+    window.resize(window.size() + size - window.viewer()->size());
+    waitForPaint(window);
   }
-  if (files.size() == 1) files << files.front();  // two characters even from one file
+  return window.viewer()->size() == size;
+}
 
-  EditorDocument document;
-  try {
-    for (const QString& file : files.mid(0, 2)) {
-      document.addClip(makeLoadedClip(loadBvh(file.toStdString())));
+// Whole-window frames: each advances the document one frame and waits for the swap.
+std::vector<double> timeWindowFrames(MainWindow& window, int frames) {
+  ViewerWidget* viewer = window.viewer();
+  EditorDocument* document = window.document();
+  int swaps = 0;
+  const auto connection =
+      QObject::connect(viewer, &ViewerWidget::frameDrawn, [&swaps] { ++swaps; });
+  std::vector<double> milliseconds;
+  const int start = document->currentFrame();
+  for (int i = 0; i < kWarmupFrames + frames; ++i) {
+    QElapsedTimer clock;
+    clock.start();
+    const int before = swaps;
+    document->setCurrentFrame((start + i + 1) % std::max(document->frameCount(), 1));
+    while (swaps == before && clock.elapsed() < 5000) {
+      QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
     }
-  } catch (const std::exception& error) {
-    err << "bench-render: " << error.what() << "\n";
-    return 1;
+    if (i >= kWarmupFrames) milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
   }
-  document.setActiveClip(0);
-  document.setCompareClip(1);
-  ViewOptions view;
-  view.onionSkins = true;
-  view.onionCount = options.onionCount > 0 ? options.onionCount : 10;
-  if (options.onionStep > 0) view.onionStep = options.onionStep;
-  view.showTrail = options.trail;
+  QObject::disconnect(connection);
+  return milliseconds;
+}
 
+struct OffscreenResult {
+  std::vector<double> milliseconds;
+  SceneRenderer::Stats stats;
+  QImage lastFrame;
+  QString error;
+};
+
+// The renderer alone, into a framebuffer object of the viewer's size, with the viewer's camera.
+OffscreenResult timeOffscreenFrames(MainWindow& window, const QSize& size, int frames) {
+  OffscreenResult result;
   QOffscreenSurface surface;
   surface.setFormat(QSurfaceFormat::defaultFormat());
   surface.create();
   QOpenGLContext context;
   context.setFormat(QSurfaceFormat::defaultFormat());
   if (!context.create() || !context.makeCurrent(&surface)) {
-    err << "bench-render: cannot create an OpenGL context\n";
-    return 1;
+    result.error = "cannot create an offscreen OpenGL context";
+    return result;
   }
   QOpenGLFramebufferObjectFormat fboFormat;
   fboFormat.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
   fboFormat.setSamples(QSurfaceFormat::defaultFormat().samples());
-  QOpenGLFramebufferObject framebuffer(options.size, fboFormat);
-  framebuffer.bind();
-  auto* gl = context.extraFunctions();
-  SceneRenderer renderer;
-  try {
-    renderer.initialize();
-  } catch (const std::exception& error) {
-    err << "bench-render: " << error.what() << "\n";
-    return 1;
-  }
-
-  OrbitCamera camera;
   {
-    const RenderScene scene = buildScene(document, view);
-    glm::vec3 low = scene.characters.front().pose.joints.front();
-    glm::vec3 high = low;
-    for (const auto& character : scene.characters) {
-      for (const auto& p : character.pose.joints) {
-        low = glm::min(low, p);
-        high = glm::max(high, p);
+    QOpenGLFramebufferObject framebuffer(size, fboFormat);
+    framebuffer.bind();
+    SceneRenderer renderer;
+    try {
+      renderer.initialize();
+    } catch (const std::exception& error) {
+      result.error = QString::fromStdString(error.what());
+      return result;
+    }
+    EditorDocument* document = window.document();
+    const ViewOptions view = window.viewer()->options();
+    const OrbitCamera camera = window.viewer()->camera();
+    for (int i = 0; i < kWarmupFrames + frames; ++i) {
+      QElapsedTimer clock;
+      clock.start();
+      const int frame = (document->currentFrame() + 1) % std::max(document->frameCount(), 1);
+      document->setCurrentFrame(frame);
+      const RenderScene scene = buildScene(*document, view);
+      renderer.render(scene, camera, glm::ivec2(size.width(), size.height()));
+      context.extraFunctions()->glFinish();  // count the rasterisation, not just the commands
+      if (i >= kWarmupFrames) {
+        result.milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
       }
     }
-    camera.frame(low, high, static_cast<float>(options.size.width()) / options.size.height());
+    result.stats = renderer.lastStats();
+    result.lastFrame = framebuffer.toImage();
+    framebuffer.release();
+  }  // the renderer and the framebuffer are destroyed while their context is current
+  context.doneCurrent();
+  return result;
+}
+
+}  // namespace
+
+int runRenderBenchmark(const ScriptedRunOptions& options) {
+  QTextStream out(stdout);
+  QTextStream err(stderr);
+  ScriptedRunOptions run = options;
+  if (run.files.size() == 1) run.files << run.files.front();  // two characters even from one file
+  run.compare = true;
+  run.onionCount = options.onionCount > 0 ? options.onionCount : 10;
+
+  MainWindow window(MainWindow::Options{.useSettings = false});
+  window.show();
+  if (!openForScript(window, run)) {
+    err << "bench-render: could not open the motion\n";
+    return 1;
   }
+  if (window.document()->compareClipIndex() < 0) {
+    err << "bench-render: two characters are needed; the demo or the files gave one\n";
+    return 1;
+  }
+  if (!sizeViewer(window, options.size)) {
+    err << "bench-render: the 3D view could not be made " << options.size.width() << "x"
+        << options.size.height() << " (it is " << window.viewer()->width() << "x"
+        << window.viewer()->height() << "); use a larger X screen\n";
+    return 1;
+  }
+  const QRect screen = window.screen()->geometry();
+  if (!screen.contains(window.frameGeometry())) {
+    err << "bench-render: warning: the window (" << window.width() << "x" << window.height()
+        << ") does not fit the screen (" << screen.width() << "x" << screen.height()
+        << "); the X server may skip what is outside\n";
+  }
+  window.viewer()->frameCharacters();
+  waitForPaint(window);
 
   const int frames = options.frames > 0 ? options.frames : 300;
-  const int warmup = 20;
-  std::vector<double> milliseconds, sceneMilliseconds;
-  QElapsedTimer total;
-  total.start();
-  for (int i = 0; i < warmup + frames; ++i) {
-    QElapsedTimer clock;
-    clock.start();
-    // Every frame does what the viewer does: forward kinematics of all postures, then draw.
-    document.setCurrentFrame(i % std::max(document.frameCount(), 1));
-    const RenderScene scene = buildScene(document, view);
-    const double sceneMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
-    renderer.render(scene, camera, glm::ivec2(options.size.width(), options.size.height()));
-    gl->glFinish();  // count the rasterisation, not just the command submission
-    if (i >= warmup) {
-      milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
-      sceneMilliseconds.push_back(sceneMs);
-    }
+  const FrameTimes windowTimes = summarize(timeWindowFrames(window, frames));
+  const OffscreenResult offscreen = timeOffscreenFrames(window, options.size, frames);
+  if (!offscreen.error.isEmpty()) {
+    err << "bench-render: " << offscreen.error << "\n";
+    return 1;
   }
-  std::vector<double> sorted = milliseconds;
-  std::sort(sorted.begin(), sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  const double p90 = sorted[sorted.size() * 9 / 10];
-  const auto stats = renderer.lastStats();
-  std::sort(sceneMilliseconds.begin(), sceneMilliseconds.end());
-  const double sceneMedian = sceneMilliseconds[sceneMilliseconds.size() / 2];
-  out << "bench-render: " << options.size.width() << "x" << options.size.height() << ", "
-      << "2 characters, " << view.onionCount << " onion skins each side, trail "
-      << (view.showTrail ? "on" : "off") << ", " << QSurfaceFormat::defaultFormat().samples()
-      << "x MSAA\n"
-      << "  renderer: "
-      << reinterpret_cast<const char*>(gl->glGetString(GL_RENDERER)) << "\n"
-      << "  instances per frame: " << stats.instances << ", draw calls: " << stats.drawCalls << "\n"
-      << "  frames timed: " << frames << " (after " << warmup << " warm-up)\n"
-      << "  median frame: " << QString::number(median, 'f', 2) << " ms -> "
-      << QString::number(1000.0 / median, 'f', 1) << " fps (p90 "
-      << QString::number(p90, 'f', 2) << " ms), of which building the scene (forward kinematics) "
-      << QString::number(sceneMedian, 'f', 2) << " ms\n";
-  framebuffer.release();
+  const FrameTimes offscreenTimes = summarize(offscreen.milliseconds);
+  // CHAOREO_BENCH_IMAGES=DIR keeps the last frame of each run, to check what was timed.
+  const QString imageDir = qEnvironmentVariable("CHAOREO_BENCH_IMAGES");
+  if (!imageDir.isEmpty()) {
+    offscreen.lastFrame.save(imageDir + "/bench-offscreen.png");
+    window.viewer()->grabFramebuffer().save(imageDir + "/bench-viewer.png");
+    window.grab().save(imageDir + "/bench-window.png");
+  }
+  const ViewOptions view = window.viewer()->options();
+  out << "bench-render: 3D view " << options.size.width() << "x" << options.size.height()
+      << " in a " << window.width() << "x" << window.height() << " main window, "
+      << "2 characters, " << view.onionCount << " onion skins each side (every " << view.onionStep
+      << " frames), trail " << (view.showTrail ? "on" : "off") << ", "
+      << QSurfaceFormat::defaultFormat().samples() << "x MSAA\n"
+      << "  renderer: " << window.viewer()->rendererName() << "\n"
+      << "  instances per frame: " << offscreen.stats.instances
+      << ", draw calls: " << offscreen.stats.drawCalls << "\n"
+      << "  frames timed: " << frames << " each (after " << kWarmupFrames << " warm-up)\n"
+      << "  main window, whole frames (draw + compose + swap): median " << describe(windowTimes)
+      << "\n"
+      << "  renderer alone, offscreen with glFinish: median " << describe(offscreenTimes) << "\n";
+  window.close();
   return 0;
 }
 

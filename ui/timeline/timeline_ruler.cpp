@@ -116,7 +116,9 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
     painter.drawLine(QPointF(x, 0), QPointF(x, height()));
   }
 
-  paintTicks(painter, ticks);
+  const QFontMetrics metrics(font());
+  const QRectF tab = playheadTab(metrics);
+  paintTicks(painter, ticks, tab);
   if (showCounts_) paintCounts(painter, QRect(0, height() - kCountRow, width(), kCountRow));
   paintMarkers(painter, ticks);
 
@@ -125,10 +127,6 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
   painter.setPen(QPen(kPlayhead, 2));
   painter.drawLine(QPointF(x, kHandleRow), QPointF(x, height()));
   const QString label = QString::number(document_->currentFrame());
-  const QFontMetrics metrics(font());
-  QRectF tab(x - metrics.horizontalAdvance(label) / 2.0 - 5, kHandleRow, metrics.horizontalAdvance(label) + 10,
-             metrics.height() + 2);
-  tab.moveLeft(std::clamp(tab.left(), 0.0, width() - tab.width()));
   QPainterPath tabPath;
   tabPath.addRoundedRect(tab, 3, 3);
   painter.fillPath(tabPath, kPlayhead);
@@ -136,7 +134,15 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
   painter.drawText(tab, Qt::AlignCenter, label);
 }
 
-void TimelineRuler::paintTicks(QPainter& painter, const QRect& area) {
+QRectF TimelineRuler::playheadTab(const QFontMetrics& metrics) const {
+  const double x = xForFrame(document_->currentFrame());
+  const double textWidth = metrics.horizontalAdvance(QString::number(document_->currentFrame()));
+  QRectF tab(x - textWidth / 2.0 - 5, kHandleRow, textWidth + 10, metrics.height() + 2);
+  tab.moveLeft(std::clamp(tab.left(), 0.0, std::max(width() - tab.width(), 0.0)));
+  return tab;
+}
+
+void TimelineRuler::paintTicks(QPainter& painter, const QRect& area, const QRectF& playheadTab) {
   const int frames = document_->frameCount();
   const double pixelsPerFrame = (width() - 2.0 * kMargin) / std::max(frames - 1, 1);
   const QFontMetrics metrics(font());
@@ -151,8 +157,13 @@ void TimelineRuler::paintTicks(QPainter& painter, const QRect& area) {
     painter.drawLine(QPointF(x, baseline - (major ? 14 : 6)), QPointF(x, baseline));
     if (major) {
       // Frame number above, time below-left in a dimmer tone: both, as the issue asks.
-      painter.setPen(kLabel);
-      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 4), QString::number(f));
+      const QString number = QString::number(f);
+      const QRectF numberBox(x + 3, area.top() + 4, metrics.horizontalAdvance(number),
+                             metrics.height());
+      if (!numberBox.intersects(playheadTab.adjusted(-2, 0, 2, 0))) {
+        painter.setPen(kLabel);
+        painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 4), number);
+      }
       painter.setPen(kTick);
       painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + metrics.height() + 4),
                        QString::number(f * frameTime, 'f', f * frameTime < 10 ? 2 : 1) + " s");

@@ -44,7 +44,9 @@ class TimelineRuler : public QWidget {
  private:
   enum class Drag { None, Scrub, InPoint, OutPoint };
   int markerNear(double x) const;
-  void paintTicks(QPainter& painter, const QRect& area);
+  // Frame-number labels that `playheadTab` would cover are left out: the tab shows the number.
+  void paintTicks(QPainter& painter, const QRect& area, const QRectF& playheadTab);
+  QRectF playheadTab(const QFontMetrics& metrics) const;
   void paintCounts(QPainter& painter, const QRect& area);
   void paintMarkers(QPainter& painter, const QRect& area);
   void dragRangeTo(double x, bool open);

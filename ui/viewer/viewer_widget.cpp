@@ -1,54 +1,48 @@
 #include "ui/viewer/viewer_widget.h"
 
 #include <QKeyEvent>
-#include <QResizeEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLFunctions>
+#include <QOpenGLPaintDevice>
 #include <QPainter>
 #include <QPainterPath>
+#include <QVBoxLayout>
 #include <QWheelEvent>
+#include <cmath>
 #include <glm/common.hpp>
 
 #include "render/scene_renderer.h"
+#include "ui/viewer/joint_state_label.h"
 #include "ui/viewer/scene_builder.h"
+#include "ui/viewer/viewer_surface.h"
 
 namespace chaoreo {
 
-class ViewerOverlay : public QWidget {
- public:
-  explicit ViewerOverlay(ViewerWidget* viewer) : QWidget(viewer), viewer_(viewer) {
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    setAttribute(Qt::WA_NoSystemBackground);
-    setAttribute(Qt::WA_TranslucentBackground);
-  }
-
- protected:
-  void paintEvent(QPaintEvent*) override {
-    QPainter painter(this);
-    viewer_->paintOverlay(painter);
-  }
-
- private:
-  ViewerWidget* viewer_;
-};
-
 ViewerWidget::ViewerWidget(EditorDocument* document, QWidget* parent)
-    : QOpenGLWidget(parent), document_(document) {
+    : QWidget(parent), document_(document) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 200);
-  overlay_ = new ViewerOverlay(this);
-  auto repaint = [this] { update(); };
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  surface_ = new ViewerSurface(this);
+  QWidget* container = QWidget::createWindowContainer(surface_, this);
+  container->setFocusPolicy(Qt::NoFocus);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(container);
+  connect(surface_, &QOpenGLWindow::frameSwapped, this, &ViewerWidget::frameDrawn);
+  auto repaint = [this] { redraw(); };
   connect(document_, &EditorDocument::currentFrameChanged, this, repaint);
   connect(document_, &EditorDocument::playRangeChanged, this, repaint);
   connect(document_, &EditorDocument::compareClipChanged, this, [this] {
     frameOnNextPaint_ = true;
-    update();
+    redraw();
   });
   connect(document_, &EditorDocument::activeClipChanged, this, [this] {
     selection_ = {};
     frameOnNextPaint_ = true;
-    update();
+    redraw();
   });
 }
 
@@ -56,10 +50,12 @@ ViewerWidget::~ViewerWidget() { releaseGl(); }
 
 void ViewerWidget::releaseGl() {
   if (!renderer_) return;
-  makeCurrent();
+  surface_->makeCurrent();
   renderer_.reset();
-  doneCurrent();
+  surface_->doneCurrent();
 }
+
+void ViewerWidget::redraw() { surface_->redrawSoon(); }
 
 void ViewerWidget::setOptions(const ViewOptions& options) {
   if (options == options_) return;
@@ -67,7 +63,24 @@ void ViewerWidget::setOptions(const ViewOptions& options) {
   options_ = options;
   if (layoutChanged) frameOnNextPaint_ = true;
   emit optionsChanged(options_);
-  update();
+  redraw();
+}
+
+void ViewerWidget::setGrammarModel(std::shared_ptr<const GrammarModel> model) {
+  model_ = std::move(model);
+  redraw();
+}
+
+QString ViewerWidget::selectionLabel() const {
+  const int shownClip = selection_.character == 0   ? document_->activeClipIndex()
+                        : selection_.character == 1 ? document_->compareClipIndex()
+                                                    : -1;
+  if (shownClip < 0 || selection_.joint < 0) return {};
+  const Clip& clip = *document_->clip(shownClip).clip;
+  const int frame = selection_.character == 0
+                        ? document_->currentFrame()
+                        : frameAtSameTime(clip, document_->currentFrame(), document_->frameTime());
+  return jointStateLabel(clip, selection_.joint, frame, model_.get());
 }
 
 void ViewerWidget::setFollowRoot(bool follow) {
@@ -78,18 +91,18 @@ void ViewerWidget::setFollowRoot(bool follow) {
 
 void ViewerWidget::zoomIn() {
   camera_.zoom(0.85f);
-  update();
+  redraw();
 }
 
 void ViewerWidget::zoomOut() {
   camera_.zoom(1.0f / 0.85f);
-  update();
+  redraw();
 }
 
 void ViewerWidget::select(const JointPick& pick) {
   selection_ = pick;
   emit jointPicked(pick);
-  update();
+  redraw();
 }
 
 void ViewerWidget::frameCharacters() {
@@ -113,15 +126,16 @@ void ViewerWidget::frameCharacters() {
   high.y = std::max(high.y, low.y + scene.bodyHeight);
   const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(height(), 1));
   camera_.frame(low, high, aspect);
-  update();
+  redraw();
 }
 
-void ViewerWidget::initializeGL() {
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { releaseGl(); },
+void ViewerWidget::initializeGl() {
+  QOpenGLContext* context = surface_->context();
+  connect(context, &QOpenGLContext::aboutToBeDestroyed, this, [this] { releaseGl(); },
           Qt::DirectConnection);
-  const QSurfaceFormat format = context()->format();
+  const QSurfaceFormat format = context->format();
   rendererName_ = QString::fromLatin1(
-      reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER)));
+      reinterpret_cast<const char*>(context->functions()->glGetString(GL_RENDERER)));
   if (format.majorVersion() * 10 + format.minorVersion() < 33) {
     failure_ = tr("OpenGL 3.3 is needed; this driver offers %1.%2.")
                    .arg(format.majorVersion())
@@ -149,7 +163,7 @@ void ViewerWidget::followRoot() {
   camera_.setTarget(target);
 }
 
-void ViewerWidget::paintGL() {
+void ViewerWidget::drawFrame(const QSize& size, QPaintDevice& hud) {
   if (frameOnNextPaint_ && document_->activeClip()) {
     frameOnNextPaint_ = false;
     frameCharacters();
@@ -157,27 +171,65 @@ void ViewerWidget::paintGL() {
   lastScene_ = buildScene(*document_, options_, selection_);
   followRoot();
   if (renderer_) {
-    const qreal ratio = devicePixelRatioF();
-    renderer_->render(lastScene_, camera_,
-                      glm::ivec2(static_cast<int>(width() * ratio), static_cast<int>(height() * ratio)));
+    renderer_->render(lastScene_, camera_, glm::ivec2(size.width(), size.height()));
   } else {
-    auto* gl = context()->functions();
+    auto* gl = QOpenGLContext::currentContext()->functions();
     gl->glClearColor(0.14f, 0.15f, 0.16f, 1.0f);
     gl->glClear(GL_COLOR_BUFFER_BIT);
   }
-  ++paintCount_;
-  overlay_->update();
+  // Text through Qt's OpenGL paint engine, into the same frame: no second pass over the view.
+  QPainter painter(&hud);
+  paintOverlay(painter);
 }
 
-void ViewerWidget::resizeEvent(QResizeEvent* event) {
-  QOpenGLWidget::resizeEvent(event);
-  overlay_->setGeometry(rect());
+void ViewerWidget::paintGl() {
+  const qreal ratio = surface_->devicePixelRatio();
+  drawFrame(QSize(qRound(surface_->width() * ratio), qRound(surface_->height() * ratio)),
+            *surface_);
+  ++paintCount_;
+}
+
+QImage ViewerWidget::grabFramebuffer() {
+  if (!surface_->isValid()) return {};
+  surface_->makeCurrent();
+  const qreal ratio = surface_->devicePixelRatio();
+  const QSize pixels(qRound(width() * ratio), qRound(height() * ratio));
+  QOpenGLFramebufferObjectFormat format;
+  format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+  format.setSamples(surface_->format().samples());
+  QImage image;
+  {
+    QOpenGLFramebufferObject framebuffer(pixels, format);
+    framebuffer.bind();
+    QOpenGLPaintDevice device(pixels);
+    device.setDevicePixelRatio(ratio);
+    drawFrame(pixels, device);
+    image = framebuffer.toImage();
+    framebuffer.release();
+  }
+  surface_->doneCurrent();
+  image.setDevicePixelRatio(ratio);
+  return image;
+}
+
+void ViewerWidget::paintEvent(QPaintEvent*) {
+  // On screen the native window covers this widget, so this runs for window grabs (the
+  // picture is drawn again offscreen) and when the widget is asked to update.
+  redraw();
+  const QImage picture = grabFramebuffer();
+  QPainter painter(this);
+  if (picture.isNull()) {
+    painter.fillRect(rect(), QColor(36, 38, 42));
+  } else {
+    painter.drawImage(rect(), picture);
+  }
 }
 
 void ViewerWidget::paintOverlay(QPainter& painter) {
   painter.setRenderHint(QPainter::Antialiasing);
   painter.setRenderHint(QPainter::TextAntialiasing);
-  QFont font = painter.font();
+  QFont font = this->font();
+  painter.setFont(font);
   const LoadedClip* active = document_->activeClip();
   if (!failure_.isEmpty()) {
     painter.setPen(QColor(240, 120, 110));
@@ -230,11 +282,12 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
     if (selection_.joint >= 0 && selection_.joint < static_cast<int>(joints.size()) && shownClip >= 0) {
       const glm::vec3 at =
           camera_.project(joints[static_cast<std::size_t>(selection_.joint)], {width(), height()});
-      const QString name = QString::fromStdString(
-          document_->clip(shownClip).clip->skeleton.joints[static_cast<std::size_t>(selection_.joint)].name);
+      const QString name = selectionLabel();
       const QFontMetrics metrics(font);
       QRectF box(at.x + 14, at.y - metrics.height() - 8, metrics.horizontalAdvance(name) + 16,
                  metrics.height() + 8);
+      // Long labels (a model's state) stay inside the view.
+      if (box.right() > width() - 8) box.moveRight(std::max(width() - 8.0, box.width() + 8.0));
       QPainterPath path;
       path.addRoundedRect(box, 4, 4);
       painter.fillPath(path, QColor(20, 22, 26, 220));
@@ -245,13 +298,18 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
   }
 }
 
-void ViewerWidget::mousePressEvent(QMouseEvent* event) {
+void ViewerWidget::mousePressEvent(QMouseEvent* event) { pressAt(event); }
+void ViewerWidget::mouseMoveEvent(QMouseEvent* event) { dragTo(event); }
+void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) { releaseAt(event); }
+void ViewerWidget::wheelEvent(QWheelEvent* event) { zoomByWheel(event); }
+
+void ViewerWidget::pressAt(QMouseEvent* event) {
   pressPosition_ = lastMouse_ = event->position().toPoint();
   dragged_ = false;
   setFocus(Qt::MouseFocusReason);
 }
 
-void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
+void ViewerWidget::dragTo(QMouseEvent* event) {
   const QPoint position = event->position().toPoint();
   const QPoint delta = position - lastMouse_;
   lastMouse_ = position;
@@ -267,20 +325,20 @@ void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
   } else {
     return;
   }
-  update();
+  redraw();
 }
 
-void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
+void ViewerWidget::releaseAt(QMouseEvent* event) {
   if (dragged_ || event->button() != Qt::LeftButton) return;
   const Ray ray = camera_.rayThrough(glm::vec2(event->position().x(), event->position().y()),
                                      glm::ivec2(width(), height()));
   select(pickJoint(lastScene_, ray));
 }
 
-void ViewerWidget::wheelEvent(QWheelEvent* event) {
+void ViewerWidget::zoomByWheel(QWheelEvent* event) {
   const float notches = static_cast<float>(event->angleDelta().y()) / 120.0f;
   camera_.zoom(std::pow(0.88f, notches));
-  update();
+  redraw();
 }
 
 void ViewerWidget::keyPressEvent(QKeyEvent* event) {
@@ -293,7 +351,7 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
     case Qt::Key_Right:
     case Qt::Key_Up:
     case Qt::Key_Down: {
-      if (!ctrl) return QOpenGLWidget::keyPressEvent(event);
+      if (!ctrl) return QWidget::keyPressEvent(event);
       const float x = event->key() == Qt::Key_Left ? -1.0f : event->key() == Qt::Key_Right ? 1.0f : 0.0f;
       const float y = event->key() == Qt::Key_Up ? -1.0f : event->key() == Qt::Key_Down ? 1.0f : 0.0f;
       if (shift) {
@@ -311,9 +369,9 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
       camera_.zoom(1.0f / 0.85f);
       break;
     default:
-      return QOpenGLWidget::keyPressEvent(event);
+      return QWidget::keyPressEvent(event);
   }
-  update();
+  redraw();
 }
 
 }  // namespace chaoreo

@@ -3,24 +3,29 @@
 // chaoreo_render, and navigates like an animation tool. Mouse: left-drag orbits, middle-drag
 // or Shift+left-drag pans, wheel zooms, a click picks a joint. Keys (when focused):
 // Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the root.
+// The drawing happens in a native OpenGL window inside this widget (ViewerSurface); the
+// heads-up text is painted into the same OpenGL frame.
 
-#include <QOpenGLWidget>
-#include <QPainter>
+#include <QImage>
 #include <QPoint>
+#include <QWidget>
 #include <memory>
 
+#include "core/grammar/grammar_model.h"
 #include "render/joint_picking.h"
 #include "render/orbit_camera.h"
 #include "render/render_scene.h"
 #include "ui/document/editor_document.h"
 #include "ui/viewer/view_options.h"
 
+class QPainter;
+
 namespace chaoreo {
 
 class SceneRenderer;
-class ViewerOverlay;
+class ViewerSurface;
 
-class ViewerWidget : public QOpenGLWidget {
+class ViewerWidget : public QWidget {
   Q_OBJECT
 
  public:
@@ -31,12 +36,23 @@ class ViewerWidget : public QOpenGLWidget {
   void setOptions(const ViewOptions& options);
   OrbitCamera& camera() { return camera_; }
 
-  // What the last paintGL drew, for the inspector and for tests that check the drawn posture.
+  // The trained grammar whose states a picked joint's label shows (null: names only). The
+  // clip's joints are matched to the model's by name.
+  void setGrammarModel(std::shared_ptr<const GrammarModel> model);
+  const std::shared_ptr<const GrammarModel>& grammarModel() const { return model_; }
+  // The picked joint's label as drawn ("rForeArm — state 17 of 212 (4.2° from its
+  // centroid)"), empty when nothing is picked.
+  QString selectionLabel() const;
+
+  // What the last frame drew, for the inspector and for tests that check the drawn posture.
   const RenderScene& lastDrawnScene() const { return lastScene_; }
   int paintCount() const { return paintCount_; }
   JointPick selection() const { return selection_; }
   // The OpenGL renderer string ("llvmpipe (LLVM 15.0.6, 256 bits)"), empty before first paint.
   QString rendererName() const { return rendererName_; }
+  // The view as it looks now (3D and heads-up text), drawn again offscreen; null before the
+  // view was first shown. Window grabs (screenshots) get the same picture.
+  QImage grabFramebuffer();
 
   QSize sizeHint() const override { return {960, 600}; }
 
@@ -47,40 +63,51 @@ class ViewerWidget : public QOpenGLWidget {
   void zoomIn();
   void zoomOut();
   void select(const JointPick& pick);
+  // Asks for a new frame (QWidget::update() also does, through paintEvent).
+  void redraw();
 
  signals:
   void optionsChanged(const chaoreo::ViewOptions& options);
   void jointPicked(const chaoreo::JointPick& pick);
   // OpenGL could not be set up (too old a driver); the message says what failed.
   void renderFailed(const QString& message);
+  // A frame reached the screen.
+  void frameDrawn();
 
  protected:
-  void initializeGL() override;
-  void paintGL() override;
+  void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
-  void resizeEvent(QResizeEvent* event) override;
 
  private:
-  friend class ViewerOverlay;
+  friend class ViewerSurface;
+  void initializeGl();
+  void paintGl();
+  // The 3D scene and the heads-up text into the bound framebuffer of `size` pixels.
+  void drawFrame(const QSize& size, QPaintDevice& hud);
   void releaseGl();
-  // The heads-up text and joint label, painted by a transparent child widget on top of the
-  // OpenGL picture (window grabs and every platform compose child widgets reliably).
   void paintOverlay(QPainter& painter);
   void followRoot();
+  void pressAt(QMouseEvent* event);
+  void dragTo(QMouseEvent* event);
+  void releaseAt(QMouseEvent* event);
+  void zoomByWheel(QWheelEvent* event);
 
   EditorDocument* document_;
   ViewOptions options_;
   OrbitCamera camera_;
+  std::shared_ptr<const GrammarModel> model_;
+  ViewerSurface* surface_ = nullptr;  // owned by its window container, a child widget
   std::unique_ptr<SceneRenderer> renderer_;
-  QWidget* overlay_ = nullptr;
   RenderScene lastScene_;
   JointPick selection_;
   QString rendererName_;
   QString failure_;
+  QImage grabbed_;
+  int grabbedAtPaint_ = -1;
   QPoint pressPosition_;
   QPoint lastMouse_;
   bool dragged_ = false;
