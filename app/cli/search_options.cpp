@@ -15,8 +15,9 @@ void SearchOptions::addTo(CLI::App& command, const std::string& budgetScope) {
       ->capture_default_str();
   command.add_option("--max-expansions", settings.maxExpansions, "Expansion budget " + budgetScope)
       ->capture_default_str();
-  command.add_option("--time-ms", settings.timeLimitMs,
-                     "Wall-time budget " + budgetScope + " in ms (0 = none)")
+  command
+      .add_option("--time-ms", settings.timeLimitMs,
+                  "Wall-time budget " + budgetScope + " in ms (0 = none)")
       ->capture_default_str();
 }
 

@@ -108,8 +108,8 @@ JointOutcome trainJoint(const Corpus& corpus, int joint, const TrainingOptions& 
       options.transitions.bridgeMass > 0.0
           ? kinematicBridges(out.vocabulary, options.transitions.bridgeNearest)
           : std::vector<std::vector<int>>{};
-  out.graph = TransitionGraph::fromSequences(out.vocabulary.size(), out.states,
-                                             options.transitions, bridges);
+  out.graph = TransitionGraph::fromSequences(out.vocabulary.size(), out.states, options.transitions,
+                                             bridges);
   return out;
 }
 

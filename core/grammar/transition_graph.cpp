@@ -88,8 +88,8 @@ TransitionGraph TransitionGraph::fromCounts(int stateCount, std::span<const Tran
   if (stateCount < 0) throw std::invalid_argument("negative state count");
   validatePolicy(policy);
   if (!bridges.empty() && static_cast<int>(bridges.size()) != stateCount) {
-    throw std::invalid_argument(fmt::format("{} bridge lists for {} states", bridges.size(),
-                                            stateCount));
+    throw std::invalid_argument(
+        fmt::format("{} bridge lists for {} states", bridges.size(), stateCount));
   }
   TransitionGraph graph;
   graph.stateCount_ = stateCount;

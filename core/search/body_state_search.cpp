@@ -236,7 +236,8 @@ SearchResult BodyStateSearch::run() const {
   // disagree), stage 2 searches again without the pruning in what is left of the budgets.
   const bool twoStages = settings.relaxInfluenceAfter > 0 && settings.minInfluence > 0.0;
   SearchSettings strict = settings;
-  if (twoStages) strict.maxExpansions = std::min(settings.maxExpansions, settings.relaxInfluenceAfter);
+  if (twoStages)
+    strict.maxExpansions = std::min(settings.maxExpansions, settings.relaxInfluenceAfter);
   SearchResult first = searchStage(*this, strict, began);
   if (!twoStages || first.reachedGoal || first.expansions >= settings.maxExpansions) return first;
   if (first.stop == SearchStop::Unreachable || first.stop == SearchStop::Cancelled ||
@@ -252,9 +253,10 @@ SearchResult BodyStateSearch::run() const {
   second.forgotten += first.forgotten;
   second.peakNodes = std::max(second.peakNodes, first.peakNodes);
   second.relaxedInfluence = true;
-  second.reason = fmt::format("{}, without the influence pruning (which stopped after {} "
-                              "expansions: {})",
-                              second.reason, first.expansions, first.reason);
+  second.reason = fmt::format(
+      "{}, without the influence pruning (which stopped after {} "
+      "expansions: {})",
+      second.reason, first.expansions, first.reason);
   return second;
 }
 

@@ -13,14 +13,14 @@ namespace chaoreo {
 namespace {
 
 Eigen::Quaterniond aboutZ(double degrees) {
-  return Eigen::Quaterniond(Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0,
-                                              Eigen::Vector3d::UnitZ()));
+  return Eigen::Quaterniond(
+      Eigen::AngleAxisd(degrees * std::numbers::pi / 180.0, Eigen::Vector3d::UnitZ()));
 }
 
 // Two clusters far apart: 0..3 near 0 degrees, 4..6 near 120 degrees.
 Vocabulary twoClusters() {
-  return Vocabulary({aboutZ(0), aboutZ(5), aboutZ(10), aboutZ(15), aboutZ(120), aboutZ(126),
-                     aboutZ(131)});
+  return Vocabulary(
+      {aboutZ(0), aboutZ(5), aboutZ(10), aboutZ(15), aboutZ(120), aboutZ(126), aboutZ(131)});
 }
 
 bool linked(const std::vector<std::vector<int>>& links, int a, int b) {
@@ -61,9 +61,9 @@ TEST(KinematicBridgesTest, NearestCountAddsLocalAlternativesAndOneStateHasNone) 
   EXPECT_THROW(kinematicBridges(twoClusters(), -1), std::invalid_argument);
 }
 
-// Clip one walks 0 1 2 3 and clip two 4 5 6 (6 only at its end): observed, neither cluster reaches the other and
-// nothing returns to 0. With bridges every state reaches every other; observed moves stay
-// cheaper than any bridge; each state's probabilities still sum to 1.
+// Clip one walks 0 1 2 3 and clip two 4 5 6 (6 only at its end): observed, neither cluster reaches
+// the other and nothing returns to 0. With bridges every state reaches every other; observed moves
+// stay cheaper than any bridge; each state's probabilities still sum to 1.
 TEST(KinematicBridgesTest, BridgedGraphIsStronglyConnectedAndPricesObservedMovesLower) {
   const std::vector<std::vector<int>> sequences = {{0, 0, 1, 1, 2, 2, 3, 3}, {4, 4, 5, 5, 6}};
   const auto links = kinematicBridges(twoClusters(), 1);
