@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+#include <vector>
 #include <stdexcept>
 
 #include "core/io/text_file.h"
@@ -11,6 +15,15 @@
 namespace chaoreo {
 
 namespace {
+
+// Longest "%.6f" text of a double we write: sign, 309 integer digits, point, 6 decimals.
+constexpr std::size_t kMaxFixedChars = 1 + 309 + 1 + 6;
+
+char* appendFixed(char* cursor, char* end, double value) {
+  const auto [next, error] = std::to_chars(cursor, end, value, std::chars_format::fixed, 6);
+  if (error != std::errc{}) throw std::length_error("BVH value does not fit its buffer");
+  return next;
+}
 
 void appendIndent(std::string& out, int depth) { out.append(static_cast<std::size_t>(depth), '\t'); }
 
@@ -78,14 +91,27 @@ std::string formatBvh(const BvhDocument& doc, const Progress& progress) {
   fmt::format_to(std::back_inserter(out), "MOTION\nFrames: {}\nFrame Time: {:.7f}\n", doc.frameCount,
                  doc.frameTime);
   const std::size_t stride = static_cast<std::size_t>(s.channelCount());
+  // The motion block is nearly all of the file: format each row into a stack buffer with
+  // std::to_chars (shortest exact fixed notation, no locale) instead of fmt through a back
+  // inserter, which made a 10,000-frame export three times slower.
+  std::vector<char> line;
   for (int f = 0; f < doc.frameCount; ++f) {
     if (f % 256 == 0) progress.check();  // a 10,000-frame clip takes ~100 ms or more
     const double* row = doc.values.data() + static_cast<std::size_t>(f) * stride;
+    line.resize(stride * kMaxFixedChars + 1);
+    char* cursor = line.data();
+    char* const end = line.data() + line.size();
     for (std::size_t c = 0; c < stride; ++c) {
-      if (c) out += ' ';
-      fmt::format_to(std::back_inserter(out), "{:.6f}", row[c]);
+      if (c) *cursor++ = ' ';
+      if (!std::isfinite(row[c])) {
+        // A reader would reject "nan"/"inf" far from its cause; fail here, naming the value.
+        throw std::invalid_argument(fmt::format("BVH export: frame {} channel {} is not a finite number",
+                                                f, c));
+      }
+      cursor = appendFixed(cursor, end, row[c]);
     }
-    out += '\n';
+    *cursor++ = '\n';
+    out.append(line.data(), cursor);
   }
   return out;
 }

@@ -12,13 +12,13 @@ namespace chaoreo {
 enum class UpAxis { Y, Z };
 
 // Frames [begin, end) of the clip, 0-based.
-struct FrameRange {
+struct ExportFrameRange {
   int begin = 0;
   int end = 0;
 };
 
 struct ExportOptions {
-  std::optional<FrameRange> range;           // nullopt: every frame
+  std::optional<ExportFrameRange> range;     // nullopt: every frame
   std::optional<double> framesPerSecond;     // nullopt: the clip's own rate; else resampled (slerp)
   double scale = 1.0;                        // multiplies every length, e.g. 0.01 for cm -> m
   UpAxis sourceUp = UpAxis::Y;               // the clip's up axis; the file is Y-up

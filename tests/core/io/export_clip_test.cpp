@@ -4,9 +4,11 @@
 
 #include <atomic>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "core/io/bvh_import.h"
+#include "core/io/bvh_writer.h"
 #include "core/io/export_prepare.h"
 #include "core/io/export_resample.h"
 #include "core/io/file_error.h"
@@ -58,7 +60,7 @@ TEST_F(ExportClipTest, BvhRoundTripReproducesWorldPositionsOfEveryDanceClip) {
 TEST_F(ExportClipTest, BvhWithRangeScaleAndRotationOrderMatchesThePreparedClip) {
   const Clip clip = modern();
   const ExportOptions options = exportOptions([&](ExportOptions& o) {
-    o.range = FrameRange{10, 110};
+    o.range = ExportFrameRange{10, 110};
     o.scale = 0.01;
     o.rotationOrder = "XYZ";
   });
@@ -117,8 +119,8 @@ TEST_F(ExportClipTest, ZUpClipIsTurnedToYUp) {
 
 TEST_F(ExportClipTest, BadOptionsAndFileTypesAreRefusedWithoutWriting) {
   const Clip clip = sliceClip(salsa(), 0, 10);
-  const auto emptyRange = exportOptions([](ExportOptions& o) { o.range = FrameRange{5, 5}; });
-  const auto pastTheEnd = exportOptions([](ExportOptions& o) { o.range = FrameRange{0, 11}; });
+  const auto emptyRange = exportOptions([](ExportOptions& o) { o.range = ExportFrameRange{5, 5}; });
+  const auto pastTheEnd = exportOptions([](ExportOptions& o) { o.range = ExportFrameRange{0, 11}; });
   const auto noRate = exportOptions([](ExportOptions& o) { o.framesPerSecond = 0.0; });
   const auto negativeScale = exportOptions([](ExportOptions& o) { o.scale = -1.0; });
   const auto mesh = exportOptions([](ExportOptions& o) { o.mesh = true; });
@@ -132,6 +134,17 @@ TEST_F(ExportClipTest, BadOptionsAndFileTypesAreRefusedWithoutWriting) {
   EXPECT_THROW(exportClip(clip, dir_ / "a.fbx"), FileError);
   EXPECT_TRUE(fs::is_empty(dir_));
   EXPECT_THROW(exportClip(clip, dir_ / "missing-folder" / "a.glb"), FileError);
+}
+
+TEST_F(ExportClipTest, BvhTextKeepsSixDecimalsAndRefusesNonFiniteValues) {
+  const Clip clip = sliceClip(salsa(), 0, 2);
+  BvhDocument doc = bvhFromClip(clip);
+  doc.values[0] = -1234.5678904;  // rounds to 6 decimals
+  doc.values[1] = 0.0000004;      // rounds to zero
+  const std::string text = formatBvh(doc);
+  EXPECT_NE(text.find("\n-1234.567890 0.000000 "), std::string::npos);
+  doc.values[2] = std::nan("");
+  EXPECT_THROW(formatBvh(doc), std::invalid_argument);
 }
 
 TEST_F(ExportClipTest, ReportsProgressAndStopsWhenCancelled) {
