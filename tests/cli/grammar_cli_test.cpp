@@ -63,6 +63,21 @@ TEST_F(GrammarCliTest, TrainPrintsPerJointFiguresAndGraphExportsThem) {
   }
   EXPECT_GT(report["totals"]["edges"].get<long long>(), 0);
   EXPECT_GT(report["seconds"].get<double>(), 0.0);
+  long long bridges = 0;
+  for (const auto& j : report["joints"]) {
+    if (j["modelled"].get<bool>()) bridges += j["bridges"].get<long long>();
+  }
+  EXPECT_GT(bridges, 0);  // the kinematic prior is on by default (docs/grammar.md)
+  // --bridge-mass 0 gives the seed's graphs: no bridges, fewer edges.
+  const CliResult plain =
+      runCli("train " + salsa("60_10_scaled.bvh") + " -o " + (dir_ / "plain.model").string() +
+             " --error-deg 10 --seed 3 --bridge-mass 0 --json");
+  ASSERT_EQ(plain.status, 0) << plain.out;
+  for (const auto& j : nlohmann::json::parse(plain.out)["joints"]) {
+    if (j["modelled"].get<bool>()) {
+      EXPECT_EQ(j["bridges"].get<long long>(), 0) << j.dump();
+    }
+  }
 
   const std::string joint = report["joints"][0]["name"].get<std::string>();
   const CliResult dot = runCli("graph " + model + " --joint " + joint + " --format dot");

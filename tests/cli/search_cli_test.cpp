@@ -43,6 +43,7 @@ TEST_F(InterpolateCli, FillsAGapAndWritesTheRequestedFrames) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["reached_goal"].get<bool>()) << j["reason"];
+  EXPECT_TRUE(j["relaxed_influence"].is_boolean()) << j.dump();
   EXPECT_EQ(j["frames"], 30);
   EXPECT_LE(j["peak_nodes"].get<int>(), 5000);
   EXPECT_GT(j["expansions"].get<long>(), 0);
