@@ -52,8 +52,13 @@ int runScreenshot(const ScriptedRunOptions& options) {
       err << "screenshot: --panel wants attractor, variation, grammar, graph, vocabulary or track\n";
       return 1;
     }
+    // Floated and enlarged, so the panel's picture is readable on its own.
+    dock->setFloating(true);
+    dock->resize(760, 640);
+    dock->show();
     dock->raise();
-    waitForPaint(window);
+    for (int i = 0; i < 3; ++i) waitForPaint(window);
+    QApplication::processEvents();
     shown = dock;
   }
   const QPixmap picture = shown->grab();

@@ -85,6 +85,12 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
   }
   workflow->waitForTask();
   workflow->acceptPreviews();
+  QTextStream out(stdout);
+  out << "workflow: smoothed the transitions at frames";
+  for (const ProjectFill& fill : session->variation(session->activeVariation()).variation.fills) {
+    out << " " << fill.transitionIndex;
+  }
+  out << "\n";
   return true;
 }
 

@@ -11,6 +11,9 @@
 #include "ui/workflow/workflow_session.h"
 
 namespace chaoreo {
+namespace {
+constexpr int kShownStates = 40;  // more would not be readable in a dock
+}  // namespace
 
 TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocument* document,
                                          QWidget* parent)
@@ -45,18 +48,28 @@ void TransitionGraphDock::fillJoints() {
   joint_->clear();
   const GrammarModel* model = session_->model();
   if (model) {
-    // Moving joints only: a static joint's graph is one state with a self-loop.
+    // Moving joints only: a static joint's graph is one state with a self-loop. The first one
+    // shown is the richest graph that is drawn whole (every state, so the lit one is always
+    // there), else the richest.
     int busiest = -1;
     int busiestEdges = -1;
+    int whole = -1;
+    int wholeEdges = -1;
     for (int joint : model->modelledJoints()) {
       if (model->stats(joint).isStatic) continue;
       joint_->addItem(QString::fromStdString(model->skeleton().joints[static_cast<std::size_t>(joint)].name),
                       joint);
-      if (model->graph(joint).edgeCount() > busiestEdges) {
-        busiestEdges = model->graph(joint).edgeCount();
+      const int edges = model->graph(joint).edgeCount();
+      if (edges > busiestEdges) {
+        busiestEdges = edges;
         busiest = joint_->count() - 1;
       }
+      if (model->stateCount(joint) <= kShownStates && edges > wholeEdges) {
+        wholeEdges = edges;
+        whole = joint_->count() - 1;
+      }
     }
+    if (whole >= 0) busiest = whole;
     const int again = joint_->findText(previous);
     joint_->setCurrentIndex(again >= 0 ? again : std::max(busiest, 0));
   }
@@ -70,7 +83,7 @@ void TransitionGraphDock::showJoint(const QString& name) {
 
 void TransitionGraphDock::showGraph() {
   const int joint = joint_->currentIndex() >= 0 ? joint_->currentData().toInt() : -1;
-  view_->setGraph(session_->sharedModel(), joint);
+  view_->setGraph(session_->sharedModel(), joint, kShownStates);
   showCurrentState();
 }
 

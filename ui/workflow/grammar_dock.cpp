@@ -92,6 +92,8 @@ void GrammarDock::showModel() {
     table_->setItem(row, 5, number(model->graph(joint).edgeCount(), 0));
   }
   table_->setSortingEnabled(true);
+  // The richest vocabularies first; the one-state static joints sink to the end.
+  table_->sortByColumn(1, Qt::DescendingOrder);
   summary_->setText(
       tr("%1 clips · %2 modelled joints (%3 moving) · %4 states · %5 transitions · worst moving "
          "p95 error %6° (%7)")

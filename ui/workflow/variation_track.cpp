@@ -11,6 +11,7 @@ namespace chaoreo {
 namespace {
 constexpr int kMargin = 8;
 constexpr double kPickPixels = 5.0;
+constexpr double kMinFillPixels = 8.0;
 }  // namespace
 
 VariationTrack::VariationTrack(WorkflowSession* session, QWidget* parent)
@@ -83,16 +84,14 @@ void VariationTrack::paintEvent(QPaintEvent*) {
     p.fillRect(run, r % 2 == 0 ? QColor(70, 82, 104) : QColor(86, 100, 126));
   }
   // Accepted fills: their own segments.
-  for (const ProjectFill& f : v.fills) {
-    const QRectF seg(xOfFrame(f.begin), bar.top() + 3, xOfFrame(f.end) - xOfFrame(f.begin),
-                     bar.height() - 6);
-    p.setPen(QPen(QColor(120, 230, 220), 1));
-    p.setBrush(QColor(40, 170, 160));
-    p.drawRoundedRect(seg, 3, 3);
-  }
+  // A fill of a dozen frames in a long take is under a pixel: drawn at least kMinFillPixels wide.
+  auto segment = [&](const ProjectFill& f) {
+    const double x0 = xOfFrame(f.begin), x1 = xOfFrame(f.end);
+    const double w = std::max(x1 - x0, kMinFillPixels);
+    return QRectF((x0 + x1 - w) / 2, bar.top() + 3, w, bar.height() - 6);
+  };
   for (const ProjectFill& preview : session_->previews()) {
-    const QRectF seg(xOfFrame(preview.begin), bar.top() + 3,
-                     xOfFrame(preview.end) - xOfFrame(preview.begin), bar.height() - 6);
+    const QRectF seg = segment(preview);
     p.setPen(QPen(QColor(255, 255, 255), 1, Qt::DashLine));
     p.setBrush(QBrush(QColor(200, 200, 255, 160), Qt::BDiagPattern));
     p.drawRect(seg);
@@ -114,6 +113,13 @@ void VariationTrack::paintEvent(QPaintEvent*) {
       p.setPen(QPen(Qt::white, 2));
       p.drawEllipse(QPointF(x, bar.top() - 8), 7, 7);
     }
+  }
+  // Accepted fills: their own segments, over the ticks they replaced.
+  for (const ProjectFill& f : v.fills) {
+    const QRectF seg = segment(f);
+    p.setPen(QPen(QColor(120, 230, 220), 1));
+    p.setBrush(QColor(40, 170, 160));
+    p.drawRoundedRect(seg, 3, 3);
   }
   // Playhead.
   const double x = xOfFrame(std::clamp(frame_, 0, n));

@@ -139,6 +139,14 @@ class EditorWorkflowTest : public QObject {
       // Scrubbing moves the attractor marker: the highlighted cell is the played posture.
       window.document()->setCurrentFrame(v.transitions[1].index);
       QCOMPARE(window.attractorDock()->view()->currentCell(), v.transitions[1].to);
+      // Clicking a cell jumps to the frame that plays its posture (or the nearest one played).
+      AttractorView* attractor = window.attractorDock()->view();
+      const QPoint middle(attractor->width() / 2, attractor->height() / 2 + 20);
+      const int cell = attractor->cellAt(middle);
+      QVERIFY(cell >= 0);
+      QTest::mouseClick(attractor, Qt::LeftButton, {}, middle);
+      const int played = v.order[static_cast<std::size_t>(window.document()->currentFrame())];
+      for (int source : v.order) QVERIFY(std::abs(source - cell) >= std::abs(played - cell));
 
       // Select two transitions by click and shift-click on the track, then smooth them.
       VariationTrack* track = window.variationTrackDock()->track();
