@@ -128,6 +128,7 @@ void SceneRenderer::initialize() {
   solid_ = buildProgram("solid.vert", "solid.frag");
   ground_ = buildProgram("ground.vert", "ground.frag");
   capsule_ = buildProgram("capsule.vert", "capsule.frag");
+  backdrop_ = buildProgram("backdrop.vert", "backdrop.frag");
 
   instanceBuffer_.create();
   instanceBuffer_.setUsagePattern(QOpenGLBuffer::StreamDraw);
@@ -228,23 +229,17 @@ void SceneRenderer::drawCapsules(int first, int count) {
   stats_.triangles += 2 * count;
 }
 
-void SceneRenderer::drawBackground(const glm::ivec2& viewport) {
-  // A studio backdrop, lighter at the top: drawn as scissored clears in thin bands, which a
-  // software renderer fills at memset speed, unlike a full-screen shaded pass.
-  constexpr int kBands = 48;
-  const glm::vec3 bottom(0.105f, 0.11f, 0.12f);
-  const glm::vec3 top(0.24f, 0.25f, 0.27f);
-  glEnable(GL_SCISSOR_TEST);
-  for (int band = 0; band < kBands; ++band) {
-    const int y0 = viewport.y * band / kBands;
-    const int y1 = viewport.y * (band + 1) / kBands;
-    const float t = (static_cast<float>(band) + 0.5f) / kBands;
-    const glm::vec3 c = glm::mix(bottom, top, t * t * (3.0f - 2.0f * t));
-    glScissor(0, y0, viewport.x, y1 - y0);
-    glClearColor(c.r, c.g, c.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-  }
-  glDisable(GL_SCISSOR_TEST);
+void SceneRenderer::drawBackground() {
+  // One shaded triangle, not a full-screen pass with per-pixel maths nor a stack of scissored
+  // clears (each of which Mesa turns into a draw of its own).
+  backdrop_->bind();
+  glUniform3f(backdrop_->uniformLocation("uBottom"), 0.105f, 0.11f, 0.12f);
+  glUniform3f(backdrop_->uniformLocation("uTop"), 0.26f, 0.27f, 0.29f);
+  groundVao_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  groundVao_.release();
+  ++stats_.drawCalls;
+  ++stats_.triangles;
 }
 
 void SceneRenderer::drawGround(const RenderScene& scene, const glm::mat4& viewProjection) {
@@ -356,14 +351,12 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   glClearStencil(0);
   glClearDepthf(1.0f);
   glDepthMask(GL_TRUE);
-  // One whole clear first: the banded backdrop below is made of scissored clears, and a
-  // frame must never start from what the buffer held before.
   glClearColor(0.105f, 0.11f, 0.12f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  drawBackground(viewport);
+  drawBackground();
 
   const float aspect = static_cast<float>(viewport.x) / static_cast<float>(std::max(viewport.y, 1));
   const glm::mat4 viewProjection = camera.projection(aspect) * camera.view();

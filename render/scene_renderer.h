@@ -70,12 +70,12 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
   void uploadMesh(Mesh& mesh, const PrimitiveMesh& data);
   void drawInstances(Mesh& mesh, int first, int count);
   void drawCapsules(int first, int count);
-  void drawBackground(const glm::ivec2& viewport);
+  void drawBackground();
   void drawGround(const RenderScene& scene, const glm::mat4& viewProjection);
 
   bool initialized_ = false;
   Stats stats_;
-  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_, capsule_;
+  std::unique_ptr<QOpenGLShaderProgram> solid_, ground_, capsule_, backdrop_;
   Mesh sphere_, spindle_;
   QOpenGLVertexArrayObject capsuleVao_;
   QOpenGLBuffer capsuleCorners_{QOpenGLBuffer::VertexBuffer};

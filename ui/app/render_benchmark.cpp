@@ -14,6 +14,7 @@
 #include <QScreen>
 #include <QTextStream>
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "render/scene_renderer.h"
@@ -79,6 +80,7 @@ struct OffscreenResult {
   std::vector<double> milliseconds;
   SceneRenderer::Stats stats;
   QImage lastFrame;
+  std::vector<std::pair<QString, double>> parts;  // median frame time without one part
   QString error;
 };
 
@@ -110,20 +112,35 @@ OffscreenResult timeOffscreenFrames(MainWindow& window, const QSize& size, int f
     EditorDocument* document = window.document();
     const ViewOptions view = window.viewer()->options();
     const OrbitCamera camera = window.viewer()->camera();
-    for (int i = 0; i < kWarmupFrames + frames; ++i) {
-      QElapsedTimer clock;
-      clock.start();
-      const int frame = (document->currentFrame() + 1) % std::max(document->frameCount(), 1);
-      document->setCurrentFrame(frame);
-      const RenderScene scene = buildScene(*document, view);
-      renderer.render(scene, camera, glm::ivec2(size.width(), size.height()));
-      context.extraFunctions()->glFinish();  // count the rasterisation, not just the commands
-      if (i >= kWarmupFrames) {
-        result.milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    auto timeFrames = [&](int count, const ViewOptions& shown, bool grid, bool shadows) {
+      std::vector<double> milliseconds;
+      for (int i = 0; i < kWarmupFrames + count; ++i) {
+        QElapsedTimer clock;
+        clock.start();
+        const int frame = (document->currentFrame() + 1) % std::max(document->frameCount(), 1);
+        document->setCurrentFrame(frame);
+        RenderScene scene = buildScene(*document, shown);
+        scene.showGrid = scene.showGrid && grid;
+        scene.showShadows = scene.showShadows && shadows;
+        renderer.render(scene, camera, glm::ivec2(size.width(), size.height()));
+        context.extraFunctions()->glFinish();  // count the rasterisation, not just the commands
+        if (i >= kWarmupFrames) milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
       }
-    }
+      return milliseconds;
+    };
+    result.milliseconds = timeFrames(frames, view, true, true);
     result.stats = renderer.lastStats();
     result.lastFrame = framebuffer.toImage();
+    // What each part costs: the same frames without it.
+    const int partFrames = std::max(frames / 3, 10);
+    ViewOptions noGhosts = view;
+    noGhosts.onionSkins = false;
+    ViewOptions noTrail = view;
+    noTrail.showTrail = false;
+    result.parts.push_back({"without onion skins", summarize(timeFrames(partFrames, noGhosts, true, true)).median});
+    result.parts.push_back({"without ground grid", summarize(timeFrames(partFrames, view, false, true)).median});
+    result.parts.push_back({"without shadows", summarize(timeFrames(partFrames, view, true, false)).median});
+    result.parts.push_back({"without trails", summarize(timeFrames(partFrames, noTrail, true, true)).median});
     framebuffer.release();
   }  // the renderer and the framebuffer are destroyed while their context is current
   context.doneCurrent();
@@ -192,7 +209,11 @@ int runRenderBenchmark(const ScriptedRunOptions& options) {
       << "  frames timed: " << frames << " each (after " << kWarmupFrames << " warm-up)\n"
       << "  main window, whole frames (draw + compose + swap): median " << describe(windowTimes)
       << "\n"
-      << "  renderer alone, offscreen with glFinish: median " << describe(offscreenTimes) << "\n";
+      << "  renderer alone, offscreen with glFinish: median " << describe(offscreenTimes) << "\n"
+      << "    triangles per frame: " << offscreen.stats.triangles << "\n";
+  for (const auto& [name, median] : offscreen.parts) {
+    out << "    " << name << ": " << QString::number(median, 'f', 2) << " ms\n";
+  }
   window.close();
   return 0;
 }
