@@ -26,6 +26,8 @@
 #include "ui/commands/change_play_range_command.h"
 #include "ui/corpus/corpus_browser_dock.h"
 #include "ui/document/project_session.h"
+#include "ui/export/export_dialog.h"
+#include "ui/export/export_task.h"
 #include "ui/graph/transition_graph_dock.h"
 #include "ui/inspector/inspector_dock.h"
 #include "ui/timeline/timeline_dock.h"
@@ -128,6 +130,10 @@ void MainWindow::createActions() {
   a.openDemo = makeAction(this, tr("Open &Demo Clips"), "demo", {});
   a.saveClipAs = makeAction(this, tr("Save Clip As &BVH…"), "", {},
                             tr("Save the shown clip as a BVH file"));
+  a.exportClip = makeAction(this, tr("&Export Clip…"), "", Qt::CTRL | Qt::Key_E,
+                            tr("Export the shown clip as BVH or glTF"));
+  a.exportVariation = makeAction(this, tr("Export &Variation…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_E,
+                                 tr("Export the active variation, with its accepted fills"));
   a.quit = makeAction(this, tr("&Quit"), "", QKeySequence::Quit);
   a.undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
   a.undo->setIcon(editorIcon("undo"));
@@ -178,6 +184,8 @@ void MainWindow::createActions() {
   connect(a.open, &QAction::triggered, this, &MainWindow::showOpenDialog);
   connect(a.openDemo, &QAction::triggered, this, &MainWindow::openDemo);
   connect(a.saveClipAs, &QAction::triggered, this, &MainWindow::saveClipAs);
+  connect(a.exportClip, &QAction::triggered, this, [this] { showExportDialog(false); });
+  connect(a.exportVariation, &QAction::triggered, this, [this] { showExportDialog(true); });
   connect(a.quit, &QAction::triggered, this, &QWidget::close);
   connect(a.addMarker, &QAction::triggered, this, [this] {
     if (document_.frameCount() == 0) return;
@@ -293,6 +301,8 @@ void MainWindow::createMenus() {
   file->addAction(actions_.openDemo);
   file->addSeparator();
   file->addAction(actions_.saveClipAs);
+  file->addAction(actions_.exportClip);
+  file->addAction(actions_.exportVariation);
   file->addSeparator();
   file->addAction(actions_.quit);
 
@@ -523,6 +533,47 @@ void MainWindow::saveClipAs() {
   } catch (const std::exception& error) {
     QMessageBox::warning(this, tr("Could Not Save"), QString::fromStdString(error.what()));
   }
+}
+
+void MainWindow::showExportDialog(bool variation) {
+  std::shared_ptr<const Clip> clip;
+  ExportDialog::ClipFacts facts;
+  if (variation) {
+    WorkflowSession* session = workflow_->session();
+    if (session->activeVariation() < 0) {
+      QMessageBox::information(this, tr("Export Variation"),
+                               tr("Generate a variation first (Variation → Generate)."));
+      return;
+    }
+    clip = session->playedVariation(session->activeVariation());
+    facts.name = QString::fromStdString(clip->name);
+    facts.playRange = {0, clip->motion.frameCount() - 1};  // the timeline's range is the clip's
+  } else {
+    const LoadedClip* active = document_.activeClip();
+    if (!active) {
+      QMessageBox::information(this, tr("Export Clip"), tr("Open a clip first."));
+      return;
+    }
+    clip = active->clip;
+    facts.name = QString::fromStdString(clip->name);
+    facts.playRange = document_.playRange();
+  }
+  facts.frameCount = clip->motion.frameCount();
+  facts.framesPerSecond = clip->motion.frameTime() > 0.0 ? 1.0 / clip->motion.frameTime() : 0.0;
+  facts.folder = QSettings().value("export/folder").toString();
+  ExportDialog dialog(facts, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const QString path = dialog.path();
+  QSettings().setValue("export/folder", QFileInfo(path).absolutePath());
+  startExport(this, clip, path, dialog.options(), [this, path](const ExportOutcome& outcome) {
+    if (outcome.cancelled) {
+      statusBar()->showMessage(tr("Export cancelled; nothing was written"), 4000);
+    } else if (!outcome.error.isEmpty()) {
+      QMessageBox::warning(this, tr("Could Not Export"), outcome.error);
+    } else {
+      statusBar()->showMessage(outcome.summary, 6000);
+    }
+  });
 }
 
 void MainWindow::showAbout() {

@@ -92,6 +92,8 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void showOpenDialog();
   void saveClipAs();
+  // File -> Export: the shown clip, or the active variation as it plays.
+  void showExportDialog(bool variation);
   void openProjectDialog();
   bool saveProjectDialog(bool askForPath);
   void updateTitle();

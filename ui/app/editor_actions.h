@@ -15,6 +15,8 @@ struct EditorActions {
   QAction* open = nullptr;
   QAction* openDemo = nullptr;
   QAction* saveClipAs = nullptr;
+  QAction* exportClip = nullptr;       // File -> Export: the shown clip
+  QAction* exportVariation = nullptr;  // the active variation with its accepted fills
   QAction* quit = nullptr;
   // Edit
   QAction* undo = nullptr;
