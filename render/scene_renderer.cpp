@@ -2,6 +2,7 @@
 
 #include <QFile>
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/gtx/quaternion.hpp>
@@ -38,6 +39,7 @@ enum CapsuleAttribute : GLuint {
 // solid spindle (makeBoneSpindle) looks from the side.
 constexpr float kGhostRadiusAtParent = 0.8f;
 constexpr float kGhostRadiusAtChild = 0.55f;
+constexpr float kGhostMinimumBone = 0.05f;  // of the body height
 
 QString shaderSource(const QString& name) {
   QFile file(QStringLiteral(":/shaders/") + name);
@@ -331,6 +333,9 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   for (const auto& character : scene.characters) {
     for (const auto& ghost : character.ghosts) {
       for (const auto& bone : ghost.pose.bones) {
+        // Fingers, toes and eyes are left out of onion skins: at ghost opacity they are
+        // clutter, and they are half of a hand-tracked skeleton's bones.
+        if (glm::length(bone.to - bone.from) < kGhostMinimumBone * h) continue;
         const float radius = boneRadius(bone, h);
         capsules_.push_back(capsuleInstance(bone.from, bone.to, radius * kGhostRadiusAtParent,
                                             radius * kGhostRadiusAtChild, true, ghost.color));
@@ -379,6 +384,9 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   glUniform3fv(capsule_->uniformLocation("uLightDir"), 1, glm::value_ptr(lightDirection));
   glUniform1f(capsule_->uniformLocation("uFloor"), scene.floorHeight);
   glUniform1f(capsule_->uniformLocation("uShadowAlpha"), kShadowAlpha);
+  const float pixelAngle = 2.0f * std::tan(glm::radians(camera.fieldOfViewDegrees()) * 0.5f) /
+                           static_cast<float>(std::max(viewport.y, 1));
+  glUniform1f(capsule_->uniformLocation("uPixelAngle"), pixelAngle);
   const int modeLocation = capsule_->uniformLocation("uMode");
   if (batches.shadows.count > 0) {
     // The stencil lets every floor pixel darken once, so overlapping limbs do not make

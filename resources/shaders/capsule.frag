@@ -5,6 +5,7 @@ in vec2 vLocal;
 flat in float vLength;
 flat in vec3 vShape;
 flat in vec4 vColor;
+flat in float vPixel;
 
 uniform int uMode;
 uniform float uShadowAlpha;
@@ -22,7 +23,7 @@ void main() {
     fragColor = vec4(0.02, 0.02, 0.03, uShadowAlpha);
     return;
   }
-  float edge = max(fwidth(distance), 1e-6);
+  float edge = max(vPixel, 1e-9);
   float coverage = clamp((radius - distance) / edge + 0.5, 0.0, 1.0);
   if (coverage <= 0.0) discard;
   // How much the tube's surface faces the viewer here: 1 on its axis, 0 at its outline.

@@ -14,11 +14,13 @@ uniform vec3 uEye;
 uniform int uMode;
 uniform float uFloor;
 uniform vec3 uLightDir;  // towards the light, for shadows
+uniform float uPixelAngle;  // world size of one pixel at distance 1 from the eye
 
 out vec2 vLocal;             // along the drawn segment, across it (world units)
 flat out float vLength;      // the drawn segment's length
 flat out vec3 vShape;
 flat out vec4 vColor;
+flat out float vPixel;       // world size of one pixel at the capsule: its soft edge
 
 void main() {
   vec3 from = iFrom;
@@ -60,5 +62,6 @@ void main() {
   vLength = len;
   vShape = iShape;
   vColor = iColor;
+  vPixel = uPixelAngle * max(distance(uEye, 0.5 * (from + to)), 1e-6);
   gl_Position = uViewProjection * vec4(world, 1.0);
 }

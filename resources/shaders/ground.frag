@@ -7,18 +7,19 @@ uniform vec3 uCenter;
 uniform float uFadeRadius;
 out vec4 fragColor;
 
-float gridLine(vec2 p, float step) {
-  vec2 cell = p / step;
-  vec2 distance = abs(fract(cell - 0.5) - 0.5) / fwidth(cell);
+// `pixel` is the floor's size of one pixel (fwidth), shared by every line: one derivative.
+float gridLine(vec2 p, float step, vec2 pixel) {
+  vec2 distance = abs(fract(p / step - 0.5) - 0.5) * step / pixel;
   return 1.0 - min(min(distance.x, distance.y), 1.0);
 }
 
 void main() {
   float fade = 1.0 - smoothstep(uFadeRadius * 0.3, uFadeRadius, length(vGround - uCenter.xz));
   if (fade <= 0.0) discard;
-  float minor = gridLine(vGround, uStep);
-  float major = gridLine(vGround, uStep * 5.0);
-  vec2 axis = abs(vGround) / fwidth(vGround);
+  vec2 pixel = max(fwidth(vGround), vec2(1e-9));
+  float minor = gridLine(vGround, uStep, pixel);
+  float major = gridLine(vGround, uStep * 5.0, pixel);
+  vec2 axis = abs(vGround) / pixel;
   float xAxis = 1.0 - min(axis.y, 1.0);
   float zAxis = 1.0 - min(axis.x, 1.0);
 
