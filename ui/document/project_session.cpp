@@ -19,7 +19,9 @@ namespace {
 namespace fs = std::filesystem;
 constexpr int kDefaultAutosaveMs = 3 * 60 * 1000;
 
-QString text(const std::exception& e) { return QString::fromStdString(e.what()); }
+QString text(const std::exception& e) {
+  return QString::fromStdString(e.what());
+}
 
 }  // namespace
 
@@ -48,9 +50,8 @@ ProjectSession::ProjectSession(EditorDocument* document, WorkflowController* wor
     QMessageBox::warning(window_, title, message);
   };
   connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &ProjectSession::titleChanged);
-  connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] {
-    autosaveCurrent_ = false;
-  });
+  connect(document_->undoStack(), &QUndoStack::indexChanged, this,
+          [this] { autosaveCurrent_ = false; });
   connect(&autosave_, &QTimer::timeout, this, [this] { autosaveNow(); });
   autosave_.start(kDefaultAutosaveMs);
 }
@@ -59,7 +60,9 @@ QString ProjectSession::displayName() const {
   return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).completeBaseName();
 }
 
-bool ProjectSession::isModified() const { return !document_->undoStack()->isClean(); }
+bool ProjectSession::isModified() const {
+  return !document_->undoStack()->isClean();
+}
 
 void ProjectSession::error(const QString& title, const QString& message) {
   emit statusMessage(title + ": " + message);
@@ -92,8 +95,8 @@ Project ProjectSession::capture() const {
   view.activeVariation = session->activeVariation();
   view.currentFrame = document_->currentFrame();
   view.selectedTransitions = session->selectedTransitions();
-  view.editor["showingVariation"] = document_->activeClipIndex() >= 0 &&
-                                    document_->isDerived(document_->activeClipIndex());
+  view.editor["showingVariation"] =
+      document_->activeClipIndex() >= 0 && document_->isDerived(document_->activeClipIndex());
   return project;
 }
 
@@ -141,7 +144,8 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   }
   // Check the variations replay on these clips before touching the editor.
   WorkflowSession probe(document_->undoStack());
-  for (std::size_t i = 0; i < clips.size(); ++i) probe.setSourceClip(static_cast<int>(i), clips[i].clip);
+  for (std::size_t i = 0; i < clips.size(); ++i)
+    probe.setSourceClip(static_cast<int>(i), clips[i].clip);
   probe.restore(project.variations, -1, {});
 
   document_->clear();
@@ -244,8 +248,8 @@ QString ProjectSession::autosaveNow() {
   if (autosaveCurrent_ || document_->clipCount() == 0) return {};
   try {
     Project project = capture();
-    const fs::path target = path_.isEmpty() ? untitledAutosavePath()
-                                            : autosavePathBeside(path_.toStdString());
+    const fs::path target =
+        path_.isEmpty() ? untitledAutosavePath() : autosavePathBeside(path_.toStdString());
     // A model not saved anywhere yet is kept beside the autosave, so recovery finds it.
     if (workflow_->session()->model() && project.model.path.empty()) {
       fs::create_directories(target.parent_path());
@@ -264,6 +268,8 @@ QString ProjectSession::autosaveNow() {
   }
 }
 
-void ProjectSession::discardAutosaveOnClose() { discardAutosave(path_.toStdString()); }
+void ProjectSession::discardAutosaveOnClose() {
+  discardAutosave(path_.toStdString());
+}
 
 }  // namespace chaoreo

@@ -57,8 +57,9 @@ void TransitionGraphDock::fillJoints() {
     int wholeEdges = -1;
     for (int joint : model->modelledJoints()) {
       if (model->stats(joint).isStatic) continue;
-      joint_->addItem(QString::fromStdString(model->skeleton().joints[static_cast<std::size_t>(joint)].name),
-                      joint);
+      joint_->addItem(
+          QString::fromStdString(model->skeleton().joints[static_cast<std::size_t>(joint)].name),
+          joint);
       const int edges = model->graph(joint).edgeCount();
       if (edges > busiestEdges) {
         busiestEdges = edges;
@@ -96,7 +97,8 @@ void TransitionGraphDock::showCurrentState() {
     view_->setCurrentState(-1);
     return;
   }
-  view_->setCurrentState(model->snap(joint, clip->clip->motion.rotation(joint, document_->currentFrame())));
+  view_->setCurrentState(
+      model->snap(joint, clip->clip->motion.rotation(joint, document_->currentFrame())));
 }
 
 }  // namespace chaoreo

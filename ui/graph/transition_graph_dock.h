@@ -16,7 +16,8 @@ class TransitionGraphDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  TransitionGraphDock(WorkflowSession* session, EditorDocument* document, QWidget* parent = nullptr);
+  TransitionGraphDock(WorkflowSession* session, EditorDocument* document,
+                      QWidget* parent = nullptr);
 
   TransitionGraphView* view() { return view_; }
   QComboBox* jointBox() { return joint_; }

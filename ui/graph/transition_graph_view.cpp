@@ -62,7 +62,8 @@ void TransitionGraphView::setCurrentState(int state) {
 
 QPointF TransitionGraphView::nodePosition(int node) const {
   const QPointF& p = layout_[static_cast<std::size_t>(node)];
-  return {kMargin + p.x() * (width() - 2 * kMargin), kMargin + 30 + p.y() * (height() - 2 * kMargin - 30)};
+  return {kMargin + p.x() * (width() - 2 * kMargin),
+          kMargin + 30 + p.y() * (height() - 2 * kMargin - 30)};
 }
 
 void TransitionGraphView::paintEvent(QPaintEvent*) {
@@ -105,11 +106,12 @@ void TransitionGraphView::paintEvent(QPaintEvent*) {
     p.drawEllipse(c, lit ? r + 3 : r, lit ? r + 3 : r);
     p.setPen(QColor(220, 220, 225));
     const std::string& label = model_->vocabulary(joint_).label(states_[i]);
-    p.drawText(c + QPointF(r + 2, -r), label.empty() ? QString::number(states_[i])
-                                                     : QString::fromStdString(label));
+    p.drawText(c + QPointF(r + 2, -r),
+               label.empty() ? QString::number(states_[i]) : QString::fromStdString(label));
   }
   p.setPen(QColor(220, 220, 225));
-  const QString name = QString::fromStdString(model_->skeleton().joints[static_cast<std::size_t>(joint_)].name);
+  const QString name =
+      QString::fromStdString(model_->skeleton().joints[static_cast<std::size_t>(joint_)].name);
   const bool shown = std::find(states_.begin(), states_.end(), current_) != states_.end();
   p.drawText(QRectF(8, 4, width() - 16, 36), Qt::AlignLeft | Qt::TextWordWrap,
              tr("%1: %2 of %3 states (most visited), %4 transitions; now in state %5%6")

@@ -22,7 +22,8 @@ QPixmap postureThumbnail(const Skeleton& skeleton, int joint, const Eigen::Quate
   turned[static_cast<std::size_t>(joint)] = true;
   for (int j = 0; j < skeleton.jointCount(); ++j) {
     const int parent = skeleton.joints[static_cast<std::size_t>(j)].parent;
-    if (parent >= 0 && turned[static_cast<std::size_t>(parent)]) turned[static_cast<std::size_t>(j)] = true;
+    if (parent >= 0 && turned[static_cast<std::size_t>(parent)])
+      turned[static_cast<std::size_t>(j)] = true;
   }
   // Front view: x across, the skeleton's up axis (y in BVH) up; fitted to the picture.
   Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
@@ -34,7 +35,8 @@ QPixmap postureThumbnail(const Skeleton& skeleton, int joint, const Eigen::Quate
   const Eigen::Vector2d centre = (lo + hi) / 2;
   const double scale = (size - 8) / extent;
   auto at = [&](const Eigen::Vector3d& p) {
-    return QPointF(size / 2.0 + (p.x() - centre.x()) * scale, size / 2.0 - (p.y() - centre.y()) * scale);
+    return QPointF(size / 2.0 + (p.x() - centre.x()) * scale,
+                   size / 2.0 - (p.y() - centre.y()) * scale);
   };
   QPainter painter(&pixmap);
   painter.setRenderHint(QPainter::Antialiasing);

@@ -52,7 +52,8 @@ VocabularyDock::VocabularyDock(WorkflowController* controller, QWidget* parent)
   layout->addLayout(buttons);
   setWidget(body);
 
-  connect(controller_->session(), &WorkflowSession::modelChanged, this, &VocabularyDock::fillJoints);
+  connect(controller_->session(), &WorkflowSession::modelChanged, this,
+          &VocabularyDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &VocabularyDock::showJoint);
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (filling_ || item->column() != Label) return;
@@ -66,8 +67,8 @@ VocabularyDock::VocabularyDock(WorkflowController* controller, QWidget* parent)
     if (!path.isEmpty()) importVocabularies(path);
   });
   connect(exportButton, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Vocabulary"),
-                                                      "vocabulary.json", tr("Vocabulary JSON (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export Vocabulary"), "vocabulary.json", tr("Vocabulary JSON (*.json)"));
     if (path.isEmpty()) return;
     try {
       exportVocabularies(path);
@@ -78,7 +79,9 @@ VocabularyDock::VocabularyDock(WorkflowController* controller, QWidget* parent)
   fillJoints();
 }
 
-QString VocabularyDock::jointName() const { return joint_->currentText(); }
+QString VocabularyDock::jointName() const {
+  return joint_->currentText();
+}
 
 void VocabularyDock::fillJoints() {
   const QString previous = joint_->currentText();
@@ -88,8 +91,9 @@ void VocabularyDock::fillJoints() {
     if (const GrammarModel* model = controller_->session()->model()) {
       for (int joint : model->modelledJoints()) {
         if (model->stats(joint).isStatic) continue;
-        joint_->addItem(QString::fromStdString(model->skeleton().joints[static_cast<std::size_t>(joint)].name),
-                        joint);
+        joint_->addItem(
+            QString::fromStdString(model->skeleton().joints[static_cast<std::size_t>(joint)].name),
+            joint);
       }
       joint_->setCurrentIndex(std::max(0, joint_->findText(previous)));
     }
@@ -155,7 +159,8 @@ bool VocabularyDock::deleteStates(std::vector<int> states) {
   if (static_cast<int>(states.size()) >= v.size()) return false;  // a joint keeps one state
   for (auto it = states.rbegin(); it != states.rend(); ++it) v.removeState(*it);
   return controller_->startRetraining(
-      std::move(set), tr("Delete %n state(s) of %1", nullptr, static_cast<int>(states.size())).arg(jointName()));
+      std::move(set),
+      tr("Delete %n state(s) of %1", nullptr, static_cast<int>(states.size())).arg(jointName()));
 }
 
 bool VocabularyDock::mergeStates(std::vector<int> states) {
@@ -183,7 +188,8 @@ bool VocabularyDock::mergeStates(std::vector<int> states) {
   v.setState(keep, Eigen::Quaterniond(sum.normalized()));
   for (auto it = gone.rbegin(); it != gone.rend(); ++it) v.removeState(*it);
   return controller_->startRetraining(
-      std::move(set), tr("Merge %n state(s) of %1", nullptr, static_cast<int>(all.size())).arg(jointName()));
+      std::move(set),
+      tr("Merge %n state(s) of %1", nullptr, static_cast<int>(all.size())).arg(jointName()));
 }
 
 bool VocabularyDock::importVocabularies(const QString& path) {

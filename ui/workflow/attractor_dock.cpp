@@ -36,9 +36,8 @@ AttractorDock::AttractorDock(WorkflowController* controller, EditorDocument* doc
   layout->addWidget(view_, 1);
   setWidget(body);
 
-  connect(plane_, &QComboBox::currentIndexChanged, this, [this] {
-    view_->setProjection(static_cast<Projection>(plane_->currentData().toInt()));
-  });
+  connect(plane_, &QComboBox::currentIndexChanged, this,
+          [this] { view_->setProjection(static_cast<Projection>(plane_->currentData().toInt())); });
   connect(threeD_, &QCheckBox::toggled, view_, &AttractorView::setThreeD);
   auto follow = [controller, document, this] {
     if (document->activeClipIndex() == controller->shownVariationClip()) {

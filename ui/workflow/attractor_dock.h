@@ -18,7 +18,8 @@ class AttractorDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  AttractorDock(WorkflowController* controller, EditorDocument* document, QWidget* parent = nullptr);
+  AttractorDock(WorkflowController* controller, EditorDocument* document,
+                QWidget* parent = nullptr);
 
   AttractorView* view() { return view_; }
   QComboBox* planeBox() { return plane_; }

@@ -51,12 +51,13 @@ void BackgroundTask::start() {
         self, [self, fraction, name] { emit self->progressed(fraction, name); },
         Qt::QueuedConnection);
   };
-  connect(this, &BackgroundTask::progressed, dialog_, [this](double fraction, const QString& stage) {
-    if (!dialog_) return;
-    if (!stage.isEmpty()) dialog_->setLabelText(QString("%1 (%2)").arg(title_, stage));
-    // Last: a modal dialog's setValue processes events, and the job may finish in there.
-    dialog_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 999)));
-  });
+  connect(this, &BackgroundTask::progressed, dialog_,
+          [this](double fraction, const QString& stage) {
+            if (!dialog_) return;
+            if (!stage.isEmpty()) dialog_->setLabelText(QString("%1 (%2)").arg(title_, stage));
+            // Last: a modal dialog's setValue processes events, and the job may finish in there.
+            dialog_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 999)));
+          });
 
   auto* watcher = new QFutureWatcher<Outcome>(this);
   connect(watcher, &QFutureWatcher<Outcome>::finished, this, [this, watcher] {

@@ -15,8 +15,9 @@ namespace {
 
 QTableWidgetItem* number(double value, int decimals) {
   auto* item = new QTableWidgetItem;
-  item->setData(Qt::DisplayRole, decimals == 0 ? QVariant(static_cast<qlonglong>(std::llround(value)))
-                                               : QVariant(std::round(value * 100) / 100));
+  item->setData(Qt::DisplayRole, decimals == 0
+                                     ? QVariant(static_cast<qlonglong>(std::llround(value)))
+                                     : QVariant(std::round(value * 100) / 100));
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   return item;
 }
@@ -43,8 +44,8 @@ GrammarDock::GrammarDock(WorkflowController* controller, QWidget* parent)
   layout->addWidget(summary_);
   table_ = new QTableWidget(0, 6, body);
   table_->setObjectName("GrammarStats");
-  table_->setHorizontalHeaderLabels(
-      {tr("Joint"), tr("States"), tr("p95 error °"), tr("Max error °"), tr("Samples"), tr("Edges")});
+  table_->setHorizontalHeaderLabels({tr("Joint"), tr("States"), tr("p95 error °"),
+                                     tr("Max error °"), tr("Samples"), tr("Edges")});
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -61,8 +62,9 @@ void GrammarDock::showModel() {
   table_->setRowCount(0);
   const GrammarModel* model = controller_->session()->model();
   if (!model) {
-    summary_->setText(tr("No grammar yet. Mark the clips of one genre as training corpus in the "
-                         "corpus browser, then Train Grammar."));
+    summary_->setText(
+        tr("No grammar yet. Mark the clips of one genre as training corpus in the "
+           "corpus browser, then Train Grammar."));
     return;
   }
   int moving = 0;

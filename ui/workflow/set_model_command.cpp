@@ -10,8 +10,12 @@ SetModelCommand::SetModelCommand(WorkflowSession* session,
   setText(text);
 }
 
-void SetModelCommand::redo() { session_->setModel(model_); }
+void SetModelCommand::redo() {
+  session_->setModel(model_);
+}
 
-void SetModelCommand::undo() { session_->setModel(previous_); }
+void SetModelCommand::undo() {
+  session_->setModel(previous_);
+}
 
 }  // namespace chaoreo

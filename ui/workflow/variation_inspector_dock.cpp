@@ -87,7 +87,8 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
     const bool lorenz = system_->currentData().toString() == "lorenz";
     const std::array<double, 3> classic = lorenz ? std::array<double, 3>{10.0, 28.0, 8.0 / 3.0}
                                                  : std::array<double, 3>{0.398, 2.0, 4.0};
-    for (int i = 0; i < 3; ++i) abc_[static_cast<std::size_t>(i)]->setValue(classic[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 3; ++i)
+      abc_[static_cast<std::size_t>(i)]->setValue(classic[static_cast<std::size_t>(i)]);
   });
   connect(controller_->session(), &WorkflowSession::activeVariationChanged, this,
           &VariationInspectorDock::showActiveVariation);

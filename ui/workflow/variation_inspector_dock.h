@@ -26,7 +26,9 @@ class VariationInspectorDock : public QDockWidget {
   // The parameters the widgets show (what Generate uses).
   VariationParameters parameters() const;
   void showParameters(const VariationParameters& parameters);
-  QDoubleSpinBox* perturbationBox(int axis) { return perturbation_[static_cast<std::size_t>(axis)]; }
+  QDoubleSpinBox* perturbationBox(int axis) {
+    return perturbation_[static_cast<std::size_t>(axis)];
+  }
 
  private:
   void apply();

@@ -29,8 +29,8 @@ bool sameSkeleton(const Skeleton& a, const Skeleton& b) {
   return true;
 }
 
-QAction* makeAction(QObject* parent, const QString& text, const QString& icon,
-                    const QString& tip, const QKeySequence& shortcut = {}) {
+QAction* makeAction(QObject* parent, const QString& text, const QString& icon, const QString& tip,
+                    const QKeySequence& shortcut = {}) {
   auto* action = new QAction(icon.isEmpty() ? QIcon() : editorIcon(icon), text, parent);
   if (!shortcut.isEmpty()) action->setShortcut(shortcut);
   action->setToolTip(tip);
@@ -85,23 +85,23 @@ void WorkflowController::createActions() {
                               Qt::CTRL | Qt::Key_T);
   a.loadModel = makeAction(this, tr("&Load Grammar Model…"), "", tr("Open a trained model file"));
   a.saveModel = makeAction(this, tr("Sa&ve Grammar Model…"), "", tr("Save the trained model"));
-  a.generateVariation = makeAction(this, tr("&Generate Variation"), "",
-                                   tr("Make a chaotic variation of the shown clip"),
-                                   Qt::CTRL | Qt::Key_G);
-  a.selectJarring = makeAction(this, tr("Select &Jarring Transitions"), "",
-                               tr("Select every jarring transition not yet smoothed"),
-                               Qt::CTRL | Qt::Key_J);
+  a.generateVariation =
+      makeAction(this, tr("&Generate Variation"), "",
+                 tr("Make a chaotic variation of the shown clip"), Qt::CTRL | Qt::Key_G);
+  a.selectJarring =
+      makeAction(this, tr("Select &Jarring Transitions"), "",
+                 tr("Select every jarring transition not yet smoothed"), Qt::CTRL | Qt::Key_J);
   a.smooth = makeAction(this, tr("&Smooth Selected"), "",
                         tr("Search the grammar for in-between motion at the selected transitions"),
-                        Qt::CTRL | Qt::Key_E);
-  a.acceptFills = makeAction(this, tr("&Accept Smoothing"), "",
-                             tr("Keep the previewed fills"), Qt::CTRL | Qt::Key_Return);
+                        Qt::CTRL | Qt::Key_M);
+  a.acceptFills = makeAction(this, tr("&Accept Smoothing"), "", tr("Keep the previewed fills"),
+                             Qt::CTRL | Qt::Key_Return);
   a.rejectFills = makeAction(this, tr("&Reject Smoothing"), "",
                              tr("Throw the previewed fills away"), Qt::CTRL | Qt::Key_Backspace);
   connect(a.trainGrammar, &QAction::triggered, this, [this] { startTraining(); });
   connect(a.loadModel, &QAction::triggered, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(window_, tr("Load Grammar Model"), {},
-                                                      tr("Chaoreo grammar (*.model);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(
+        window_, tr("Load Grammar Model"), {}, tr("Chaoreo grammar (*.model);;All files (*)"));
     if (path.isEmpty()) return;
     try {
       loadModelFrom(path);
@@ -163,9 +163,10 @@ std::vector<int> WorkflowController::trainingClips(QStringList* skipped) const {
   std::size_t largest = 0;
   for (int candidate : marked) {
     const Skeleton& s = document_->clip(candidate).clip->skeleton;
-    const auto size = static_cast<std::size_t>(std::count_if(marked.begin(), marked.end(), [&](int i) {
-      return sameSkeleton(document_->clip(i).clip->skeleton, s);
-    }));
+    const auto size =
+        static_cast<std::size_t>(std::count_if(marked.begin(), marked.end(), [&](int i) {
+          return sameSkeleton(document_->clip(i).clip->skeleton, s);
+        }));
     if (size > largest || (size == largest && candidate == active)) {
       largest = size;
       reference = candidate;
@@ -214,7 +215,7 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
       });
   connect(task_.get(), &BackgroundTask::finished, this,
           [this, result, skipped, commandText, count = clips.size()](bool cancelled,
-                                                                      const QString& error) {
+                                                                     const QString& error) {
             updateActions();
             if (cancelled) {
               emit statusMessage(tr("Training cancelled; the model is unchanged"));
@@ -227,8 +228,7 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
               return;
             }
             modelPath_.clear();
-            document_->undoStack()->push(
-                new SetModelCommand(&session_, *result, commandText));
+            document_->undoStack()->push(new SetModelCommand(&session_, *result, commandText));
             QString message = tr("Trained on %n clip(s)", nullptr, static_cast<int>(count));
             if (!skipped.isEmpty()) {
               message += tr("; left out (other skeleton): %1").arg(skipped.join(", "));
@@ -296,8 +296,8 @@ void WorkflowController::showVariation() {
     for (const ProjectFill& fill : session_.previews()) {
       if (!overlapsFill(withPreview, fill.begin, fill.end)) insertFill(withPreview, fill);
     }
-    played = std::make_shared<const Clip>(playVariation(*session_.sourceClip(g.variation.sourceClip),
-                                                        withPreview));
+    played = std::make_shared<const Clip>(
+        playVariation(*session_.sourceClip(g.variation.sourceClip), withPreview));
   }
   Clip shown = *played;
   shown.name = g.variation.name;
@@ -366,7 +366,8 @@ bool WorkflowController::startSmoothing() {
           } catch (const Cancelled&) {
             throw;
           } catch (const std::exception& error) {
-            outcome->failures << tr("frame %1: %2").arg(transitions[i]).arg(QString::fromUtf8(error.what()));
+            outcome->failures
+                << tr("frame %1: %2").arg(transitions[i]).arg(QString::fromUtf8(error.what()));
           }
         }
         progress.report(1.0, "done");
@@ -425,7 +426,8 @@ void WorkflowController::showSourcePosture(int sourceFrame) {
   const std::vector<int>& order = session_.variation(active).variation.order;
   int best = -1;
   for (int f = 0; f < static_cast<int>(order.size()); ++f) {
-    if (best < 0 || std::abs(order[f] - sourceFrame) < std::abs(order[best] - sourceFrame)) best = f;
+    if (best < 0 || std::abs(order[f] - sourceFrame) < std::abs(order[best] - sourceFrame))
+      best = f;
   }
   if (best < 0) return;
   if (document_->activeClipIndex() != shownClip_) document_->setActiveClip(shownClip_);

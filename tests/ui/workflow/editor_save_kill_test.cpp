@@ -31,7 +31,8 @@ namespace {
 constexpr const char* kChildVariable = "CHAOREO_SAVE_KILL_CHILD";
 
 QString clipPath() {
-  return QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
+  return QString::fromStdString(
+      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
 }
 
 // The editor being killed: never returns.

@@ -15,17 +15,17 @@
 #include <QTest>
 #include <filesystem>
 
+#include "core/grammar/vocabulary_file.h"
 #include "core/io/text_file.h"
 #include "core/project/autosave.h"
 #include "core/project/project_file.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
-#include "core/grammar/vocabulary_file.h"
 #include "ui/document/project_session.h"
 #include "ui/graph/transition_graph_dock.h"
 #include "ui/graph/transition_graph_view.h"
-#include "ui/vocabulary/vocabulary_dock.h"
 #include "ui/main_window.h"
+#include "ui/vocabulary/vocabulary_dock.h"
 #include "ui/workflow/attractor_dock.h"
 #include "ui/workflow/attractor_view.h"
 #include "ui/workflow/background_task.h"
@@ -41,8 +41,9 @@ namespace {
 
 // Two short CMU salsa takes (one skeleton): quick to train, real dance.
 QStringList salsaClips() {
-  return {QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string()),
-          QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/61_01_scaled.bvh").string())};
+  return {
+      QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string()),
+      QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/61_01_scaled.bvh").string())};
 }
 
 void openAndWait(MainWindow& window, const QStringList& paths) {
@@ -153,7 +154,8 @@ class EditorWorkflowTest : public QObject {
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       std::vector<int> candidates;
       for (const ProjectTransition& t : v.transitions) {
-        if (t.index > 10 && t.index + 10 < static_cast<int>(v.order.size())) candidates.push_back(t.index);
+        if (t.index > 10 && t.index + 10 < static_cast<int>(v.order.size()))
+          candidates.push_back(t.index);
       }
       QVERIFY(candidates.size() >= 2);
       const int first = candidates[0];
@@ -261,7 +263,8 @@ class EditorWorkflowTest : public QObject {
     QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
     // Reject throws previews away without an edit.
     session->selectJarring();
-    std::vector<int> one = {session->selectedTransitions().at(session->selectedTransitions().size() / 2)};
+    std::vector<int> one = {
+        session->selectedTransitions().at(session->selectedTransitions().size() / 2)};
     session->setSelectedTransitions(one);
     QVERIFY(window.workflow()->startSmoothing());
     window.workflow()->waitForTask();
@@ -291,7 +294,8 @@ class EditorWorkflowTest : public QObject {
     const Clip& clip = *window.document()->activeClip()->clip;
     for (int frame : {0, 200, 400}) {
       window.document()->setCurrentFrame(frame);
-      QCOMPARE(graph->currentState(), session->model()->snap(joint, clip.motion.rotation(joint, frame)));
+      QCOMPARE(graph->currentState(),
+               session->model()->snap(joint, clip.motion.rotation(joint, frame)));
     }
 
     // Rename, delete, merge: each a retrained model, each undoable.
@@ -326,7 +330,8 @@ class EditorWorkflowTest : public QObject {
     stack->redo();
     const QString json = file("vocabulary.json");
     vocabulary->exportVocabularies(json);
-    QCOMPARE(loadVocabularies(json.toStdString()).at(name.toStdString()).label(1), std::string("passé"));
+    QCOMPARE(loadVocabularies(json.toStdString()).at(name.toStdString()).label(1),
+             std::string("passé"));
     stack->undo();
     QVERIFY(vocabulary->importVocabularies(json));
     window.workflow()->waitForTask();
@@ -363,11 +368,13 @@ class EditorWorkflowTest : public QObject {
     std::string newer = text;
     newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 99");
     writeFileAtomically(file("newer.chaoreo").toStdString(), newer);
-    for (const QString& bad : {file("truncated.chaoreo"), file("newer.chaoreo"), file("none.chaoreo")}) {
+    for (const QString& bad :
+         {file("truncated.chaoreo"), file("newer.chaoreo"), file("none.chaoreo")}) {
       prompts.errors.clear();
       QVERIFY(!window.project()->open(bad));
       QCOMPARE(prompts.errors.size(), 1);
-      QVERIFY2(prompts.errors[0].contains(QFileInfo(bad).fileName()), qPrintable(prompts.errors[0]));
+      QVERIFY2(prompts.errors[0].contains(QFileInfo(bad).fileName()),
+               qPrintable(prompts.errors[0]));
       QCOMPARE(window.project()->path(), good);
       QCOMPARE(window.workflow()->session()->variationCount(), 1);
       QCOMPARE(window.document()->clipCount(), 2);
@@ -416,7 +423,8 @@ class EditorWorkflowTest : public QObject {
       window.workflow()->generateVariation();  // an edit after the save...
       QVERIFY(!window.project()->autosaveNow().isEmpty());
       // ...and no clean close: the window goes without closeEvent, as in a crash.
-      QVERIFY(QFile::exists(QString::fromStdString(autosavePathBeside(project.toStdString()).string())));
+      QVERIFY(QFile::exists(
+          QString::fromStdString(autosavePathBeside(project.toStdString()).string())));
     }
     MainWindow window(MainWindow::Options{.useSettings = false});
     ScriptedPrompts prompts;
