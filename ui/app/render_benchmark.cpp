@@ -131,6 +131,7 @@ OffscreenResult timeOffscreenFrames(MainWindow& window, const QSize& size, int f
     result.milliseconds = timeFrames(frames, view, true, true);
     result.stats = renderer.lastStats();
     result.lastFrame = framebuffer.toImage();
+    framebuffer.bind();  // toImage() of a multisampled framebuffer leaves its resolve target bound
     // What each part costs: the same frames without it.
     const int partFrames = std::max(frames / 3, 10);
     ViewOptions noGhosts = view;
