@@ -290,10 +290,10 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
     const glm::vec4 jointColor(glm::mix(character.color, glm::vec3(0.95f), 0.55f), 1.0f);
     for (std::size_t j = 0; j < character.pose.joints.size(); ++j) {
       const bool highlighted = static_cast<int>(j) == character.highlightedJoint;
-      const float scale = j < character.pose.jointScale.size() ? character.pose.jointScale[j] : 1.0f;
+      const float scale =
+          j < character.pose.jointScale.size() ? character.pose.jointScale[j] : 1.0f;
       instances_.push_back(sphereInstance(
-          character.pose.joints[j],
-          h * BodyProportions::jointRadius * (highlighted ? 1.9f : scale),
+          character.pose.joints[j], h * BodyProportions::jointRadius * (highlighted ? 1.9f : scale),
           highlighted ? glm::vec4(kHighlight, 1.0f) : jointColor));
     }
   }
@@ -372,7 +372,8 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   if (scene.showGrid) drawGround(scene, viewProjection);
 
   instanceBuffer_.bind();
-  instanceBuffer_.allocate(instances_.data(), static_cast<int>(instances_.size() * sizeof(Instance)));
+  instanceBuffer_.allocate(instances_.data(),
+                           static_cast<int>(instances_.size() * sizeof(Instance)));
   capsuleBuffer_.bind();
   capsuleBuffer_.allocate(capsules_.data(),
                           static_cast<int>(capsules_.size() * sizeof(CapsuleInstance)));

@@ -1,5 +1,7 @@
 // A picked joint's label in the viewer: its name, and with a grammar model its vocabulary state
 // at the shown frame (the vocabulary's nearest state) and the angle to that state.
+#include "ui/viewer/viewer_widget.h"
+
 #include <QTest>
 #include <cmath>
 #include <memory>
@@ -10,7 +12,6 @@
 #include "tests/ui/gui_test_main.h"
 #include "ui/document/editor_document.h"
 #include "ui/viewer/joint_state_label.h"
-#include "ui/viewer/viewer_widget.h"
 
 using namespace chaoreo;
 
@@ -119,7 +120,8 @@ class ViewerWidgetTest : public QObject {
     bool orange = false;
     for (int dy = -4; dy <= 4 && !orange; ++dy) {
       for (int dx = -4; dx <= 4 && !orange; ++dx) {
-        const QColor c = image.pixelColor(static_cast<int>(hip.x) + dx, static_cast<int>(hip.y) + dy);
+        const QColor c =
+            image.pixelColor(static_cast<int>(hip.x) + dx, static_cast<int>(hip.y) + dy);
         orange = c.red() > c.blue() + 40;
       }
     }

@@ -70,7 +70,8 @@ std::vector<double> timeWindowFrames(MainWindow& window, int frames) {
     while (swaps == before && clock.elapsed() < 5000) {
       QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
     }
-    if (i >= kWarmupFrames) milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+    if (i >= kWarmupFrames)
+      milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
   }
   QObject::disconnect(connection);
   return milliseconds;
@@ -124,7 +125,8 @@ OffscreenResult timeOffscreenFrames(MainWindow& window, const QSize& size, int f
         scene.showShadows = scene.showShadows && shadows;
         renderer.render(scene, camera, glm::ivec2(size.width(), size.height()));
         context.extraFunctions()->glFinish();  // count the rasterisation, not just the commands
-        if (i >= kWarmupFrames) milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
+        if (i >= kWarmupFrames)
+          milliseconds.push_back(static_cast<double>(clock.nsecsElapsed()) * 1e-6);
       }
       return milliseconds;
     };
@@ -138,10 +140,14 @@ OffscreenResult timeOffscreenFrames(MainWindow& window, const QSize& size, int f
     noGhosts.onionSkins = false;
     ViewOptions noTrail = view;
     noTrail.showTrail = false;
-    result.parts.push_back({"without onion skins", summarize(timeFrames(partFrames, noGhosts, true, true)).median});
-    result.parts.push_back({"without ground grid", summarize(timeFrames(partFrames, view, false, true)).median});
-    result.parts.push_back({"without shadows", summarize(timeFrames(partFrames, view, true, false)).median});
-    result.parts.push_back({"without trails", summarize(timeFrames(partFrames, noTrail, true, true)).median});
+    result.parts.push_back(
+        {"without onion skins", summarize(timeFrames(partFrames, noGhosts, true, true)).median});
+    result.parts.push_back(
+        {"without ground grid", summarize(timeFrames(partFrames, view, false, true)).median});
+    result.parts.push_back(
+        {"without shadows", summarize(timeFrames(partFrames, view, true, false)).median});
+    result.parts.push_back(
+        {"without trails", summarize(timeFrames(partFrames, noTrail, true, true)).median});
     framebuffer.release();
   }  // the renderer and the framebuffer are destroyed while their context is current
   context.doneCurrent();

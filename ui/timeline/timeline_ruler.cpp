@@ -15,9 +15,9 @@
 namespace chaoreo {
 namespace {
 
-constexpr int kMargin = 14;        // the first and last frame sit this far from the edges
-constexpr int kHandleRow = 12;     // top strip where the in/out handles are grabbed
-constexpr int kCountRow = 20;      // height of the dance-count row
+constexpr int kMargin = 14;     // the first and last frame sit this far from the edges
+constexpr int kHandleRow = 12;  // top strip where the in/out handles are grabbed
+constexpr int kCountRow = 20;   // height of the dance-count row
 const QColor kBackground(38, 40, 44);
 const QColor kRangeFill(70, 110, 160, 70);
 const QColor kTick(120, 124, 132);
@@ -47,11 +47,14 @@ TimelineRuler::TimelineRuler(EditorDocument* document, QWidget* parent)
   connect(document_, &EditorDocument::playRangeChanged, this, repaint);
   connect(document_, &EditorDocument::markersChanged, this, repaint);
   connect(document_, &EditorDocument::activeClipChanged, this, repaint);
-  setToolTip(tr("Drag to scrub. Drag the triangles to set the in/out range.\n"
-                "Right-click to add markers or set the range."));
+  setToolTip(
+      tr("Drag to scrub. Drag the triangles to set the in/out range.\n"
+         "Right-click to add markers or set the range."));
 }
 
-QSize TimelineRuler::sizeHint() const { return {800, minimumSizeHint().height()}; }
+QSize TimelineRuler::sizeHint() const {
+  return {800, minimumSizeHint().height()};
+}
 
 QSize TimelineRuler::minimumSizeHint() const {
   return {200, kHandleRow + 46 + (showCounts_ ? kCountRow : 0)};
@@ -188,7 +191,8 @@ void TimelineRuler::paintCounts(QPainter& painter, const QRect& area) {
     const int count = beat % 8 + 1;
     const bool downbeat = count == 1;
     painter.setPen(downbeat ? QColor(250, 170, 90) : QColor(150, 140, 120));
-    painter.drawLine(QPointF(x, area.top()), QPointF(x, area.top() + (downbeat ? area.height() : 5)));
+    painter.drawLine(QPointF(x, area.top()),
+                     QPointF(x, area.top() + (downbeat ? area.height() : 5)));
     if (downbeat || labelEveryBeat) {
       // The first count of each eight also says which eight it is ("1 · 3" = count 1 of eight 3).
       const QString text = downbeat ? QString("1·%1").arg(beat / 8 + 1) : QString::number(count);
@@ -205,11 +209,13 @@ void TimelineRuler::paintMarkers(QPainter& painter, const QRect& area) {
     painter.drawLine(QPointF(x, area.top() + metrics.height() * 2 + 6), QPointF(x, area.bottom()));
     QPainterPath flag;
     const double top = area.top() + metrics.height() * 2 + 6;
-    flag.addRoundedRect(QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2), 2, 2);
+    flag.addRoundedRect(
+        QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2), 2, 2);
     painter.fillPath(flag, kMarker);
     painter.setPen(QColor(30, 30, 30));
-    painter.drawText(QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2),
-                     Qt::AlignCenter, marker.label);
+    painter.drawText(
+        QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2),
+        Qt::AlignCenter, marker.label);
   }
 }
 
@@ -266,7 +272,8 @@ void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
     if (ok) document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {frame, label}));
   });
   if (marker >= 0) {
-    menu.addAction(tr("Remove Marker \"%1\"").arg(document_->markers()[static_cast<std::size_t>(marker)].label),
+    menu.addAction(tr("Remove Marker \"%1\"")
+                       .arg(document_->markers()[static_cast<std::size_t>(marker)].label),
                    this, [this, marker] {
                      document_->undoStack()->push(new AddRemoveMarkerCommand(document_, marker));
                    });

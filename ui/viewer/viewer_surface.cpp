@@ -27,16 +27,28 @@ bool ViewerSurface::event(QEvent* event) {
   return QOpenGLWindow::event(event);
 }
 
-void ViewerSurface::initializeGL() { viewer_->initializeGl(); }
+void ViewerSurface::initializeGL() {
+  viewer_->initializeGl();
+}
 
-void ViewerSurface::paintGL() { viewer_->paintGl(); }
+void ViewerSurface::paintGL() {
+  viewer_->paintGl();
+}
 
-void ViewerSurface::mousePressEvent(QMouseEvent* event) { viewer_->pressAt(event); }
+void ViewerSurface::mousePressEvent(QMouseEvent* event) {
+  viewer_->pressAt(event);
+}
 
-void ViewerSurface::mouseMoveEvent(QMouseEvent* event) { viewer_->dragTo(event); }
+void ViewerSurface::mouseMoveEvent(QMouseEvent* event) {
+  viewer_->dragTo(event);
+}
 
-void ViewerSurface::mouseReleaseEvent(QMouseEvent* event) { viewer_->releaseAt(event); }
+void ViewerSurface::mouseReleaseEvent(QMouseEvent* event) {
+  viewer_->releaseAt(event);
+}
 
-void ViewerSurface::wheelEvent(QWheelEvent* event) { viewer_->zoomByWheel(event); }
+void ViewerSurface::wheelEvent(QWheelEvent* event) {
+  viewer_->zoomByWheel(event);
+}
 
 }  // namespace chaoreo

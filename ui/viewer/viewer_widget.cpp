@@ -46,7 +46,9 @@ ViewerWidget::ViewerWidget(EditorDocument* document, QWidget* parent)
   });
 }
 
-ViewerWidget::~ViewerWidget() { releaseGl(); }
+ViewerWidget::~ViewerWidget() {
+  releaseGl();
+}
 
 void ViewerWidget::releaseGl() {
   if (!renderer_) return;
@@ -55,7 +57,9 @@ void ViewerWidget::releaseGl() {
   surface_->doneCurrent();
 }
 
-void ViewerWidget::redraw() { surface_->redrawSoon(); }
+void ViewerWidget::redraw() {
+  surface_->redrawSoon();
+}
 
 void ViewerWidget::setOptions(const ViewOptions& options) {
   if (options == options_) return;
@@ -131,8 +135,9 @@ void ViewerWidget::frameCharacters() {
 
 void ViewerWidget::initializeGl() {
   QOpenGLContext* context = surface_->context();
-  connect(context, &QOpenGLContext::aboutToBeDestroyed, this, [this] { releaseGl(); },
-          Qt::DirectConnection);
+  connect(
+      context, &QOpenGLContext::aboutToBeDestroyed, this, [this] { releaseGl(); },
+      Qt::DirectConnection);
   const QSurfaceFormat format = context->format();
   rendererName_ = QString::fromLatin1(
       reinterpret_cast<const char*>(context->functions()->glGetString(GL_RENDERER)));
@@ -253,8 +258,9 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
                      .arg(std::max(document_->frameCount() - 1, 0))
                      .arg(seconds, 0, 'f', 2);
   if (document_->compareClipIndex() >= 0) {
-    line += tr("   ·   beside: %1")
-                .arg(QString::fromStdString(document_->clip(document_->compareClipIndex()).clip->name));
+    line +=
+        tr("   ·   beside: %1")
+            .arg(QString::fromStdString(document_->clip(document_->compareClipIndex()).clip->name));
   }
   QFont titleFont = font;
   titleFont.setPointSizeF(font.pointSizeF() * 1.2);
@@ -275,11 +281,14 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
   }
 
   // The picked joint's name, on a label beside it.
-  if (selection_.character >= 0 && selection_.character < static_cast<int>(lastScene_.characters.size())) {
-    const auto& joints = lastScene_.characters[static_cast<std::size_t>(selection_.character)].pose.joints;
+  if (selection_.character >= 0 &&
+      selection_.character < static_cast<int>(lastScene_.characters.size())) {
+    const auto& joints =
+        lastScene_.characters[static_cast<std::size_t>(selection_.character)].pose.joints;
     const int shownClip =
         selection_.character == 0 ? document_->activeClipIndex() : document_->compareClipIndex();
-    if (selection_.joint >= 0 && selection_.joint < static_cast<int>(joints.size()) && shownClip >= 0) {
+    if (selection_.joint >= 0 && selection_.joint < static_cast<int>(joints.size()) &&
+        shownClip >= 0) {
       const glm::vec3 at =
           camera_.project(joints[static_cast<std::size_t>(selection_.joint)], {width(), height()});
       const QString name = selectionLabel();
@@ -298,10 +307,18 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
   }
 }
 
-void ViewerWidget::mousePressEvent(QMouseEvent* event) { pressAt(event); }
-void ViewerWidget::mouseMoveEvent(QMouseEvent* event) { dragTo(event); }
-void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) { releaseAt(event); }
-void ViewerWidget::wheelEvent(QWheelEvent* event) { zoomByWheel(event); }
+void ViewerWidget::mousePressEvent(QMouseEvent* event) {
+  pressAt(event);
+}
+void ViewerWidget::mouseMoveEvent(QMouseEvent* event) {
+  dragTo(event);
+}
+void ViewerWidget::mouseReleaseEvent(QMouseEvent* event) {
+  releaseAt(event);
+}
+void ViewerWidget::wheelEvent(QWheelEvent* event) {
+  zoomByWheel(event);
+}
 
 void ViewerWidget::pressAt(QMouseEvent* event) {
   pressPosition_ = lastMouse_ = event->position().toPoint();
@@ -314,8 +331,9 @@ void ViewerWidget::dragTo(QMouseEvent* event) {
   const QPoint delta = position - lastMouse_;
   lastMouse_ = position;
   if ((position - pressPosition_).manhattanLength() > 3) dragged_ = true;
-  const bool pan = (event->buttons() & Qt::MiddleButton) ||
-                   ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+  const bool pan =
+      (event->buttons() & Qt::MiddleButton) ||
+      ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
   if (pan) {
     camera_.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), height());
   } else if (event->buttons() & Qt::LeftButton) {
@@ -352,8 +370,12 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
     case Qt::Key_Up:
     case Qt::Key_Down: {
       if (!ctrl) return QWidget::keyPressEvent(event);
-      const float x = event->key() == Qt::Key_Left ? -1.0f : event->key() == Qt::Key_Right ? 1.0f : 0.0f;
-      const float y = event->key() == Qt::Key_Up ? -1.0f : event->key() == Qt::Key_Down ? 1.0f : 0.0f;
+      const float x = event->key() == Qt::Key_Left    ? -1.0f
+                      : event->key() == Qt::Key_Right ? 1.0f
+                                                      : 0.0f;
+      const float y = event->key() == Qt::Key_Up     ? -1.0f
+                      : event->key() == Qt::Key_Down ? 1.0f
+                                                     : 0.0f;
       if (shift) {
         camera_.pan(-x * panStep, -y * panStep, height());
       } else {
