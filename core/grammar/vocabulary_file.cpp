@@ -51,6 +51,10 @@ VocabularySet loadVocabularies(const std::filesystem::path& path) {
     const int line = 1 + static_cast<int>(std::count(
                              text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
     throw FileError(file, line, fmt::format("bad JSON: {}", e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // A number beyond a double (1e999) is out_of_range, not parse_error (fuzz finding in the
+    // project loader; the same parser is used here).
+    throw FileError(file, 0, fmt::format("bad JSON: {}", e.what()));
   }
   if (!doc.is_object() || doc.value("format", "") != kFormat) {
     throw FileError(file, 0,

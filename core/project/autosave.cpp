@@ -122,6 +122,8 @@ RecoveryCandidate readAutosave(const fs::path& autosavePath) {
     document = json::parse(text);
   } catch (const json::parse_error& e) {
     throw FileError(autosavePath.string(), 0, std::string("corrupt autosave: ") + e.what());
+  } catch (const json::exception& e) {  // e.g. a number beyond a double: out_of_range
+    throw FileError(autosavePath.string(), 0, std::string("corrupt autosave: ") + e.what());
   }
   auto info = document.is_object() ? document.find("autosave") : document.end();
   if (info == document.end() || !info->is_object() || !info->contains("projectPath") ||

@@ -208,6 +208,8 @@ VariationRecord loadVariationRecord(const std::filesystem::path& path) {
         1 + static_cast<int>(std::count(
                 contents.begin(), contents.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
     throw FileError(path.string(), line, "not valid JSON");
+  } catch (const json::exception& e) {  // e.g. a number beyond a double: out_of_range
+    throw FileError(path.string(), 0, std::string("not valid JSON: ") + e.what());
   }
   try {
     return variationFromJson(document);

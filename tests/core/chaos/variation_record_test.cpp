@@ -90,6 +90,9 @@ TEST(VariationRecord, BadFilesNameTheProblem) {
   nlohmann::json future = j;
   future["version"] = 99;
   expectProblem(future, "version 99");
+  // A number beyond a double is nlohmann's out_of_range, not parse_error.
+  writeFileAtomically(path, R"({"format": "chaoreo-variation", "version": 1e999})");
+  EXPECT_THROW(loadVariationRecord(path), FileError);
   std::filesystem::remove(path);
   EXPECT_THROW(loadVariationRecord(scratch("missing.json")), FileError);
 }

@@ -163,6 +163,9 @@ TEST_F(ModelFileTest, VocabularyJsonRoundTripsWithLabels) {
   } catch (const FileError& e) {
     EXPECT_EQ(e.line(), 3);
   }
+  // A number beyond a double is nlohmann's out_of_range, not parse_error: still a FileError.
+  writeFileAtomically(file, R"({"format": "chaoreo-vocabulary", "version": 1e999})");
+  EXPECT_THROW(loadVocabularies(file), FileError);
 }
 
 }  // namespace

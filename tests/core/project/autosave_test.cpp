@@ -93,6 +93,10 @@ TEST_F(AutosaveTest, CorruptAutosaveIsNotOffered) {
   writeFileAtomically(autosavePathBeside(projectPath_), "{\"format\": \"chaoreo-proj");
   EXPECT_FALSE(findRecovery(projectPath_).has_value());
   EXPECT_THROW(readAutosave(autosavePathBeside(projectPath_)), FileError);
+  // A number beyond a double is nlohmann's out_of_range, not parse_error.
+  writeFileAtomically(autosavePathBeside(projectPath_), R"({"autosave": {"savedAt": 1e999}})");
+  EXPECT_FALSE(findRecovery(projectPath_).has_value());
+  EXPECT_THROW(readAutosave(autosavePathBeside(projectPath_)), FileError);
 }
 
 TEST_F(AutosaveTest, DiscardRemovesTheAutosave) {
