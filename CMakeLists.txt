@@ -27,7 +27,9 @@ if(CHAOREO_BUILD_FUZZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(CHAOREO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # Unoptimised, with line tables only (-g1): full debug info of the Eigen-heavy sources made
+  # this build half again slower, and reports need only file:line.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

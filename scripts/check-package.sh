@@ -17,7 +17,8 @@ test -x /usr/bin/chaoreo && test -x /usr/bin/chaoreo-cli
 test -f /usr/share/applications/io.github.chaoreo.Chaoreo.desktop
 test -f /usr/share/metainfo/io.github.chaoreo.Chaoreo.metainfo.xml
 test -f /usr/share/icons/hicolor/scalable/apps/chaoreo.svg
-man -w chaoreo-cli >/dev/null
+test -f /usr/share/man/man1/chaoreo-cli.1
+test -f /usr/share/mime/packages/chaoreo.xml
 /usr/bin/chaoreo-cli --version
 QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" \
   /usr/bin/chaoreo --smoke-test

@@ -11,6 +11,7 @@ packages=(
   libcli11-dev libfmt-dev libfast-float-dev libassimp-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri assimp-testmodels clang
+  dpkg-dev file  # cpack -G DEB (dpkg-shlibdeps) in scripts/check-package.sh
 )
 if [ "${CHAOREO_WITH_CHECKERS:-0}" = 1 ]; then
   # External judges used by the conformance scripts (tests/external): Node for gltf-validator and three.js.
