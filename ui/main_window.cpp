@@ -516,7 +516,8 @@ void MainWindow::showOpenDialog() {
   QString folder;
   if (!recentFiles_.isEmpty()) folder = QFileInfo(recentFiles_.front()).absolutePath();
   const QStringList paths = QFileDialog::getOpenFileNames(
-      this, tr("Open Motion"), folder, tr("BVH motion capture (*.bvh);;All files (*)"));
+      this, tr("Open Motion"), folder, tr("Motion (*.bvh *.gltf *.glb *.fbx *.dae);;BVH motion capture (*.bvh);;"
+         "glTF, FBX, COLLADA through Assimp (*.gltf *.glb *.fbx *.dae);;All files (*)"));
   openFiles(paths);
 }
 

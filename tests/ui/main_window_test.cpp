@@ -10,6 +10,8 @@
 #include <QUrl>
 #include <glm/geometric.hpp>
 
+#include "core/io/bvh_import.h"
+#include "core/io/export_clip.h"
 #include "core/motion/forward_kinematics.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
@@ -217,6 +219,31 @@ class MainWindowTest : public QObject {
     window.document()->setCurrentFrame(300);
     QVERIFY(viewerPainted(window));
     QCOMPARE(window.viewer()->lastDrawnScene().characters.size(), std::size_t{1});
+  }
+
+  void glbOpensThroughAssimp() {
+    // A GLB the editor itself exported (issue 8: other formats through Assimp), opened as a user
+    // opens any file: the same frames, and the same pose at a frame.
+    QTemporaryDir dir;
+    const Clip source = loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh"));
+    ExportOptions options;
+    options.range = ExportFrameRange{0, 120};
+    const QString glb = dir.filePath("take.glb");
+    exportClip(source, glb.toStdString(), options);
+
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    openAndWait(window, {glb});
+    QCOMPARE(window.document()->clipCount(), 1);
+    const Clip& opened = *window.document()->activeClip()->clip;
+    QCOMPARE(opened.motion.frameCount(), 120);
+    const WorldPose expected =
+        forwardKinematics(source.skeleton, source.motion.posture(source.skeleton, 60));
+    const WorldPose actual = forwardKinematics(opened.skeleton, opened.motion.posture(opened.skeleton, 60));
+    const auto head = opened.skeleton.findJoint("head");
+    QVERIFY(head.has_value());
+    const auto sourceHead = source.skeleton.findJoint("head");
+    const double gap = (expected.jointPositions[*sourceHead] - actual.jointPositions[*head]).norm();
+    QVERIFY2(gap < 1e-4 * source.skeleton.restHeight(), qPrintable(QString::number(gap)));
   }
 
   void missingFileIsReportedToo() {

@@ -5,7 +5,7 @@
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrentRun>
 
-#include "core/io/bvh_import.h"
+#include "core/io/clip_loader.h"
 #include "core/io/file_error.h"
 
 namespace chaoreo {
@@ -39,7 +39,7 @@ bool ClipLoader::load(const QStringList& paths) {
       LoadedClip loaded;
       try {
         if (!QFileInfo(path).isFile()) throw FileError(path.toStdString(), 0, "no such file");
-        loaded = makeLoadedClip(loadBvh(path.toStdString()));
+        loaded = makeLoadedClip(loadClip(path.toStdString()));  // BVH, or Assimp by extension
       } catch (const std::exception& e) {
         // Anything a reader throws (FileError, bad_alloc on absurd sizes) becomes a message.
         error = QString::fromStdString(e.what());

@@ -1,5 +1,6 @@
 #pragma once
-// Reads BVH files on a worker thread so the window never freezes, reporting each file as it
+// Reads motion files (BVH; glTF/GLB, FBX, DAE through Assimp) on a worker thread so the
+// window never freezes, reporting each file as it
 // finishes. One batch at a time; cancel() stops before the next file (a single file being
 // parsed runs to its end, which takes well under a second even for the largest captures).
 
