@@ -25,6 +25,7 @@
 #include "core/search/body_state_search.h"
 #include "core/util/progress.h"
 #include "tests/support/corpus.h"
+#include "tests/support/genre_corpus.h"
 
 namespace {
 
@@ -89,21 +90,13 @@ void measure(benchmark::State& state, const std::vector<int>& delaysMs,
   state.counters["finished_first"] = finishedFirst;
 }
 
-Corpus loadGenre(const std::string& folder) {
-  std::vector<Clip> clips;
-  for (const auto& path : testing::corpusBvhFiles()) {
-    if (path.parent_path().filename() == folder) clips.push_back(loadBvh(path));
-  }
-  return Corpus(std::move(clips));
-}
-
 const Corpus& salsa() {
-  static const Corpus corpus = loadGenre("cmu-salsa-beemsoft");
+  static const Corpus corpus = testing::loadGenreCorpus("cmu-salsa-beemsoft");
   return corpus;
 }
 
 const Corpus& modernDance() {
-  static const Corpus corpus = loadGenre("cmu-modern-dance-iclone");
+  static const Corpus corpus = testing::loadGenreCorpus("cmu-modern-dance-iclone");
   return corpus;
 }
 

@@ -9,25 +9,18 @@
 #include "core/grammar/training_job.h"
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
+#include "tests/support/genre_corpus.h"
 
 namespace {
 
 using namespace chaoreo;
 
-Corpus loadGenre(const std::string& folder) {
-  std::vector<Clip> clips;
-  for (const auto& path : testing::corpusBvhFiles()) {
-    if (path.parent_path().filename() == folder) clips.push_back(loadBvh(path));
-  }
-  return Corpus(std::move(clips));
-}
-
 const Corpus& salsa() {
-  static const Corpus corpus = loadGenre("cmu-salsa-beemsoft");
+  static const Corpus corpus = testing::loadGenreCorpus("cmu-salsa-beemsoft");
   return corpus;
 }
 const Corpus& modernDance() {
-  static const Corpus corpus = loadGenre("cmu-modern-dance-iclone");
+  static const Corpus corpus = testing::loadGenreCorpus("cmu-modern-dance-iclone");
   return corpus;
 }
 
