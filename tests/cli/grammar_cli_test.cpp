@@ -73,7 +73,9 @@ TEST_F(GrammarCliTest, TrainPrintsPerJointFiguresAndGraphExportsThem) {
       runCli("train " + salsa("60_10_scaled.bvh") + " -o " + (dir_ / "plain.model").string() +
              " --error-deg 10 --seed 3 --bridge-mass 0 --json");
   ASSERT_EQ(plain.status, 0) << plain.out;
-  for (const auto& j : nlohmann::json::parse(plain.out)["joints"]) {
+  // Kept in a variable: a range-for over a member of a temporary reads freed memory (ASan).
+  const nlohmann::json plainDoc = nlohmann::json::parse(plain.out);
+  for (const auto& j : plainDoc["joints"]) {
     if (j["modelled"].get<bool>()) {
       EXPECT_EQ(j["bridges"].get<long long>(), 0) << j.dump();
     }
