@@ -24,17 +24,7 @@ using testing::corpusFile;
 using testing::exportOptions;
 using testing::worldPositionGap;
 
-class ExportClipTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chaoreo_export_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using ExportClipTest = testing::ExportTestFolder;
 
 Clip salsa() {
   return loadBvh(corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh"));

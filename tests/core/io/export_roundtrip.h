@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include "core/io/export_options.h"
@@ -21,6 +22,21 @@ ExportOptions exportOptions(Set set) {
   set(options);
   return options;
 }
+
+// A fresh folder per test under the temporary directory, removed afterwards: where export
+// tests write their files.
+class ExportTestFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("chaoreo_export_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
 
 struct PositionGap {
   double worst = 0.0;  // in the expected clip's units

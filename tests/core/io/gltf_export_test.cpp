@@ -24,17 +24,7 @@ using testing::corpusFile;
 using testing::exportOptions;
 using testing::worldPositionGap;
 
-class GltfExportTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("chaoreo_gltf_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+using GltfExportTest = testing::ExportTestFolder;
 
 // The first `frames` frames (or all, if the take is shorter) of a shared dance clip.
 Clip firstFrames(const char* file, int frames) {
