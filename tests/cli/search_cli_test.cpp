@@ -7,6 +7,9 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <string>
+
+#include <unistd.h>
 
 #include "tests/support/corpus.h"
 #include "tests/support/run_command.h"
@@ -24,7 +27,11 @@ class InterpolateCli : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     clip_ = testing::corpusFile("parser-cases/test_mocapbank_lf.bvh").string();
-    model_ = (std::filesystem::temp_directory_path() / "chaoreo-search-cli.model").string();
+    // ctest runs each test in its own process, in parallel: the model is per process, or one
+    // test's TearDownTestSuite deletes it while another test still reads it.
+    model_ = (std::filesystem::temp_directory_path() /
+              ("chaoreo-search-cli-" + std::to_string(::getpid()) + ".model"))
+                 .string();
     const auto r = runCommand(cli() + " train " + shellQuote(clip_) + " -o " + shellQuote(model_));
     ASSERT_EQ(r.exitCode, 0) << r.err;
   }
