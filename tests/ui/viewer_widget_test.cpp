@@ -12,6 +12,7 @@
 #include "tests/ui/gui_test_main.h"
 #include "ui/document/editor_document.h"
 #include "ui/viewer/joint_state_label.h"
+#include "ui/viewer/scene_builder.h"
 
 using namespace chaoreo;
 
@@ -101,6 +102,32 @@ class ViewerWidgetTest : public QObject {
     QCOMPARE(viewer.selectionLabel(), QString("rForeArm"));
     viewer.select({});
     QCOMPARE(viewer.selectionLabel(), QString());
+  }
+
+  void eachFrameChangeIsDrawnOnce() {
+    // Qt 6.4 paints on every UpdateRequest: an extra request per frame drew every frame twice
+    // and halved the playback rate under llvmpipe.
+    EditorDocument document;
+    document.addClip(makeLoadedClip(Clip(*clip_)));
+    document.setActiveClip(0);
+    ViewerWidget viewer(&document);
+    viewer.resize(640, 400);
+    viewer.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&viewer));
+    QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() > 0; }, 5000));
+    QTest::qWait(100);  // let the paints of showing the window settle
+    const int before = viewer.paintCount();
+    constexpr int kFrames = 10;
+    for (int i = 1; i <= kFrames; ++i) {
+      document.setCurrentFrame(i);
+      QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() >= before + i; }, 5000));
+    }
+    QTest::qWait(100);  // any late duplicate request would paint within the platform's 5 ms
+    QCOMPARE(viewer.paintCount(), before + kFrames);
+    // And the last drawn picture is the current frame's.
+    const RenderScene current = buildScene(document, viewer.options());
+    QCOMPARE(viewer.lastDrawnScene().characters.at(0).pose.joints.at(0),
+             current.characters.at(0).pose.joints.at(0));
   }
 
   void grabShowsTheDrawnCharacter() {

@@ -14,16 +14,23 @@ ViewerSurface::ViewerSurface(ViewerWidget* viewer)
 }
 
 void ViewerSurface::redrawSoon() {
+  redrawWanted_ = true;
   update();
   if (redrawPosted_) return;
   redrawPosted_ = true;
-  // A posted UpdateRequest paints the dirty window at once; the one update() scheduled
-  // finds nothing left to paint.
+  // A posted UpdateRequest paints at once, without waiting for the platform's update timer.
   QCoreApplication::postEvent(this, new QEvent(QEvent::UpdateRequest), Qt::LowEventPriority);
 }
 
 bool ViewerSurface::event(QEvent* event) {
-  if (event->type() == QEvent::UpdateRequest) redrawPosted_ = false;
+  if (event->type() == QEvent::UpdateRequest) {
+    redrawPosted_ = false;
+    // Qt 6.4 paints on every UpdateRequest, dirty or not, so the request update() scheduled
+    // would draw the same frame a second time after the posted one: that doubled the cost
+    // of every frame. A request that arrives when nothing changed since the last paint is
+    // dropped.
+    if (!redrawWanted_) return true;
+  }
   return QOpenGLWindow::event(event);
 }
 
@@ -32,6 +39,7 @@ void ViewerSurface::initializeGL() {
 }
 
 void ViewerSurface::paintGL() {
+  redrawWanted_ = false;
   viewer_->paintGl();
 }
 

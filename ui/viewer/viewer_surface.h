@@ -32,6 +32,7 @@ class ViewerSurface : public QOpenGLWindow {
  private:
   ViewerWidget* viewer_;
   bool redrawPosted_ = false;
+  bool redrawWanted_ = false;  // cleared by each paint: a later UpdateRequest has nothing new
 };
 
 }  // namespace chaoreo
