@@ -74,22 +74,49 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
   setWidget(body);
 
   showParameters(controller_->parameters());
-  auto changed = [this] { apply(); };
-  connect(system_, &QComboBox::currentIndexChanged, this, changed);
-  connect(mapping_, &QComboBox::currentIndexChanged, this, changed);
-  connect(length_, &QSpinBox::valueChanged, this, changed);
-  connect(threshold_, &QDoubleSpinBox::valueChanged, this, changed);
-  for (const auto* group : {&abc_, &initial_, &perturbation_}) {
-    for (QDoubleSpinBox* box : *group) connect(box, &QDoubleSpinBox::valueChanged, this, changed);
+  // Each user edit is one undo step that changes only its own field (the others keep their
+  // exact values, not the boxes' rounded ones).
+  auto edit = [this](const QString& field, auto change) {
+    return [this, field, change] {
+      if (showing_) return;
+      VariationParameters p = controller_->parameters();
+      change(p);
+      controller_->editParameters(p, field);
+    };
+  };
+  // Picking a system also picks its classic a, b, c, so the flow is chaotic: one step.
+  connect(system_, &QComboBox::activated, this, edit(tr("system"), [this](VariationParameters& p) {
+            p.system = system_->currentData().toString().toStdString();
+            p.systemParameters = p.system == "lorenz" ? std::array<double, 3>{10.0, 28.0, 8.0 / 3.0}
+                                                      : std::array<double, 3>{0.398, 2.0, 4.0};
+          }));
+  connect(mapping_, &QComboBox::activated, this, edit(tr("mapping"), [this](VariationParameters& p) {
+            p.mapping = mapping_->currentData().toString().toStdString();
+          }));
+  connect(length_, &QSpinBox::valueChanged, this, edit(tr("length"), [this](VariationParameters& p) {
+            p.length = length_->value() > 0 ? std::optional<int>(length_->value()) : std::nullopt;
+          }));
+  connect(threshold_, &QDoubleSpinBox::valueChanged, this,
+          edit(tr("jarring threshold"),
+               [this](VariationParameters& p) { p.jarringThreshold = threshold_->value(); }));
+  for (int i = 0; i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const QString axis = QString(QChar("xyz"[i]));
+    connect(abc_[k], &QDoubleSpinBox::valueChanged, this,
+            edit(QString(QChar("abc"[i])),
+                 [this, k](VariationParameters& p) { p.systemParameters[k] = abc_[k]->value(); }));
+    connect(initial_[k], &QDoubleSpinBox::valueChanged, this,
+            edit(tr("initial %1").arg(axis), [this, i, k](VariationParameters& p) {
+              p.initialCondition[i] = initial_[k]->value();
+            }));
+    connect(perturbation_[k], &QDoubleSpinBox::valueChanged, this,
+            edit(tr("perturbation %1").arg(axis), [this, i, k](VariationParameters& p) {
+              p.perturbation[i] = perturbation_[k]->value();
+            }));
   }
-  // The classic parameters of the chosen system, so switching system gives a chaotic flow.
-  connect(system_, &QComboBox::activated, this, [this] {
-    const bool lorenz = system_->currentData().toString() == "lorenz";
-    const std::array<double, 3> classic = lorenz ? std::array<double, 3>{10.0, 28.0, 8.0 / 3.0}
-                                                 : std::array<double, 3>{0.398, 2.0, 4.0};
-    for (int i = 0; i < 3; ++i)
-      abc_[static_cast<std::size_t>(i)]->setValue(classic[static_cast<std::size_t>(i)]);
-  });
+  // Undo, redo and a shown variation change the parameters: the boxes follow.
+  connect(controller_, &WorkflowController::parametersChanged, this,
+          [this] { showParameters(controller_->parameters()); });
   connect(controller_->session(), &WorkflowSession::activeVariationChanged, this,
           &VariationInspectorDock::showActiveVariation);
   connect(controller_->session(), &WorkflowSession::variationChanged, this,
@@ -125,12 +152,6 @@ void VariationInspectorDock::showParameters(const VariationParameters& p) {
   length_->setValue(p.length.value_or(0));
   threshold_->setValue(p.jarringThreshold);
   showing_ = false;
-  apply();
-}
-
-void VariationInspectorDock::apply() {
-  if (showing_) return;
-  controller_->parameters() = parameters();
 }
 
 void VariationInspectorDock::showActiveVariation() {
@@ -141,7 +162,8 @@ void VariationInspectorDock::showActiveVariation() {
     return;
   }
   const ProjectVariation& v = session->variation(active).variation;
-  showParameters(v.parameters);
+  // Showing a variation makes its parameters the next Generate's: not an edit, no undo step.
+  controller_->setParameters(v.parameters);
   int jarring = 0;
   for (const ProjectTransition& t : v.transitions) jarring += t.jarring ? 1 : 0;
   facts_->setText(tr("<b>%1</b><br>%2 frames, %3 abrupt transitions, %4 jarring, %5 smoothed.")

@@ -2,6 +2,7 @@
 // The variation inspector: the chaotic system and its parameters a, b, c, the initial
 // condition, the perturbation that makes the variation, the posture mapping and the length;
 // "Generate" makes a variation with them (undoable). Selecting a variation shows its own.
+// Every edit of a field is an undo step (EditVariationParametersCommand).
 
 #include <QDockWidget>
 #include <array>
@@ -31,7 +32,6 @@ class VariationInspectorDock : public QDockWidget {
   }
 
  private:
-  void apply();
   void showActiveVariation();
 
   WorkflowController* controller_;

@@ -13,6 +13,7 @@
 #include "ui/app/app_icon.h"
 #include "ui/workflow/accept_fill_command.h"
 #include "ui/workflow/background_task.h"
+#include "ui/workflow/edit_variation_parameters_command.h"
 #include "ui/workflow/generate_variation_command.h"
 #include "ui/workflow/set_model_command.h"
 
@@ -261,6 +262,19 @@ int WorkflowController::variationSourceClip() const {
   if (active >= 0 && !document_->isDerived(active)) return active;
   const int variation = session_.activeVariation();
   return variation >= 0 ? session_.variation(variation).variation.sourceClip : -1;
+}
+
+void WorkflowController::setParameters(const VariationParameters& parameters) {
+  if (parameters == parameters_) return;
+  parameters_ = parameters;
+  emit parametersChanged();
+}
+
+void WorkflowController::editParameters(const VariationParameters& parameters,
+                                        const QString& field) {
+  if (parameters == parameters_) return;
+  document_->undoStack()->push(
+      new EditVariationParametersCommand(this, parameters_, parameters, field));
 }
 
 bool WorkflowController::generateVariation() {

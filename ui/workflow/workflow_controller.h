@@ -65,7 +65,12 @@ class WorkflowController : public QObject {
   void setModelPath(const QString& path) { modelPath_ = path; }
 
   // --- variations ---
-  VariationParameters& parameters() { return parameters_; }
+  // What the next Generate uses (the Variation panel shows and edits them).
+  const VariationParameters& parameters() const { return parameters_; }
+  // Sets them without an undo step (a command's redo/undo, or showing a variation's own).
+  void setParameters(const VariationParameters& parameters);
+  // The user's edit of one field, as an undo step; nothing if nothing changed.
+  void editParameters(const VariationParameters& parameters, const QString& field);
   // The clip a new variation is made from: the active one, or the shown variation's source.
   int variationSourceClip() const;
   // Computes the variation of the source clip with `parameters()` and pushes the command.
@@ -95,6 +100,7 @@ class WorkflowController : public QObject {
   void trainingFinished(bool ok, const QString& message);
   void smoothingFinished(int found, int failed);
   void statusMessage(const QString& message);
+  void parametersChanged();
 
  private:
   bool runTraining(TrainingOptions options, const QString& commandText);

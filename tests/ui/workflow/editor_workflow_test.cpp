@@ -5,6 +5,8 @@
 // clips moved.
 
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QUndoStack>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
@@ -30,6 +32,7 @@
 #include "ui/workflow/attractor_view.h"
 #include "ui/workflow/background_task.h"
 #include "ui/workflow/grammar_dock.h"
+#include "ui/workflow/variation_inspector_dock.h"
 #include "ui/workflow/variation_track.h"
 #include "ui/workflow/variation_track_dock.h"
 #include "ui/workflow/workflow_controller.h"
@@ -124,7 +127,9 @@ class EditorWorkflowTest : public QObject {
       QVERIFY(window.grammarDock()->summary()->text().contains("2 clips"));
 
       // Generate: the variation is shown, the original beside it; the track marks transitions.
-      window.workflow()->parameters().perturbation = Eigen::Vector3d(0.05, 0, 0);
+      VariationParameters parameters = window.workflow()->parameters();
+      parameters.perturbation = Eigen::Vector3d(0.05, 0, 0);
+      window.workflow()->setParameters(parameters);
       window.workflow()->actions().generateVariation->trigger();
       WorkflowSession* session = window.workflow()->session();
       QCOMPARE(session->variationCount(), 1);
@@ -275,6 +280,64 @@ class EditorWorkflowTest : public QObject {
     }
     QCOMPARE(stack->count(), count);
     QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{0});
+  }
+
+  void variationPanelEditsUndoRedo() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    WorkflowController* workflow = window.workflow();
+    QUndoStack* stack = window.document()->undoStack();
+    VariationInspectorDock* panel = window.variationInspector();
+    const VariationParameters start = workflow->parameters();
+    const int steps = stack->count();
+
+    // Spinning one box through several values is one step, and only that field changes.
+    QDoubleSpinBox* x = panel->perturbationBox(0);
+    x->setValue(0.2);
+    x->setValue(0.25);
+    x->setValue(0.3);
+    QCOMPARE(stack->count(), steps + 1);
+    QCOMPARE(workflow->parameters().perturbation.x(), 0.3);
+    VariationParameters expected = start;
+    expected.perturbation.x() = 0.3;
+    QVERIFY(workflow->parameters() == expected);
+    // Another field is another step.
+    panel->perturbationBox(1)->setValue(0.1);
+    QCOMPARE(stack->count(), steps + 2);
+
+    stack->undo();
+    QCOMPARE(workflow->parameters().perturbation.y(), start.perturbation.y());
+    QCOMPARE(panel->perturbationBox(1)->value(), start.perturbation.y());  // the box follows
+    QCOMPARE(workflow->parameters().perturbation.x(), 0.3);
+    stack->undo();
+    QVERIFY(workflow->parameters() == start);
+    QCOMPARE(x->value(), start.perturbation.x());
+    QCOMPARE(stack->count(), steps + 2);  // undone, not dropped
+    stack->redo();
+    QCOMPARE(workflow->parameters().perturbation.x(), 0.3);
+    QCOMPARE(x->value(), 0.3);
+
+    // Spinning back to where it started leaves no step behind.
+    stack->redo();
+    QDoubleSpinBox* z = panel->perturbationBox(2);
+    const int before = stack->count();
+    const double z0 = z->value();
+    z->setValue(z0 + 0.01);
+    z->setValue(z0);
+    QCOMPARE(stack->count(), before);
+
+    // Picking Lorenz brings its classic a, b, c: one step, undone as one.
+    auto* system = panel->findChild<QComboBox*>();  // the first combo box is the system
+    QVERIFY(system);
+    const VariationParameters rossler = workflow->parameters();
+    system->setCurrentIndex(system->findData("lorenz"));
+    emit system->activated(system->currentIndex());  // what a user's pick emits
+    QCOMPARE(stack->count(), before + 1);
+    QCOMPARE(workflow->parameters().system, std::string("lorenz"));
+    QCOMPARE(workflow->parameters().systemParameters[1], 28.0);
+    stack->undo();
+    QVERIFY(workflow->parameters() == rossler);
+    QCOMPARE(system->currentData().toString(), QString("rossler"));
   }
 
   void graphAndVocabularyEditor() {

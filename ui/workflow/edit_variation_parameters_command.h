@@ -1,0 +1,35 @@
+#pragma once
+// One edit of the Variation panel (a system, a/b/c, the initial condition, the perturbation,
+// the mapping, the length or the jarring threshold) as an undo step. Consecutive edits of the
+// same field merge, so spinning a box through twenty values is one step.
+
+#include <QString>
+#include <QUndoCommand>
+
+#include "core/project/project.h"
+
+namespace chaoreo {
+
+class WorkflowController;
+
+class EditVariationParametersCommand : public QUndoCommand {
+ public:
+  // `field` names what changed ("Perturbation"); edits of one field merge.
+  EditVariationParametersCommand(WorkflowController* controller, VariationParameters before,
+                                 VariationParameters after, const QString& field);
+
+  void redo() override;
+  void undo() override;
+  int id() const override { return kId; }
+  bool mergeWith(const QUndoCommand* other) override;
+
+ private:
+  static constexpr int kId = 0x7661;  // unique among the editor's mergeable commands
+
+  WorkflowController* controller_;
+  VariationParameters before_;
+  VariationParameters after_;
+  QString field_;
+};
+
+}  // namespace chaoreo
