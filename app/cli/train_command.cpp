@@ -148,7 +148,8 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--max-states", args->options.vocabulary.maxStates,
                   "Largest vocabulary per joint")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      // A model with more states than the loader accepts could be written but never read.
+      ->check(CLI::Range(1, kMaxModelStatesPerJoint));
   cmd->add_option("--seed", args->options.vocabulary.seed, "Random seed (same seed, same model)")
       ->capture_default_str();
   cmd->add_option("--mask", args->options.maskedJoints, "Joints to leave out, comma-separated")

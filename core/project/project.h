@@ -57,7 +57,7 @@ struct VariationParameters {
   std::string projection = "xy";      // "xy" | "xz" | "yz"
   std::optional<int> length;          // nullopt: the source's frame count
   double rotationWeight = 0.1;
-  double jarringThreshold = 0.05;
+  double jarringThreshold = 0.1;  // as chaoreo-cli vary: several frame steps (docs/chaos.md)
 
   bool operator==(const VariationParameters&) const = default;
 };

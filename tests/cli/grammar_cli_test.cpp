@@ -107,6 +107,12 @@ TEST_F(GrammarCliTest, TrainRejectsMixedSkeletonsAndGraphRejectsNonModels) {
   const CliResult bogus = runCli("graph " + modern + " --joint Hips");
   EXPECT_EQ(bogus.status, 1);
   EXPECT_NE(bogus.out.find("not a Chaoreo grammar model"), std::string::npos) << bogus.out;
+  // More states than a model file may hold: refused before training, nothing written.
+  const CliResult huge = runCli("train " + salsa("60_10_scaled.bvh") + " -o " +
+                                (dir_ / "huge.model").string() + " --max-states 100001");
+  EXPECT_NE(huge.status, 0);
+  EXPECT_NE(huge.out.find("--max-states"), std::string::npos) << huge.out;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "huge.model"));
 }
 
 }  // namespace
