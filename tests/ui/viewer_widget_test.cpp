@@ -35,6 +35,19 @@ class ViewerWidgetTest : public QObject {
         .arg(snap.angle * 180.0 / M_PI, 0, 'f', 1);
   }
 
+  void showTake(EditorDocument& document) const {
+    document.addClip(makeLoadedClip(Clip(*clip_)));
+    document.setActiveClip(0);
+  }
+
+  // A 640×400 viewer on screen that has drawn its first frame.
+  static bool showAndDraw(ViewerWidget& viewer) {
+    viewer.resize(640, 400);
+    viewer.show();
+    return QTest::qWaitForWindowExposed(&viewer) &&
+           QTest::qWaitFor([&] { return viewer.paintCount() > 0; }, 5000);
+  }
+
  private slots:
   void initTestCase() {
     const Clip take = loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh"));
@@ -79,13 +92,9 @@ class ViewerWidgetTest : public QObject {
 
   void viewerLabelsThePickedJointWithTheModelsState() {
     EditorDocument document;
-    document.addClip(makeLoadedClip(Clip(*clip_)));
-    document.setActiveClip(0);
+    showTake(document);
     ViewerWidget viewer(&document);
-    viewer.resize(640, 400);
-    viewer.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&viewer));
-    QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() > 0; }, 5000));
+    QVERIFY(showAndDraw(viewer));
 
     document.setCurrentFrame(250);
     viewer.select({0, rForeArm_});
@@ -108,13 +117,9 @@ class ViewerWidgetTest : public QObject {
     // Qt 6.4 paints on every UpdateRequest: an extra request per frame drew every frame twice
     // and halved the playback rate under llvmpipe.
     EditorDocument document;
-    document.addClip(makeLoadedClip(Clip(*clip_)));
-    document.setActiveClip(0);
+    showTake(document);
     ViewerWidget viewer(&document);
-    viewer.resize(640, 400);
-    viewer.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&viewer));
-    QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() > 0; }, 5000));
+    QVERIFY(showAndDraw(viewer));
     QTest::qWait(100);  // let the paints of showing the window settle
     const int before = viewer.paintCount();
     constexpr int kFrames = 10;
@@ -132,13 +137,9 @@ class ViewerWidgetTest : public QObject {
 
   void grabShowsTheDrawnCharacter() {
     EditorDocument document;
-    document.addClip(makeLoadedClip(Clip(*clip_)));
-    document.setActiveClip(0);
+    showTake(document);
     ViewerWidget viewer(&document);
-    viewer.resize(640, 400);
-    viewer.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&viewer));
-    QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() > 0; }, 5000));
+    QVERIFY(showAndDraw(viewer));
     const QImage image = viewer.grabFramebuffer();
     QCOMPARE(image.size(), QSize(640, 400));
     // The hip projects onto orange body pixels, not the grey stage.
