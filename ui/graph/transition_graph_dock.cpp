@@ -3,6 +3,7 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include "core/grammar/grammar_model.h"
@@ -12,7 +13,8 @@
 
 namespace chaoreo {
 namespace {
-constexpr int kShownStates = 40;  // more would not be readable in a dock
+constexpr int kDefaultShownStates = 40;  // readable in a dock; the user can ask for more
+constexpr int kMostShownStates = 300;    // the force layout is quadratic in the states
 }  // namespace
 
 TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocument* document,
@@ -27,6 +29,13 @@ TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocumen
   joint_ = new QComboBox(body);
   joint_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   bar->addWidget(joint_);
+  shownStates_ = new QSpinBox(body);
+  shownStates_->setRange(5, kMostShownStates);
+  shownStates_->setValue(kDefaultShownStates);
+  shownStates_->setPrefix(tr("up to "));
+  shownStates_->setSuffix(tr(" states"));
+  shownStates_->setToolTip(tr("How many of the joint's most visited states to draw"));
+  bar->addWidget(shownStates_);
   bar->addStretch();
   layout->addLayout(bar);
   view_ = new TransitionGraphView(body);
@@ -35,6 +44,7 @@ TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocumen
   setWidget(body);
   connect(session_, &WorkflowSession::modelChanged, this, &TransitionGraphDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &TransitionGraphDock::showGraph);
+  connect(shownStates_, &QSpinBox::valueChanged, this, &TransitionGraphDock::showGraph);
   connect(document_, &EditorDocument::currentFrameChanged, this,
           &TransitionGraphDock::showCurrentState);
   connect(document_, &EditorDocument::activeClipChanged, this,
@@ -65,7 +75,7 @@ void TransitionGraphDock::fillJoints() {
         busiestEdges = edges;
         busiest = joint_->count() - 1;
       }
-      if (model->stateCount(joint) <= kShownStates && edges > wholeEdges) {
+      if (model->stateCount(joint) <= shownStates_->value() && edges > wholeEdges) {
         wholeEdges = edges;
         whole = joint_->count() - 1;
       }
@@ -84,7 +94,7 @@ void TransitionGraphDock::showJoint(const QString& name) {
 
 void TransitionGraphDock::showGraph() {
   const int joint = joint_->currentIndex() >= 0 ? joint_->currentData().toInt() : -1;
-  view_->setGraph(session_->sharedModel(), joint, kShownStates);
+  view_->setGraph(session_->sharedModel(), joint, shownStates_->value());
   showCurrentState();
 }
 

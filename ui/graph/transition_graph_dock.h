@@ -1,10 +1,12 @@
 #pragma once
-// The transition graph dock: a joint chooser above the TransitionGraphView; during playback
-// (or scrubbing) the shown clip's state of that joint is lit.
+// The transition graph dock: a joint chooser and how many states to draw (the most visited)
+// above the TransitionGraphView; during playback (or scrubbing) the shown clip's state of
+// that joint is lit.
 
 #include <QDockWidget>
 
 class QComboBox;
+class QSpinBox;
 
 namespace chaoreo {
 
@@ -21,6 +23,7 @@ class TransitionGraphDock : public QDockWidget {
 
   TransitionGraphView* view() { return view_; }
   QComboBox* jointBox() { return joint_; }
+  QSpinBox* shownStatesBox() { return shownStates_; }
   // Shows the joint named `name` if the model has it.
   void showJoint(const QString& name);
 
@@ -32,6 +35,7 @@ class TransitionGraphDock : public QDockWidget {
   WorkflowSession* session_;
   EditorDocument* document_;
   QComboBox* joint_;
+  QSpinBox* shownStates_;
   TransitionGraphView* view_;
 };
 

@@ -6,6 +6,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QSpinBox>
 #include <QUndoStack>
 #include <QDir>
 #include <QElapsedTimer>
@@ -360,6 +361,15 @@ class EditorWorkflowTest : public QObject {
       QCOMPARE(graph->currentState(),
                session->model()->snap(joint, clip.motion.rotation(joint, frame)));
     }
+    // The user picks how many of the most visited states are drawn.
+    QSpinBox* shownBox = window.graphDock()->shownStatesBox();
+    const int jointStates = session->model()->stateCount(joint);
+    shownBox->setValue(5);
+    QCOMPARE(static_cast<int>(graph->shownStates().size()), std::min(5, jointStates));
+    shownBox->setValue(shownBox->maximum());
+    QCOMPARE(static_cast<int>(graph->shownStates().size()),
+             std::min(shownBox->maximum(), jointStates));
+    QCOMPARE(graph->joint(), joint);
 
     // Rename, delete, merge: each a retrained model, each undoable.
     VocabularyDock* vocabulary = window.vocabularyDock();
