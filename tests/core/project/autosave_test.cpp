@@ -18,20 +18,16 @@ namespace chaoreo {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::makeTempFolder;
 using testing::sampleProject;
-using testing::touchFile;
 
-class AutosaveTest : public ::testing::Test {
+class AutosaveTest : public testing::ProjectFolderTest {
  protected:
+  AutosaveTest() : ProjectFolderTest("autosave-") {}
   void SetUp() override {
-    folder_ = makeTempFolder(std::string("autosave-") +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    ProjectFolderTest::SetUp();
     const char* old = std::getenv("XDG_STATE_HOME");
     oldState_ = old ? std::optional<std::string>(old) : std::nullopt;
     ::setenv("XDG_STATE_HOME", (folder_ / "state").c_str(), 1);
-    touchFile(folder_ / "clips" / "a.bvh");
-    touchFile(folder_ / "clips" / "b.bvh");
     projectPath_ = folder_ / "work" / "dance.chaoreo";
     fs::create_directories(projectPath_.parent_path());
   }
@@ -42,14 +38,13 @@ class AutosaveTest : public ::testing::Test {
       ::unsetenv("XDG_STATE_HOME");
     }
     fs::permissions(projectPath_.parent_path(), fs::perms::owner_all, fs::perm_options::add);
-    fs::remove_all(folder_);
+    ProjectFolderTest::TearDown();
   }
   // Makes `path` look older than now so that a following write is strictly newer.
   static void age(const fs::path& path) {
     fs::last_write_time(path, fs::last_write_time(path) - std::chrono::seconds(10));
   }
 
-  fs::path folder_;
   fs::path projectPath_;
   std::optional<std::string> oldState_;
 };

@@ -11,20 +11,12 @@ namespace chaoreo {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::makeTempFolder;
 using testing::sampleProject;
 using testing::touchFile;
 
-class ClipRelocationTest : public ::testing::Test {
+class ClipRelocationTest : public testing::ProjectFolderTest {
  protected:
-  void SetUp() override {
-    folder_ = makeTempFolder(std::string("relocate-") +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    touchFile(folder_ / "old" / "a.bvh");
-    touchFile(folder_ / "old" / "b.bvh");
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  fs::path folder_;
+  ClipRelocationTest() : ProjectFolderTest("relocate-", "old") {}
 };
 
 TEST_F(ClipRelocationTest, PresentClipsAreNotMissing) {

@@ -16,7 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using testing::makeTempFolder;
 using testing::sampleProject;
 using testing::touchFile;
 
@@ -31,16 +30,9 @@ std::string problemOfLoading(const fs::path& path) {
   return {};
 }
 
-class ProjectFileTest : public ::testing::Test {
+class ProjectFileTest : public testing::ProjectFolderTest {
  protected:
-  void SetUp() override {
-    folder_ = makeTempFolder(::testing::UnitTest::GetInstance()->current_test_info()->name());
-    touchFile(folder_ / "clips" / "a.bvh");
-    touchFile(folder_ / "clips" / "b.bvh");
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-
-  fs::path folder_;
+  ProjectFileTest() : ProjectFolderTest("") {}
 };
 
 TEST_F(ProjectFileTest, RoundTripKeepsEveryField) {

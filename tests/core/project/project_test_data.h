@@ -3,6 +3,8 @@
 // temporary folder), a model reference, one variation with transitions and a fill, edits and
 // view state. `revision` changes many values so two projects are easy to tell apart.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -80,5 +82,25 @@ inline Project sampleProject(const std::filesystem::path& clipFolder, int revisi
   p.view.editor = {{"camera", {{"yaw", 30.0}, {"pitch", -10.0}}}, {"revision", revision}};
   return p;
 }
+
+// A test's own folder (named after `tag` and the test, removed afterwards) holding the two
+// clip files of sampleProject() in `clips/`, or in the subfolder the test names.
+class ProjectFolderTest : public ::testing::Test {
+ protected:
+  explicit ProjectFolderTest(std::string tag, std::string clipSubfolder = "clips")
+      : tag_(std::move(tag)), clipSubfolder_(std::move(clipSubfolder)) {}
+  void SetUp() override {
+    folder_ = makeTempFolder(tag_ + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    touchFile(folder_ / clipSubfolder_ / "a.bvh");
+    touchFile(folder_ / clipSubfolder_ / "b.bvh");
+  }
+  void TearDown() override { std::filesystem::remove_all(folder_); }
+
+  std::filesystem::path folder_;
+
+ private:
+  std::string tag_;
+  std::string clipSubfolder_;
+};
 
 }  // namespace chaoreo::testing

@@ -21,9 +21,7 @@ namespace chaoreo {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::makeTempFolder;
 using testing::sampleProject;
-using testing::touchFile;
 
 enum class Writer { Save, Autosave };
 
@@ -70,16 +68,9 @@ std::pair<int, int> killWhileSaving(Writer writer, const fs::path& folder, int k
   return {sawA, sawB};
 }
 
-class SaveKillTest : public ::testing::Test {
+class SaveKillTest : public testing::ProjectFolderTest {
  protected:
-  void SetUp() override {
-    folder_ = makeTempFolder(std::string("kill-") +
-                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    touchFile(folder_ / "clips" / "a.bvh");
-    touchFile(folder_ / "clips" / "b.bvh");
-  }
-  void TearDown() override { fs::remove_all(folder_); }
-  fs::path folder_;
+  SaveKillTest() : ProjectFolderTest("kill-") {}
 };
 
 TEST_F(SaveKillTest, KilledSaveLeavesTheOldOrTheNewProject) {
