@@ -14,7 +14,7 @@ class WorkflowController;
 
 class EditVariationParametersCommand : public QUndoCommand {
  public:
-  // `field` names what changed ("Perturbation"); edits of one field merge.
+  // `field` names what changed ("perturbation x"), for the Edit menu; edits of one field merge.
   EditVariationParametersCommand(WorkflowController* controller, VariationParameters before,
                                  VariationParameters after, const QString& field);
 

@@ -9,6 +9,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "core/chaos/chaotic_system.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
@@ -87,8 +88,8 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
   // Picking a system also picks its classic a, b, c, so the flow is chaotic: one step.
   connect(system_, &QComboBox::activated, this, edit(tr("system"), [this](VariationParameters& p) {
             p.system = system_->currentData().toString().toStdString();
-            p.systemParameters = p.system == "lorenz" ? std::array<double, 3>{10.0, 28.0, 8.0 / 3.0}
-                                                      : std::array<double, 3>{0.398, 2.0, 4.0};
+            p.systemParameters =
+                (p.system == "lorenz" ? lorenzClassic() : rosslerBradleyStuart()).parameters;
           }));
   connect(mapping_, &QComboBox::activated, this, edit(tr("mapping"), [this](VariationParameters& p) {
             p.mapping = mapping_->currentData().toString().toStdString();
@@ -122,21 +123,6 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
   connect(controller_->session(), &WorkflowSession::variationChanged, this,
           &VariationInspectorDock::showActiveVariation);
   showActiveVariation();
-}
-
-VariationParameters VariationInspectorDock::parameters() const {
-  VariationParameters p = controller_->parameters();
-  p.system = system_->currentData().toString().toStdString();
-  for (int i = 0; i < 3; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    p.systemParameters[k] = abc_[k]->value();
-    p.initialCondition[i] = initial_[k]->value();
-    p.perturbation[i] = perturbation_[k]->value();
-  }
-  p.mapping = mapping_->currentData().toString().toStdString();
-  p.length = length_->value() > 0 ? std::optional<int>(length_->value()) : std::nullopt;
-  p.jarringThreshold = threshold_->value();
-  return p;
 }
 
 void VariationInspectorDock::showParameters(const VariationParameters& p) {

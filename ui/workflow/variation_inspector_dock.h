@@ -24,8 +24,7 @@ class VariationInspectorDock : public QDockWidget {
  public:
   VariationInspectorDock(WorkflowController* controller, QWidget* parent = nullptr);
 
-  // The parameters the widgets show (what Generate uses).
-  VariationParameters parameters() const;
+  // Shows `parameters` in the boxes without making an edit.
   void showParameters(const VariationParameters& parameters);
   QDoubleSpinBox* perturbationBox(int axis) {
     return perturbation_[static_cast<std::size_t>(axis)];
