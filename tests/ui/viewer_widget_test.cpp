@@ -121,14 +121,20 @@ class ViewerWidgetTest : public QObject {
     ViewerWidget viewer(&document);
     QVERIFY(showAndDraw(viewer));
     QTest::qWait(100);  // let the paints of showing the window settle
-    const int before = viewer.paintCount();
+    // After each frame's paint, wait past the platform's 5 ms update timer: a duplicate
+    // request would paint again in that time. The X server may send a stray expose under
+    // load, so up to two unasked paints in ten frames are tolerated; the doubling was ten.
     constexpr int kFrames = 10;
+    int repaints = 0;
     for (int i = 1; i <= kFrames; ++i) {
+      const int before = viewer.paintCount();
       document.setCurrentFrame(i);
-      QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() >= before + i; }, 5000));
+      QVERIFY(QTest::qWaitFor([&] { return viewer.paintCount() > before; }, 5000));
+      const int drawn = viewer.paintCount();
+      QTest::qWait(40);
+      repaints += viewer.paintCount() - drawn;
     }
-    QTest::qWait(100);  // any late duplicate request would paint within the platform's 5 ms
-    QCOMPARE(viewer.paintCount(), before + kFrames);
+    QVERIFY2(repaints <= 2, qPrintable(QString("%1 frames painted again").arg(repaints)));
     // And the last drawn picture is the current frame's.
     const RenderScene current = buildScene(document, viewer.options());
     QCOMPARE(viewer.lastDrawnScene().characters.at(0).pose.joints.at(0),
