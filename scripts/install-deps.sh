@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config git
-  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6svg6-dev libgl-dev
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libgl-dev
   libeigen3-dev libglm-dev libnanoflann-dev nlohmann-json3-dev libboost-dev
   libcli11-dev libfmt-dev libfast-float-dev libassimp-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
