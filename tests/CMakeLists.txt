@@ -25,6 +25,15 @@ if(cli_test_sources)
   gtest_discover_tests(chaoreo_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 endif()
 
+# Golden outputs of the CLI on the shared corpus (tests/golden/golden.sh; regenerate with
+# `tests/golden/golden.sh build/ci/app/chaoreo-cli --update`). The hashes are of an optimised
+# build, so the test is registered for those only (not the sanitizer build).
+if(CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release)$")
+  add_test(NAME golden.cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh $<TARGET_FILE:chaoreo-cli>)
+  set_tests_properties(golden.cli PROPERTIES LABELS "cli;golden" TIMEOUT 120)
+endif()
+
 if(CHAOREO_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
