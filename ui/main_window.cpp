@@ -34,10 +34,10 @@
 #include "ui/viewer/viewer_widget.h"
 #include "ui/vocabulary/vocabulary_dock.h"
 #include "ui/workflow/attractor_dock.h"
+#include "ui/workflow/background_task.h"
 #include "ui/workflow/grammar_dock.h"
 #include "ui/workflow/variation_inspector_dock.h"
 #include "ui/workflow/variation_track_dock.h"
-#include "ui/workflow/background_task.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
@@ -50,16 +50,15 @@ QAction* makeAction(QObject* parent, const QString& text, const QString& icon,
   auto* action = new QAction(editorIcon(icon), text, parent);
   if (!shortcut.isEmpty()) action->setShortcut(shortcut);
   const QString shortcutText = shortcut.toString(QKeySequence::NativeText);
-  action->setToolTip(shortcutText.isEmpty() ? (tip.isEmpty() ? text : tip)
-                                            : QString("%1 (%2)").arg(tip.isEmpty() ? text : tip,
-                                                                     shortcutText));
+  action->setToolTip(shortcutText.isEmpty()
+                         ? (tip.isEmpty() ? text : tip)
+                         : QString("%1 (%2)").arg(tip.isEmpty() ? text : tip, shortcutText));
   return action;
 }
 
 }  // namespace
 
-MainWindow::MainWindow(Options options)
-    : options_(options), playback_(&document_) {
+MainWindow::MainWindow(Options options) : options_(options), playback_(&document_) {
   setWindowTitle(tr("Chaoreo"));
   setWindowIcon(editorIcon("chaoreo"));
   setAcceptDrops(true);
@@ -69,7 +68,7 @@ MainWindow::MainWindow(Options options)
   viewer_ = new ViewerWidget(&document_, this);
   setCentralWidget(viewer_);
   workflow_ = new WorkflowController(&document_, this);
-  project_ = new ProjectSession(&document_, workflow_, this);
+  project_ = new ProjectSession(&document_, this);
   createActions();
   createDocks();
   createMenus();
@@ -78,26 +77,31 @@ MainWindow::MainWindow(Options options)
   defaultState_ = saveState();
 
   connect(&loader_, &ClipLoader::clipLoaded, this, &MainWindow::onClipLoaded);
-  connect(&loader_, &ClipLoader::loadFailed, this, [this](const QString&, const QString& message) {
-    batchErrors_ << message;
-  });
+  connect(&loader_, &ClipLoader::loadFailed, this,
+          [this](const QString&, const QString& message) { batchErrors_ << message; });
   connect(&loader_, &ClipLoader::finished, this, &MainWindow::onBatchFinished);
   connect(&loader_, &ClipLoader::progress, this, [this](int done, int total, const QString& path) {
     if (progress_) {
       progress_->setMaximum(total);
       progress_->setValue(done);
-      if (!path.isEmpty()) progress_->setLabelText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+      if (!path.isEmpty())
+        progress_->setLabelText(tr("Reading %1…").arg(QFileInfo(path).fileName()));
     }
-    if (!path.isEmpty()) statusBar()->showMessage(tr("Reading %1…").arg(QFileInfo(path).fileName()));
+    if (!path.isEmpty())
+      statusBar()->showMessage(tr("Reading %1…").arg(QFileInfo(path).fileName()));
   });
-  connect(&document_, &EditorDocument::currentFrameChanged, this, &MainWindow::updateStatus);
-  connect(&document_, &EditorDocument::activeClipChanged, this, &MainWindow::updateStatus);
+  connect(&document_, &Document::currentFrameChanged, this, &MainWindow::updateStatus);
+  connect(&document_, &Document::activeClipChanged, this, &MainWindow::updateStatus);
   connect(viewer_, &ViewerWidget::jointPicked, this, [this](const JointPick& pick) {
-    const int clip = pick.character == 0 ? document_.activeClipIndex() : document_.compareClipIndex();
+    const int clip =
+        pick.character == 0 ? document_.activeClipIndex() : document_.compareClipIndex();
     if (pick.joint < 0 || clip < 0) return statusBar()->clearMessage();
     statusBar()->showMessage(
-        tr("Joint: %1").arg(QString::fromStdString(
-            document_.clip(clip).clip->skeleton.joints[static_cast<std::size_t>(pick.joint)].name)));
+        tr("Joint: %1")
+            .arg(QString::fromStdString(
+                document_.clip(clip)
+                    .clip->skeleton.joints[static_cast<std::size_t>(pick.joint)]
+                    .name)));
   });
   connect(viewer_, &ViewerWidget::renderFailed, this, [this](const QString& message) {
     statusBar()->showMessage(tr("3D view unavailable: %1").arg(message));
@@ -105,10 +109,11 @@ MainWindow::MainWindow(Options options)
   auto showMessage = [this](const QString& message) { statusBar()->showMessage(message, 8000); };
   connect(workflow_, &WorkflowController::statusMessage, this, showMessage);
   connect(project_, &ProjectSession::statusMessage, this, showMessage);
-  connect(project_, &ProjectSession::titleChanged, this, &MainWindow::updateTitle);
+  connect(&document_, &Document::fileNameChanged, this, &MainWindow::updateTitle);
+  connect(&document_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
   // A picked joint's label in the viewer names its grammar state.
-  connect(workflow_->session(), &WorkflowSession::modelChanged, this,
-          [this] { viewer_->setGrammarModel(workflow_->session()->sharedModel()); });
+  connect(&document_, &Document::modelChanged, this,
+          [this] { viewer_->setGrammarModel(document_.sharedModel()); });
   connect(workflow_, &WorkflowController::trainingFinished, this, [this](bool ok) {
     if (ok) grammarDock_->raise();
   });
@@ -123,17 +128,18 @@ void MainWindow::createActions() {
   a.newProject = makeAction(this, tr("&New Project"), "", QKeySequence::New);
   a.openProject = makeAction(this, tr("Open &Project…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_O,
                              tr("Open a Chaoreo project"));
-  a.saveProject = makeAction(this, tr("&Save Project"), "save", QKeySequence::Save,
-                             tr("Save the project"));
+  a.saveProject =
+      makeAction(this, tr("&Save Project"), "save", QKeySequence::Save, tr("Save the project"));
   a.saveProjectAs = makeAction(this, tr("Save Project &As…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_S);
   a.open = makeAction(this, tr("&Open…"), "open", QKeySequence::Open, tr("Open BVH motion files"));
   a.openDemo = makeAction(this, tr("Open &Demo Clips"), "demo", {});
-  a.saveClipAs = makeAction(this, tr("Save Clip As &BVH…"), "", {},
-                            tr("Save the shown clip as a BVH file"));
+  a.saveClipAs =
+      makeAction(this, tr("Save Clip As &BVH…"), "", {}, tr("Save the shown clip as a BVH file"));
   a.exportClip = makeAction(this, tr("&Export Clip…"), "", Qt::CTRL | Qt::Key_E,
                             tr("Export the shown clip as BVH or glTF"));
-  a.exportVariation = makeAction(this, tr("Export &Variation…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_E,
-                                 tr("Export the active variation, with its accepted fills"));
+  a.exportVariation =
+      makeAction(this, tr("Export &Variation…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_E,
+                 tr("Export the active variation, with its accepted fills"));
   a.quit = makeAction(this, tr("&Quit"), "", QKeySequence::Quit);
   a.undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
   a.undo->setIcon(editorIcon("undo"));
@@ -141,27 +147,36 @@ void MainWindow::createActions() {
   a.redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
   a.redo->setIcon(editorIcon("redo"));
   // Not QKeySequence::Redo: on Linux it holds Ctrl+Shift+Z too, and a duplicate is ambiguous.
-  a.redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
-  a.addMarker = makeAction(this, tr("Add &Marker"), "marker", Qt::Key_M, tr("Add a marker at the playhead"));
-  a.setInPoint = makeAction(this, tr("Set &In Point"), "in-point", Qt::Key_I, tr("Start the play range here"));
-  a.setOutPoint = makeAction(this, tr("Set &Out Point"), "out-point", Qt::Key_O, tr("End the play range here"));
+  a.redo->setShortcuts(
+      {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  a.addMarker =
+      makeAction(this, tr("Add &Marker"), "marker", Qt::Key_M, tr("Add a marker at the playhead"));
+  a.setInPoint =
+      makeAction(this, tr("Set &In Point"), "in-point", Qt::Key_I, tr("Start the play range here"));
+  a.setOutPoint =
+      makeAction(this, tr("Set &Out Point"), "out-point", Qt::Key_O, tr("End the play range here"));
   a.clearRange = makeAction(this, tr("&Clear In/Out Range"), "", Qt::ALT | Qt::Key_X);
   a.playPause = makeAction(this, tr("&Play"), "play", Qt::Key_Space, tr("Play / pause"));
-  a.stepBackward = makeAction(this, tr("Step &Back"), "step-back", Qt::Key_Left, tr("Previous frame"));
-  a.stepForward = makeAction(this, tr("Step &Forward"), "step-forward", Qt::Key_Right, tr("Next frame"));
-  a.goToStart = makeAction(this, tr("Go to &Start"), "to-start", Qt::Key_Home, tr("Go to the in point"));
+  a.stepBackward =
+      makeAction(this, tr("Step &Back"), "step-back", Qt::Key_Left, tr("Previous frame"));
+  a.stepForward =
+      makeAction(this, tr("Step &Forward"), "step-forward", Qt::Key_Right, tr("Next frame"));
+  a.goToStart =
+      makeAction(this, tr("Go to &Start"), "to-start", Qt::Key_Home, tr("Go to the in point"));
   a.goToEnd = makeAction(this, tr("Go to &End"), "to-end", Qt::Key_End, tr("Go to the out point"));
   a.loop = makeAction(this, tr("&Loop"), "loop", Qt::Key_L, tr("Loop over the in/out range"));
   a.loop->setCheckable(true);
   a.loop->setChecked(playback_.loops());
   a.frameCharacters = makeAction(this, tr("&Frame Characters"), "frame", Qt::Key_F,
                                  tr("Point the camera at the dancers"));
-  a.followRoot = makeAction(this, tr("Follow &Root"), "follow", Qt::Key_R, tr("Camera follows the dancer"));
+  a.followRoot =
+      makeAction(this, tr("Follow &Root"), "follow", Qt::Key_R, tr("Camera follows the dancer"));
   a.followRoot->setCheckable(true);
   a.onionSkins = makeAction(this, tr("&Onion Skins"), "onion", Qt::Key_K,
                             tr("Ghosts of the postures before and after"));
   a.onionSkins->setCheckable(true);
-  a.trail = makeAction(this, tr("Root &Trail"), "trail", Qt::Key_T, tr("The dancer's path on the floor"));
+  a.trail =
+      makeAction(this, tr("Root &Trail"), "trail", Qt::Key_T, tr("The dancer's path on the floor"));
   a.trail->setCheckable(true);
   a.sideBySide = makeAction(this, tr("Compared Clip &Beside"), "", Qt::Key_B);
   a.sideBySide->setCheckable(true);
@@ -171,7 +186,7 @@ void MainWindow::createActions() {
   a.about = makeAction(this, tr("&About Chaoreo"), "", {});
 
   connect(a.newProject, &QAction::triggered, this, [this] {
-    if (project_->isModified() &&
+    if (document_.isModified() &&
         QMessageBox::question(this, tr("New Project"), tr("Discard the unsaved changes?")) !=
             QMessageBox::Yes) {
       return;
@@ -196,12 +211,14 @@ void MainWindow::createActions() {
   connect(a.setInPoint, &QAction::triggered, this, [this] {
     const FrameRange range = document_.playRange();
     const int frame = document_.currentFrame();
-    document_.undoStack()->push(new ChangePlayRangeCommand(&document_, {frame, std::max(frame, range.out)}));
+    document_.undoStack()->push(
+        new ChangePlayRangeCommand(&document_, {frame, std::max(frame, range.out)}));
   });
   connect(a.setOutPoint, &QAction::triggered, this, [this] {
     const FrameRange range = document_.playRange();
     const int frame = document_.currentFrame();
-    document_.undoStack()->push(new ChangePlayRangeCommand(&document_, {std::min(frame, range.in), frame}));
+    document_.undoStack()->push(
+        new ChangePlayRangeCommand(&document_, {std::min(frame, range.in), frame}));
   });
   connect(a.clearRange, &QAction::triggered, this, [this] {
     document_.undoStack()->push(
@@ -263,29 +280,29 @@ void MainWindow::createDocks() {
   // The timeline spans the full width under the side docks, as in animation tools.
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
-  grammarDock_ = new GrammarDock(workflow_, this);
+  grammarDock_ = new GrammarDock(&document_, workflow_, this);
   addDockWidget(Qt::LeftDockWidgetArea, grammarDock_);
   tabifyDockWidget(corpus_, grammarDock_);
-  vocabularyDock_ = new VocabularyDock(workflow_, this);
+  vocabularyDock_ = new VocabularyDock(&document_, workflow_, this);
   addDockWidget(Qt::LeftDockWidgetArea, vocabularyDock_);
   tabifyDockWidget(grammarDock_, vocabularyDock_);
   corpus_->raise();
   // Right: the inspectors above, the attractor and the transition graph below them.
-  attractorDock_ = new AttractorDock(workflow_, &document_, this);
+  attractorDock_ = new AttractorDock(&document_, workflow_, this);
   addDockWidget(Qt::RightDockWidgetArea, attractorDock_, Qt::Vertical);
-  variationInspector_ = new VariationInspectorDock(workflow_, this);
+  variationInspector_ = new VariationInspectorDock(&document_, workflow_, this);
   tabifyDockWidget(inspector_, variationInspector_);
-  graphDock_ = new TransitionGraphDock(workflow_->session(), &document_, this);
+  graphDock_ = new TransitionGraphDock(&document_, this);
   tabifyDockWidget(attractorDock_, graphDock_);
   attractorDock_->raise();
   inspector_->raise();
-  variationTrack_ = new VariationTrackDock(workflow_, &document_, this);
+  variationTrack_ = new VariationTrackDock(&document_, workflow_, this);
   addDockWidget(Qt::BottomDockWidgetArea, variationTrack_);
   splitDockWidget(timeline_, variationTrack_, Qt::Vertical);
   resizeDocks({corpus_, inspector_}, {420, 360}, Qt::Horizontal);
   // A new variation brings its views forward.
-  connect(workflow_->session(), &WorkflowSession::variationsChanged, this, [this] {
-    if (workflow_->session()->activeVariation() >= 0) variationInspector_->raise();
+  connect(&document_, &Document::variationsChanged, this, [this] {
+    if (document_.activeVariation() >= 0) variationInspector_->raise();
   });
 }
 
@@ -384,8 +401,8 @@ void MainWindow::createToolBar() {
     bar->addAction(action);
   }
   bar->addSeparator();
-  for (QAction* action : {actions_.frameCharacters, actions_.followRoot, actions_.onionSkins,
-                          actions_.trail}) {
+  for (QAction* action :
+       {actions_.frameCharacters, actions_.followRoot, actions_.onionSkins, actions_.trail}) {
     bar->addAction(action);
   }
   // The workflow's steps in the order a dancer takes them, as words (they have no icons).
@@ -418,7 +435,8 @@ void MainWindow::updateStatus() {
     return;
   }
   clipStatus_->setText(QString::fromStdString(active->clip->name));
-  frameStatus_->setText(tr("Frame %1 / %2").arg(document_.currentFrame())
+  frameStatus_->setText(tr("Frame %1 / %2")
+                            .arg(document_.currentFrame())
                             .arg(std::max(document_.frameCount() - 1, 0)));
   updateTitle();
 }
@@ -426,26 +444,27 @@ void MainWindow::updateStatus() {
 // "name[*] — Chaoreo": Qt draws the [*] as the modified mark while the undo stack is not at
 // its clean state.
 void MainWindow::updateTitle() {
-  setWindowTitle(tr("%1[*] — Chaoreo").arg(project_->displayName()));
-  setWindowModified(project_->isModified());
+  setWindowTitle(tr("%1[*] — Chaoreo").arg(document_.displayName()));
+  setWindowModified(document_.isModified());
 }
 
 void MainWindow::openProjectDialog() {
-  if (project_->isModified() &&
+  if (document_.isModified() &&
       QMessageBox::question(this, tr("Open Project"), tr("Discard the unsaved changes?")) !=
           QMessageBox::Yes) {
     return;
   }
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), {},
-                                                    tr("Chaoreo project (*.chaoreo);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open Project"), {}, tr("Chaoreo project (*.chaoreo);;All files (*)"));
   if (!path.isEmpty()) project_->open(path);
 }
 
 bool MainWindow::saveProjectDialog(bool askForPath) {
-  QString path = project_->path();
+  QString path = document_.fileName();
   if (askForPath || path.isEmpty()) {
-    path = QFileDialog::getSaveFileName(this, tr("Save Project"), project_->displayName() + ".chaoreo",
-                                        tr("Chaoreo project (*.chaoreo)"));
+    path =
+        QFileDialog::getSaveFileName(this, tr("Save Project"), document_.displayName() + ".chaoreo",
+                                     tr("Chaoreo project (*.chaoreo)"));
     if (path.isEmpty()) return false;
     if (!path.endsWith(".chaoreo")) path += ".chaoreo";
   }
@@ -492,8 +511,9 @@ void MainWindow::onClipLoaded(const LoadedClip& clip) {
 void MainWindow::onBatchFinished() {
   if (progress_) progress_->reset();
   if (batchErrors_.isEmpty()) {
-    statusBar()->showMessage(document_.clipCount() == 1 ? tr("1 clip open")
-                                                        : tr("%1 clips open").arg(document_.clipCount()),
+    statusBar()->showMessage(document_.clipCount() == 1
+                                 ? tr("1 clip open")
+                                 : tr("%1 clips open").arg(document_.clipCount()),
                              4000);
     return;
   }
@@ -516,7 +536,8 @@ void MainWindow::showOpenDialog() {
   QString folder;
   if (!recentFiles_.isEmpty()) folder = QFileInfo(recentFiles_.front()).absolutePath();
   const QStringList paths = QFileDialog::getOpenFileNames(
-      this, tr("Open Motion"), folder, tr("Motion (*.bvh *.gltf *.glb *.fbx *.dae);;BVH motion capture (*.bvh);;"
+      this, tr("Open Motion"), folder,
+      tr("Motion (*.bvh *.gltf *.glb *.fbx *.dae);;BVH motion capture (*.bvh);;"
          "glTF, FBX, COLLADA through Assimp (*.gltf *.glb *.fbx *.dae);;All files (*)"));
   openFiles(paths);
 }
@@ -540,13 +561,12 @@ void MainWindow::showExportDialog(bool variation) {
   std::shared_ptr<const Clip> clip;
   ExportDialog::ClipFacts facts;
   if (variation) {
-    WorkflowSession* session = workflow_->session();
-    if (session->activeVariation() < 0) {
+    if (document_.activeVariation() < 0) {
       QMessageBox::information(this, tr("Export Variation"),
                                tr("Generate a variation first (Variation → Generate)."));
       return;
     }
-    clip = session->playedVariation(session->activeVariation());
+    clip = document_.playedVariation(document_.activeVariation());
     facts.name = QString::fromStdString(clip->name);
     facts.playRange = {0, clip->motion.frameCount() - 1};  // the timeline's range is the clip's
   } else {
@@ -601,16 +621,20 @@ void MainWindow::rebuildRecentMenu() {
   recentMenu_->clear();
   for (int i = 0; i < recentFiles_.size(); ++i) {
     const QString path = recentFiles_[i];
-    QAction* action = recentMenu_->addAction(QString("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()),
-                                             this, [this, path] { openFiles({path}); });
+    QAction* action =
+        recentMenu_->addAction(QString("&%1  %2").arg(i + 1).arg(QFileInfo(path).fileName()), this,
+                               [this, path] { openFiles({path}); });
     action->setToolTip(path);
   }
   if (recentFiles_.isEmpty()) recentMenu_->addAction(tr("(none)"))->setEnabled(false);
   recentMenu_->addSeparator();
-  recentMenu_->addAction(tr("Clear List"), this, [this] {
-    recentFiles_.clear();
-    rebuildRecentMenu();
-  })->setEnabled(!recentFiles_.isEmpty());
+  recentMenu_
+      ->addAction(tr("Clear List"), this,
+                  [this] {
+                    recentFiles_.clear();
+                    rebuildRecentMenu();
+                  })
+      ->setEnabled(!recentFiles_.isEmpty());
 }
 
 void MainWindow::resetLayout() {
@@ -667,11 +691,12 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (options_.confirmClose && project_->isModified()) {
+  if (options_.confirmClose && document_.isModified()) {
     const auto answer = QMessageBox::question(
-        this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(project_->displayName()),
+        this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(document_.displayName()),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel || (answer == QMessageBox::Save && !saveProjectDialog(false))) {
+    if (answer == QMessageBox::Cancel ||
+        (answer == QMessageBox::Save && !saveProjectDialog(false))) {
       event->ignore();
       return;
     }

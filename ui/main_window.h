@@ -9,7 +9,7 @@
 
 #include "ui/app/editor_actions.h"
 #include "ui/document/clip_loader.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/playback/playback_controller.h"
 
 class QLabel;
@@ -47,7 +47,7 @@ class MainWindow : public QMainWindow {
   MainWindow() : MainWindow(Options{}) {}
   ~MainWindow() override;
 
-  EditorDocument* document() { return &document_; }
+  Document* document() { return &document_; }
   PlaybackController* playback() { return &playback_; }
   ClipLoader* loader() { return &loader_; }
   ViewerWidget* viewer() { return viewer_; }
@@ -103,7 +103,7 @@ class MainWindow : public QMainWindow {
   void onBatchFinished();
 
   Options options_;
-  EditorDocument document_;
+  Document document_;
   PlaybackController playback_;
   ClipLoader loader_;
   EditorActions actions_;

@@ -1,11 +1,12 @@
 // Playback runs at the clip's rate times the speed, measured against the wall clock.
+#include "ui/playback/playback_controller.h"
+
 #include <QElapsedTimer>
 #include <QTest>
 
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
-#include "ui/playback/playback_controller.h"
 
 using namespace chaoreo;
 
@@ -13,7 +14,7 @@ class PlaybackControllerTest : public QObject {
   Q_OBJECT
 
  private:
-  EditorDocument document_;
+  Document document_;
 
   // Plays for `ms` and checks every frame shown against the time it was shown at.
   void checkRate(double speed, int ms) {
@@ -28,10 +29,9 @@ class PlaybackControllerTest : public QObject {
     };
     std::vector<Sample> samples;
     QElapsedTimer clock;
-    auto connection = connect(&document_, &EditorDocument::currentFrameChanged, this,
-                              [&](int frame) {
-                                samples.push_back({clock.nsecsElapsed() * 1e-9, frame});
-                              });
+    auto connection = connect(&document_, &Document::currentFrameChanged, this, [&](int frame) {
+      samples.push_back({clock.nsecsElapsed() * 1e-9, frame});
+    });
     clock.start();
     playback.play();
     QTest::qWait(ms);
@@ -42,8 +42,8 @@ class PlaybackControllerTest : public QObject {
       // The frame due at that instant: the clock cannot be ahead of us, and we read it at
       // most a few milliseconds after the controller did.
       const double due = s.seconds * speed / frameTime;
-      QVERIFY2(s.frame <= due + 1.0, qPrintable(QString("frame %1 shown at %2 s is early")
-                                                    .arg(s.frame).arg(s.seconds)));
+      QVERIFY2(s.frame <= due + 1.0,
+               qPrintable(QString("frame %1 shown at %2 s is early").arg(s.frame).arg(s.seconds)));
       QVERIFY2(s.frame >= due - 0.005 * speed / frameTime - 1.0,
                qPrintable(QString("frame %1 shown at %2 s is late").arg(s.frame).arg(s.seconds)));
     }
@@ -54,8 +54,8 @@ class PlaybackControllerTest : public QObject {
 
  private slots:
   void initTestCase() {
-    document_.addClip(makeLoadedClip(
-        loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh"))));
+    document_.addClip(
+        makeLoadedClip(loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh"))));
     QCOMPARE(document_.frameCount(), 1197);
     QVERIFY(std::abs(document_.frameTime() - 0.008333) < 1e-6);
   }
@@ -71,7 +71,7 @@ class PlaybackControllerTest : public QObject {
     playback.play();
     QCOMPARE(document_.currentFrame(), 100);
     int lowest = 10000, highest = -1;
-    auto connection = connect(&document_, &EditorDocument::currentFrameChanged, this, [&](int f) {
+    auto connection = connect(&document_, &Document::currentFrameChanged, this, [&](int f) {
       lowest = std::min(lowest, f);
       highest = std::max(highest, f);
     });

@@ -1,4 +1,6 @@
 // The scene the viewer draws is the model's posture; camera maths and picking agree with it.
+#include "ui/viewer/scene_builder.h"
+
 #include <QTest>
 #include <glm/geometric.hpp>
 
@@ -7,7 +9,6 @@
 #include "render/primitive_mesh.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
-#include "ui/viewer/scene_builder.h"
 
 using namespace chaoreo;
 
@@ -24,13 +25,14 @@ class SceneBuilderTest : public QObject {
   Q_OBJECT
 
  private:
-  EditorDocument document_;
+  Document document_;
 
  private slots:
   void initTestCase() {
     const auto salsa = testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh");
     document_.addClip(makeLoadedClip(loadBvh(salsa)));
-    document_.addClip(makeLoadedClip(loadBvh(testing::corpusFile("cmu-salsa-beemsoft/61_10_scaled.bvh"))));
+    document_.addClip(
+        makeLoadedClip(loadBvh(testing::corpusFile("cmu-salsa-beemsoft/61_10_scaled.bvh"))));
   }
 
   void drawnPostureIsTheModelsAtTheCurrentFrame() {
@@ -39,11 +41,13 @@ class SceneBuilderTest : public QObject {
       document_.setCurrentFrame(frame);
       const RenderScene scene = buildScene(document_, ViewOptions{});
       QCOMPARE(scene.characters.size(), std::size_t{1});
-      const WorldPose expected = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, frame));
+      const WorldPose expected =
+          forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, frame));
       const auto& joints = scene.characters[0].pose.joints;
       QCOMPARE(joints.size(), expected.jointPositions.size());
       for (std::size_t j = 0; j < joints.size(); ++j) {
-        QVERIFY2(distance(joints[j], expected.jointPositions[j]) < 1e-5f, qPrintable(QString("joint %1").arg(j)));
+        QVERIFY2(distance(joints[j], expected.jointPositions[j]) < 1e-5f,
+                 qPrintable(QString("joint %1").arg(j)));
       }
     }
   }
@@ -59,8 +63,10 @@ class SceneBuilderTest : public QObject {
     QCOMPARE(ghosts.size(), std::size_t{6});
     // Farthest first: frames 470 and 530, then 480/520, then 490/510.
     const Clip& clip = *document_.clip(0).clip;
-    const WorldPose at470 = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 470));
-    const WorldPose at510 = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 510));
+    const WorldPose at470 =
+        forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 470));
+    const WorldPose at510 =
+        forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 510));
     QVERIFY(distance(ghosts[0].pose.joints[5], at470.jointPositions[5]) < 1e-5f);
     QVERIFY(distance(ghosts[5].pose.joints[5], at510.jointPositions[5]) < 1e-5f);
     QVERIFY(ghosts[5].color.a > ghosts[0].color.a);  // nearer ghosts are more opaque
@@ -71,7 +77,8 @@ class SceneBuilderTest : public QObject {
     const RenderScene scene = buildScene(document_, ViewOptions{});
     const auto& trail = scene.characters[0].trail;
     QVERIFY(trail.size() > 100);
-    for (const auto& p : trail) QVERIFY(std::abs(p.y - scene.floorHeight) < 0.02f * scene.bodyHeight);
+    for (const auto& p : trail)
+      QVERIFY(std::abs(p.y - scene.floorHeight) < 0.02f * scene.bodyHeight);
     const glm::vec3 root = scene.characters[0].pose.joints[0];
     const glm::vec3 current = trail[static_cast<std::size_t>(scene.characters[0].trailCurrent)];
     QVERIFY(glm::length(glm::vec2(root.x - current.x, root.z - current.z)) < 0.05f);
@@ -101,7 +108,8 @@ class SceneBuilderTest : public QObject {
                  scene.characters[0].pose.joints[0] + glm::vec3(1.0f), 1.5f);
     const glm::ivec2 viewport(900, 600);
     const int head = *document_.clip(0).clip->skeleton.findJoint("head");
-    const glm::vec3 pixel = camera.project(scene.characters[0].pose.joints[static_cast<std::size_t>(head)], viewport);
+    const glm::vec3 pixel =
+        camera.project(scene.characters[0].pose.joints[static_cast<std::size_t>(head)], viewport);
     const JointPick pick = pickJoint(scene, camera.rayThrough(glm::vec2(pixel), viewport));
     QCOMPARE(pick.character, 0);
     QCOMPARE(pick.joint, head);

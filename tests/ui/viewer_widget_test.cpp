@@ -10,7 +10,7 @@
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/viewer/joint_state_label.h"
 #include "ui/viewer/scene_builder.h"
 
@@ -35,7 +35,7 @@ class ViewerWidgetTest : public QObject {
         .arg(snap.angle * 180.0 / M_PI, 0, 'f', 1);
   }
 
-  void showTake(EditorDocument& document) const {
+  void showTake(Document& document) const {
     document.addClip(makeLoadedClip(Clip(*clip_)));
     document.setActiveClip(0);
   }
@@ -91,7 +91,7 @@ class ViewerWidgetTest : public QObject {
   }
 
   void viewerLabelsThePickedJointWithTheModelsState() {
-    EditorDocument document;
+    Document document;
     showTake(document);
     ViewerWidget viewer(&document);
     QVERIFY(showAndDraw(viewer));
@@ -116,7 +116,7 @@ class ViewerWidgetTest : public QObject {
   void eachFrameChangeIsDrawnOnce() {
     // Qt 6.4 paints on every UpdateRequest: an extra request per frame drew every frame twice
     // and halved the playback rate under llvmpipe.
-    EditorDocument document;
+    Document document;
     showTake(document);
     ViewerWidget viewer(&document);
     QVERIFY(showAndDraw(viewer));
@@ -142,7 +142,7 @@ class ViewerWidgetTest : public QObject {
   }
 
   void grabShowsTheDrawnCharacter() {
-    EditorDocument document;
+    Document document;
     showTake(document);
     ViewerWidget viewer(&document);
     QVERIFY(showAndDraw(viewer));

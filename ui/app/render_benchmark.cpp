@@ -56,7 +56,7 @@ bool sizeViewer(MainWindow& window, const QSize& size) {
 // Whole-window frames: each advances the document one frame and waits for the swap.
 std::vector<double> timeWindowFrames(MainWindow& window, int frames) {
   ViewerWidget* viewer = window.viewer();
-  EditorDocument* document = window.document();
+  Document* document = window.document();
   int swaps = 0;
   const auto connection =
       QObject::connect(viewer, &ViewerWidget::frameDrawn, [&swaps] { ++swaps; });
@@ -110,7 +110,7 @@ OffscreenResult timeOffscreenFrames(MainWindow& window, const QSize& size, int f
       result.error = QString::fromStdString(error.what());
       return result;
     }
-    EditorDocument* document = window.document();
+    Document* document = window.document();
     const ViewOptions view = window.viewer()->options();
     const OrbitCamera camera = window.viewer()->camera();
     auto timeFrames = [&](int count, const ViewOptions& shown, bool grid, bool shadows) {

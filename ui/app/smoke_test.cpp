@@ -23,7 +23,7 @@ int runSmokeTest(const ScriptedRunOptions& options) {
     err << "smoke test: could not open the motion\n";
     return 1;
   }
-  EditorDocument* document = window.document();
+  Document* document = window.document();
   const int frames = std::min(options.frames > 0 ? options.frames : 120, document->frameCount());
   int drawn = 0;
   for (int f = 0; f < frames; ++f) {

@@ -35,7 +35,7 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
   window.loader()->waitUntilDone();
   QCoreApplication::processEvents();
   for (const QString& e : errors) err << "chaoreo: " << e << "\n";
-  EditorDocument* document = window.document();
+  Document* document = window.document();
   if (document->clipCount() == 0) return false;
   document->setActiveClip(0);
   if (options.compare && document->clipCount() > 1) document->setCompareClip(1);
@@ -60,7 +60,7 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
     return false;
   }
   workflow->waitForTask();
-  if (!workflow->session()->model()) {
+  if (!window.document()->model()) {
     err << "chaoreo: training failed: " << problem << "\n";
     return false;
   }
@@ -68,17 +68,17 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
     err << "chaoreo: " << problem << "\n";
     return false;
   }
-  WorkflowSession* session = workflow->session();
-  session->selectJarring();
+  Document* document = window.document();
+  document->selectJarring();
   if (smoothCount <= 0) return true;
   // Spread over the variation (not the first few), so the fills are seen apart on the track.
-  const std::vector<int> jarring = session->selectedTransitions();
+  const std::vector<int> jarring = document->selectedTransitions();
   std::vector<int> chosen;
   for (int i = 0; i < smoothCount && !jarring.empty(); ++i) {
     chosen.push_back(jarring[jarring.size() * static_cast<std::size_t>(i + 1) /
                              static_cast<std::size_t>(smoothCount + 1)]);
   }
-  session->setSelectedTransitions(chosen);
+  document->setSelectedTransitions(chosen);
   if (!workflow->startSmoothing()) {
     err << "chaoreo: " << problem << "\n";
     return false;
@@ -87,7 +87,7 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
   workflow->acceptPreviews();
   QTextStream out(stdout);
   out << "workflow: smoothed the transitions at frames";
-  for (const ProjectFill& fill : session->variation(session->activeVariation()).variation.fills) {
+  for (const ProjectFill& fill : document->variation(document->activeVariation()).variation.fills) {
     out << " " << fill.transitionIndex;
   }
   out << "\n";

@@ -8,18 +8,18 @@
 
 namespace chaoreo {
 
-class WorkflowSession;
+class Document;
 
 class AcceptFillCommand : public QUndoCommand {
  public:
-  AcceptFillCommand(WorkflowSession* session, int variation, ProjectFill fill,
+  AcceptFillCommand(Document* document, int variation, ProjectFill fill,
                     QUndoCommand* parent = nullptr);
 
   void redo() override;
   void undo() override;
 
  private:
-  WorkflowSession* session_;
+  Document* document_;
   int variation_;
   ProjectFill fill_;
   int position_ = 0;
@@ -27,13 +27,13 @@ class AcceptFillCommand : public QUndoCommand {
 
 class RemoveFillCommand : public QUndoCommand {
  public:
-  RemoveFillCommand(WorkflowSession* session, int variation, int position);
+  RemoveFillCommand(Document* document, int variation, int position);
 
   void redo() override;
   void undo() override;
 
  private:
-  WorkflowSession* session_;
+  Document* document_;
   int variation_;
   int position_;
   ProjectFill fill_;

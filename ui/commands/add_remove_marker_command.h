@@ -3,16 +3,16 @@
 
 #include <QUndoCommand>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
 class AddRemoveMarkerCommand : public QUndoCommand {
  public:
   // Adds `marker`.
-  AddRemoveMarkerCommand(EditorDocument* document, TimelineMarker marker);
+  AddRemoveMarkerCommand(Document* document, TimelineMarker marker);
   // Removes the marker at `position` in document->markers(); requires a valid position.
-  AddRemoveMarkerCommand(EditorDocument* document, int position);
+  AddRemoveMarkerCommand(Document* document, int position);
 
   void redo() override;
   void undo() override;
@@ -21,7 +21,7 @@ class AddRemoveMarkerCommand : public QUndoCommand {
   void add();
   void remove();
 
-  EditorDocument* document_;
+  Document* document_;
   TimelineMarker marker_;
   int position_ = -1;
   bool adds_;

@@ -4,10 +4,12 @@
 
 namespace chaoreo {
 
-ChangePlayRangeCommand::ChangePlayRangeCommand(EditorDocument* document, FrameRange range,
-                                               bool open)
-    : document_(document), clipIndex_(document->activeClipIndex()),
-      before_(document->playRange()), after_(range), open_(open) {
+ChangePlayRangeCommand::ChangePlayRangeCommand(Document* document, FrameRange range, bool open)
+    : document_(document),
+      clipIndex_(document->activeClipIndex()),
+      before_(document->playRange()),
+      after_(range),
+      open_(open) {
   setText(QCoreApplication::translate("Commands", "Change Play Range"));
   // A drag that ends where it began leaves no undo step.
   setObsolete(before_ == after_ && !open_);

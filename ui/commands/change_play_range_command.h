@@ -4,23 +4,23 @@
 
 #include <QUndoCommand>
 
-#include "ui/document/editor_document.h"
+#include "ui/commands/command_id.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
 class ChangePlayRangeCommand : public QUndoCommand {
  public:
   // `open`: part of a drag still in progress, so the next change merges into this one.
-  ChangePlayRangeCommand(EditorDocument* document, FrameRange range, bool open = false);
+  ChangePlayRangeCommand(Document* document, FrameRange range, bool open = false);
 
   void redo() override;
   void undo() override;
-  int id() const override { return kId; }
+  int id() const override { return static_cast<int>(CommandId::ChangePlayRange); }
   bool mergeWith(const QUndoCommand* other) override;
 
  private:
-  static constexpr int kId = 0x5261;  // unique among Chaoreo's mergeable commands
-  EditorDocument* document_;
+  Document* document_;
   int clipIndex_;
   FrameRange before_;
   FrameRange after_;

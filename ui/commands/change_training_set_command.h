@@ -3,19 +3,19 @@
 
 #include <QUndoCommand>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
 class ChangeTrainingSetCommand : public QUndoCommand {
  public:
-  ChangeTrainingSetCommand(EditorDocument* document, int clipIndex, bool training);
+  ChangeTrainingSetCommand(Document* document, int clipIndex, bool training);
 
   void redo() override { document_->setTraining(clipIndex_, training_); }
   void undo() override { document_->setTraining(clipIndex_, !training_); }
 
  private:
-  EditorDocument* document_;
+  Document* document_;
   int clipIndex_;
   bool training_;
 };

@@ -1,33 +1,30 @@
-#include "ui/workflow/edit_variation_parameters_command.h"
+#include "ui/commands/edit_variation_parameters_command.h"
 
 #include <QCoreApplication>
 
-#include "ui/workflow/workflow_controller.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
-EditVariationParametersCommand::EditVariationParametersCommand(WorkflowController* controller,
+EditVariationParametersCommand::EditVariationParametersCommand(Document* document,
                                                                VariationParameters before,
                                                                VariationParameters after,
                                                                const QString& field)
-    : controller_(controller),
-      before_(std::move(before)),
-      after_(std::move(after)),
-      field_(field) {
+    : document_(document), before_(std::move(before)), after_(std::move(after)), field_(field) {
   setText(QCoreApplication::translate("EditVariationParametersCommand", "Change %1").arg(field));
 }
 
 void EditVariationParametersCommand::redo() {
-  controller_->setParameters(after_);
+  document_->setVariationParameters(after_);
 }
 
 void EditVariationParametersCommand::undo() {
-  controller_->setParameters(before_);
+  document_->setVariationParameters(before_);
 }
 
 bool EditVariationParametersCommand::mergeWith(const QUndoCommand* other) {
   const auto* edit = static_cast<const EditVariationParametersCommand*>(other);
-  if (edit->controller_ != controller_ || edit->field_ != field_) return false;
+  if (edit->document_ != document_ || edit->field_ != field_) return false;
   after_ = edit->after_;
   setObsolete(after_ == before_);  // spun back to where it started: no step at all
   return true;

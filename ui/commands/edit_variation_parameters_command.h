@@ -7,26 +7,25 @@
 #include <QUndoCommand>
 
 #include "core/project/project.h"
+#include "ui/commands/command_id.h"
 
 namespace chaoreo {
 
-class WorkflowController;
+class Document;
 
 class EditVariationParametersCommand : public QUndoCommand {
  public:
   // `field` names what changed ("perturbation x"), for the Edit menu; edits of one field merge.
-  EditVariationParametersCommand(WorkflowController* controller, VariationParameters before,
+  EditVariationParametersCommand(Document* document, VariationParameters before,
                                  VariationParameters after, const QString& field);
 
   void redo() override;
   void undo() override;
-  int id() const override { return kId; }
+  int id() const override { return static_cast<int>(CommandId::EditVariationParameters); }
   bool mergeWith(const QUndoCommand* other) override;
 
  private:
-  static constexpr int kId = 0x7661;  // unique among the editor's mergeable commands
-
-  WorkflowController* controller_;
+  Document* document_;
   VariationParameters before_;
   VariationParameters after_;
   QString field_;

@@ -8,17 +8,17 @@
 
 namespace chaoreo {
 
-class WorkflowSession;
+class Document;
 
 class GenerateVariationCommand : public QUndoCommand {
  public:
-  GenerateVariationCommand(WorkflowSession* session, GeneratedVariation result);
+  GenerateVariationCommand(Document* document, GeneratedVariation result);
 
   void redo() override;
   void undo() override;
 
  private:
-  WorkflowSession* session_;
+  Document* document_;
   GeneratedVariation result_;
   int index_ = 0;
   int previousActive_ = -1;

@@ -1,21 +1,27 @@
-#include "ui/workflow/set_model_command.h"
+#include "ui/commands/set_model_command.h"
 
-#include "ui/workflow/workflow_session.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
-SetModelCommand::SetModelCommand(WorkflowSession* session,
-                                 std::shared_ptr<const GrammarModel> model, const QString& text)
-    : session_(session), model_(std::move(model)), previous_(session->sharedModel()) {
+SetModelCommand::SetModelCommand(Document* document, std::shared_ptr<const GrammarModel> model,
+                                 const QString& path, const QString& text)
+    : document_(document),
+      model_(std::move(model)),
+      path_(path),
+      previous_(document->sharedModel()),
+      previousPath_(document->modelPath()) {
   setText(text);
 }
 
 void SetModelCommand::redo() {
-  session_->setModel(model_);
+  document_->setModelPath(path_);
+  document_->setModel(model_);
 }
 
 void SetModelCommand::undo() {
-  session_->setModel(previous_);
+  document_->setModelPath(previousPath_);
+  document_->setModel(previous_);
 }
 
 }  // namespace chaoreo

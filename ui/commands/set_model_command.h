@@ -1,6 +1,7 @@
 #pragma once
-// Training or loading a grammar replaces the session's model; undo puts the previous one
-// (possibly none) back. Models are shared and immutable, so both are kept by pointer.
+// Training or loading a grammar replaces the document's model and where it is stored; undo
+// puts the previous ones (possibly none) back. Models are shared and immutable, so both are
+// kept by pointer.
 
 #include <QString>
 #include <QUndoCommand>
@@ -10,20 +11,23 @@
 
 namespace chaoreo {
 
-class WorkflowSession;
+class Document;
 
 class SetModelCommand : public QUndoCommand {
  public:
-  SetModelCommand(WorkflowSession* session, std::shared_ptr<const GrammarModel> model,
-                  const QString& text);
+  // `path`: the model's file, "" for a model trained and not saved yet.
+  SetModelCommand(Document* document, std::shared_ptr<const GrammarModel> model,
+                  const QString& path, const QString& text);
 
   void redo() override;
   void undo() override;
 
  private:
-  WorkflowSession* session_;
+  Document* document_;
   std::shared_ptr<const GrammarModel> model_;
+  QString path_;
   std::shared_ptr<const GrammarModel> previous_;
+  QString previousPath_;
 };
 
 }  // namespace chaoreo

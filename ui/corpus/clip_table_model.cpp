@@ -7,24 +7,24 @@
 
 namespace chaoreo {
 
-ClipTableModel::ClipTableModel(EditorDocument* document, QObject* parent)
+ClipTableModel::ClipTableModel(Document* document, QObject* parent)
     : QAbstractTableModel(parent), document_(document) {
-  connect(document_, &EditorDocument::clipAdded, this, [this](int index) {
+  connect(document_, &Document::clipAdded, this, [this](int index) {
     beginInsertRows({}, index, index);
     endInsertRows();
   });
   auto rowChanged = [this](int index) {
     if (index >= 0) emit dataChanged(this->index(index, 0), this->index(index, ColumnCount - 1));
   };
-  connect(document_, &EditorDocument::clipChanged, this, rowChanged);
-  connect(document_, &EditorDocument::aboutToClear, this, [this] { beginResetModel(); });
-  connect(document_, &EditorDocument::cleared, this, [this] { endResetModel(); });
+  connect(document_, &Document::clipChanged, this, rowChanged);
+  connect(document_, &Document::aboutToClear, this, [this] { beginResetModel(); });
+  connect(document_, &Document::cleared, this, [this] { endResetModel(); });
   // The active and compared clips are shown in bold / italic: repaint every row.
   auto allChanged = [this] {
     if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
   };
-  connect(document_, &EditorDocument::activeClipChanged, this, allChanged);
-  connect(document_, &EditorDocument::compareClipChanged, this, allChanged);
+  connect(document_, &Document::activeClipChanged, this, allChanged);
+  connect(document_, &Document::compareClipChanged, this, allChanged);
 }
 
 int ClipTableModel::rowCount(const QModelIndex& parent) const {
@@ -40,7 +40,8 @@ QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
   const LoadedClip& loaded = document_->clip(index.row());
   const Clip& clip = *loaded.clip;
   const double seconds = clip.motion.frameCount() * clip.motion.frameTime();
-  if (role == Qt::CheckStateRole && index.column() == Training && document_->isDerived(index.row())) {
+  if (role == Qt::CheckStateRole && index.column() == Training &&
+      document_->isDerived(index.row())) {
     return {};
   }
   if (role == Qt::CheckStateRole && index.column() == Training) {
@@ -48,14 +49,19 @@ QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
   }
   if (role == Qt::DisplayRole) {
     switch (index.column()) {
-      case Name: return QString::fromStdString(clip.name);
-      case Frames: return clip.motion.frameCount();
-      case Duration: return QString("%1 s").arg(seconds, 0, 'f', 1);
+      case Name:
+        return QString::fromStdString(clip.name);
+      case Frames:
+        return clip.motion.frameCount();
+      case Duration:
+        return QString("%1 s").arg(seconds, 0, 'f', 1);
       case FrameRate:
         return clip.motion.frameTime() > 0 ? QString::number(1.0 / clip.motion.frameTime(), 'f', 0)
                                            : QString("–");
-      case Skeleton: return clip.skeleton.jointCount();
-      default: return {};
+      case Skeleton:
+        return clip.skeleton.jointCount();
+      default:
+        return {};
     }
   }
   if (role == Qt::TextAlignmentRole && index.column() >= Frames) {
@@ -83,13 +89,20 @@ QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, in
   }
   if (role != Qt::DisplayRole) return {};
   switch (section) {
-    case Training: return tr("Train");
-    case Name: return tr("Clip");
-    case Frames: return tr("Frames");
-    case Duration: return tr("Length");
-    case FrameRate: return tr("fps");
-    case Skeleton: return tr("Joints");
-    default: return {};
+    case Training:
+      return tr("Train");
+    case Name:
+      return tr("Clip");
+    case Frames:
+      return tr("Frames");
+    case Duration:
+      return tr("Length");
+    case FrameRate:
+      return tr("fps");
+    case Skeleton:
+      return tr("Joints");
+    default:
+      return {};
   }
 }
 

@@ -4,7 +4,7 @@
 
 #include <QAbstractTableModel>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
@@ -14,7 +14,7 @@ class ClipTableModel : public QAbstractTableModel {
  public:
   enum Column { Training, Name, Frames, Duration, FrameRate, Skeleton, ColumnCount };
 
-  explicit ClipTableModel(EditorDocument* document, QObject* parent = nullptr);
+  explicit ClipTableModel(Document* document, QObject* parent = nullptr);
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;
@@ -24,7 +24,7 @@ class ClipTableModel : public QAbstractTableModel {
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
  private:
-  EditorDocument* document_;
+  Document* document_;
 };
 
 }  // namespace chaoreo

@@ -15,7 +15,7 @@
 
 namespace chaoreo {
 
-CorpusBrowserDock::CorpusBrowserDock(EditorDocument* document, QAction* openAction, QWidget* parent)
+CorpusBrowserDock::CorpusBrowserDock(Document* document, QAction* openAction, QWidget* parent)
     : QDockWidget(tr("Corpus"), parent), document_(document) {
   setObjectName("CorpusBrowserDock");
   setMinimumWidth(300);
@@ -55,8 +55,10 @@ CorpusBrowserDock::CorpusBrowserDock(EditorDocument* document, QAction* openActi
   QHeaderView* header = view_->horizontalHeader();
   header->setSectionResizeMode(QHeaderView::Fixed);
   header->setSectionResizeMode(ClipTableModel::Name, QHeaderView::Stretch);
-  const std::pair<int, int> widths[] = {{ClipTableModel::Training, 48}, {ClipTableModel::Frames, 58},
-                                        {ClipTableModel::Duration, 60}, {ClipTableModel::FrameRate, 40},
+  const std::pair<int, int> widths[] = {{ClipTableModel::Training, 48},
+                                        {ClipTableModel::Frames, 58},
+                                        {ClipTableModel::Duration, 60},
+                                        {ClipTableModel::FrameRate, 40},
                                         {ClipTableModel::Skeleton, 50}};
   for (const auto& [section, width] : widths) header->resizeSection(section, width);
   view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
@@ -73,7 +75,8 @@ CorpusBrowserDock::CorpusBrowserDock(EditorDocument* document, QAction* openActi
   connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
   connect(view_, &QTableView::doubleClicked, this,
           [this](const QModelIndex& index) { document_->setActiveClip(clipAt(index)); });
-  connect(view_, &QTableView::customContextMenuRequested, this, &CorpusBrowserDock::showContextMenu);
+  connect(view_, &QTableView::customContextMenuRequested, this,
+          &CorpusBrowserDock::showContextMenu);
 }
 
 int CorpusBrowserDock::clipAt(const QModelIndex& proxyIndex) const {

@@ -4,7 +4,7 @@
 
 #include <QDockWidget>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 
 class QLineEdit;
 class QSortFilterProxyModel;
@@ -18,7 +18,7 @@ class CorpusBrowserDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  CorpusBrowserDock(EditorDocument* document, QAction* openAction, QWidget* parent = nullptr);
+  CorpusBrowserDock(Document* document, QAction* openAction, QWidget* parent = nullptr);
 
   QTableView* view() { return view_; }
 
@@ -26,7 +26,7 @@ class CorpusBrowserDock : public QDockWidget {
   int clipAt(const QModelIndex& proxyIndex) const;
   void showContextMenu(const QPoint& position);
 
-  EditorDocument* document_;
+  Document* document_;
   ClipTableModel* model_;
   QSortFilterProxyModel* proxy_;
   QTableView* view_;

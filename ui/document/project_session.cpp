@@ -10,8 +10,7 @@
 #include "core/io/bvh_import.h"
 #include "core/io/file_error.h"
 #include "core/project/project_file.h"
-#include "ui/document/editor_document.h"
-#include "ui/workflow/workflow_controller.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 namespace {
@@ -25,9 +24,8 @@ QString text(const std::exception& e) {
 
 }  // namespace
 
-ProjectSession::ProjectSession(EditorDocument* document, WorkflowController* workflow,
-                               QWidget* window)
-    : QObject(window), document_(document), workflow_(workflow), window_(window) {
+ProjectSession::ProjectSession(Document* document, QWidget* window)
+    : QObject(window), document_(document), window_(window) {
   prompts_.locateClip = [this](const MissingClip& missing) {
     const QString name = QString::fromStdString(missing.path.filename().string());
     QMessageBox::information(window_, tr("Clip Moved"),
@@ -49,19 +47,10 @@ ProjectSession::ProjectSession(EditorDocument* document, WorkflowController* wor
   prompts_.showError = [this](const QString& title, const QString& message) {
     QMessageBox::warning(window_, title, message);
   };
-  connect(document_->undoStack(), &QUndoStack::cleanChanged, this, &ProjectSession::titleChanged);
   connect(document_->undoStack(), &QUndoStack::indexChanged, this,
           [this] { autosaveCurrent_ = false; });
   connect(&autosave_, &QTimer::timeout, this, [this] { autosaveNow(); });
   autosave_.start(kDefaultAutosaveMs);
-}
-
-QString ProjectSession::displayName() const {
-  return path_.isEmpty() ? tr("Untitled") : QFileInfo(path_).completeBaseName();
-}
-
-bool ProjectSession::isModified() const {
-  return !document_->undoStack()->isClean();
 }
 
 void ProjectSession::error(const QString& title, const QString& message) {
@@ -79,22 +68,21 @@ Project ProjectSession::capture() const {
     project.clips.push_back({clip.name, fs::absolute(clip.sourcePath), document_->isTraining(i),
                              clip.motion.frameCount(), clip.skeleton.jointCount()});
   }
-  project.model.path = workflow_->modelPath().toStdString();
-  const TrainingOptions& training = workflow_->trainingOptions();
+  project.model.path = document_->modelPath().toStdString();
+  const TrainingOptions& training = document_->trainingOptions();
   project.training.errorBoundDeg = training.vocabulary.errorBoundDeg;
   project.training.maxStates = training.vocabulary.maxStates;
   project.training.seed = static_cast<unsigned>(training.vocabulary.seed);
   project.training.maskedJoints = training.maskedJoints;
-  WorkflowSession* session = workflow_->session();
-  project.variations = session->projectVariations();
+  project.variations = document_->projectVariations();
   for (ProjectVariation& v : project.variations) v.sourceClip = projectIndex.at(v.sourceClip);
   ViewState& view = project.view;
   int active = document_->activeClipIndex();
   if (active >= 0 && document_->isDerived(active)) active = document_->compareClipIndex();
   view.activeClip = projectIndex.contains(active) ? projectIndex[active] : -1;
-  view.activeVariation = session->activeVariation();
+  view.activeVariation = document_->activeVariation();
   view.currentFrame = document_->currentFrame();
-  view.selectedTransitions = session->selectedTransitions();
+  view.selectedTransitions = document_->selectedTransitions();
   view.editor["showingVariation"] =
       document_->activeClipIndex() >= 0 && document_->isDerived(document_->activeClipIndex());
   return project;
@@ -106,21 +94,21 @@ bool ProjectSession::save(const QString& path) {
     Project project = capture();
     const fs::path file = fs::absolute(path.toStdString());
     // A model trained here and never saved is the project's own: it goes beside the file.
-    if (workflow_->session()->model() && project.model.path.empty()) {
+    if (document_->model() && project.model.path.empty()) {
       fs::path modelFile = file;
       modelFile.replace_extension(".model");
-      saveGrammarModel(modelFile, *workflow_->session()->model());
-      workflow_->setModelPath(QString::fromStdString(modelFile.string()));
+      saveGrammarModel(modelFile, *document_->model());
+      document_->setModelPath(QString::fromStdString(modelFile.string()));
       project.model = {modelFile, true};
     }
     saveProject(file, project);
-    if (path_.isEmpty()) discardAutosave({});  // the untitled autosave is now a real project
-    path_ = QString::fromStdString(file.string());
+    if (document_->fileName().isEmpty())
+      discardAutosave({});  // the untitled autosave is now a real project
+    document_->setFileName(QString::fromStdString(file.string()));
     discardAutosave(file);
     document_->undoStack()->setClean();
     autosaveCurrent_ = true;
-    emit titleChanged();
-    emit statusMessage(tr("Saved %1").arg(path_));
+    emit statusMessage(tr("Saved %1").arg(document_->fileName()));
     return true;
   } catch (const std::exception& e) {
     error(tr("Could Not Save the Project"), text(e));
@@ -142,40 +130,36 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   if (!project.model.path.empty()) {
     model = std::make_shared<const GrammarModel>(loadGrammarModel(project.model.path));
   }
-  // Check the variations replay on these clips before touching the editor.
-  WorkflowSession probe(document_->undoStack());
-  for (std::size_t i = 0; i < clips.size(); ++i)
-    probe.setSourceClip(static_cast<int>(i), clips[i].clip);
-  probe.restore(project.variations, -1, {});
+  std::vector<DocumentVariation> variations = replayVariations(project.variations, clips);
 
   document_->clear();
   for (std::size_t i = 0; i < clips.size(); ++i) {
     const int index = document_->addClip(std::move(clips[i]));
     document_->setTraining(index, project.clips[i].inCorpus);
   }
-  WorkflowSession* session = workflow_->session();
-  session->setModel(model);
-  workflow_->setModelPath(QString::fromStdString(project.model.path.string()));
-  TrainingOptions& training = workflow_->trainingOptions();
+  document_->setModel(model);
+  document_->setModelPath(QString::fromStdString(project.model.path.string()));
+  TrainingOptions training = document_->trainingOptions();
   training.vocabulary.errorBoundDeg = project.training.errorBoundDeg;
   training.vocabulary.maxStates = project.training.maxStates;
   training.vocabulary.seed = project.training.seed;
   training.maskedJoints = project.training.maskedJoints;
+  document_->setTrainingOptions(training);
   const ViewState& view = project.view;
   if (view.activeClip >= 0) document_->setActiveClip(view.activeClip);
-  session->restore(project.variations, view.activeVariation, view.selectedTransitions);
+  document_->restoreVariations(std::move(variations), view.activeVariation,
+                               view.selectedTransitions);
   const bool showVariation = view.editor.value("showingVariation", false);
   if (!showVariation && view.activeClip >= 0) document_->setActiveClip(view.activeClip);
   document_->setCurrentFrame(view.currentFrame);
   document_->undoStack()->clear();
-  path_ = path;
+  document_->setFileName(path);
   if (modified) {
     document_->undoStack()->resetClean();
   } else {
     document_->undoStack()->setClean();
   }
   autosaveCurrent_ = !modified;
-  emit titleChanged();
 }
 
 bool ProjectSession::open(const QString& path) {
@@ -212,12 +196,11 @@ bool ProjectSession::open(const QString& path) {
 }
 
 void ProjectSession::newProject() {
-  discardAutosave(path_.toStdString());
+  discardAutosave(document_->fileName().toStdString());
   document_->clear();
-  path_.clear();
+  document_->setFileName({});
   document_->undoStack()->setClean();
   autosaveCurrent_ = true;
-  emit titleChanged();
 }
 
 bool ProjectSession::offerRecovery() {
@@ -248,17 +231,17 @@ QString ProjectSession::autosaveNow() {
   if (autosaveCurrent_ || document_->clipCount() == 0) return {};
   try {
     Project project = capture();
-    const fs::path target =
-        path_.isEmpty() ? untitledAutosavePath() : autosavePathBeside(path_.toStdString());
+    const std::string path = document_->fileName().toStdString();
+    const fs::path target = path.empty() ? untitledAutosavePath() : autosavePathBeside(path);
     // A model not saved anywhere yet is kept beside the autosave, so recovery finds it.
-    if (workflow_->session()->model() && project.model.path.empty()) {
+    if (document_->model() && project.model.path.empty()) {
       fs::create_directories(target.parent_path());
       fs::path modelFile = target;
       modelFile += ".model";
-      saveGrammarModel(modelFile, *workflow_->session()->model());
+      saveGrammarModel(modelFile, *document_->model());
       project.model = {modelFile, true};
     }
-    const fs::path written = writeAutosave(project, path_.toStdString());
+    const fs::path written = writeAutosave(project, path);
     autosaveCurrent_ = true;
     emit statusMessage(tr("Autosaved"));
     return QString::fromStdString(written.string());
@@ -269,7 +252,7 @@ QString ProjectSession::autosaveNow() {
 }
 
 void ProjectSession::discardAutosaveOnClose() {
-  discardAutosave(path_.toStdString());
+  discardAutosave(document_->fileName().toStdString());
 }
 
 }  // namespace chaoreo

@@ -1,8 +1,9 @@
 #pragma once
-// The editor's project: the whole session (clips, training corpus marks, grammar model,
-// variations and their fills, view state) saved to and opened from a project file
-// (core/project/project_file.h, atomic), autosaved every few minutes, and recovered after a
-// crash. The title's modified mark is the undo stack's clean state.
+// The Document's load and save: the whole document (clips, training corpus marks, grammar
+// model, parameters, variations and their fills, view state) saved to and opened from a
+// project file (core/project/project_file.h, atomic), autosaved every few minutes, and
+// recovered after a crash. The file name and the modified flag are the document's; this class
+// keeps only the autosave timer and whether the last autosave is current.
 //
 // Questions to the user (where is this clip? recover this autosave?) and error messages go
 // through `Prompts`, dialogs by default, so tests and scripts can answer them.
@@ -21,8 +22,7 @@ class QWidget;
 
 namespace chaoreo {
 
-class EditorDocument;
-class WorkflowController;
+class Document;
 
 class ProjectSession : public QObject {
   Q_OBJECT
@@ -36,15 +36,10 @@ class ProjectSession : public QObject {
     std::function<void(const QString& title, const QString& message)> showError;
   };
 
-  ProjectSession(EditorDocument* document, WorkflowController* workflow, QWidget* window);
+  ProjectSession(Document* document, QWidget* window);
 
   Prompts& prompts() { return prompts_; }
-  // The project file ("" while untitled) and the name the title shows.
-  QString path() const { return path_; }
-  QString displayName() const;
-  bool isModified() const;
-
-  // The session as a project (paths absolute; the model path "" if not saved anywhere yet).
+  // The document as a project (paths absolute; the model path "" if not saved anywhere yet).
   Project capture() const;
 
   // Each returns false after telling the user why (through Prompts::showError); a failed
@@ -62,20 +57,17 @@ class ProjectSession : public QObject {
   void discardAutosaveOnClose();
 
  signals:
-  void titleChanged();
   void statusMessage(const QString& message);
 
  private:
-  // Replaces the editor's session with `project` (clips loaded, model loaded). Throws
+  // Replaces the document's content with `project` (clips loaded, model loaded). Throws
   // FileError/std::exception, leaving the editor as it was.
   void apply(const Project& project, const QString& path, bool modified);
   void error(const QString& title, const QString& message);
 
-  EditorDocument* document_;
-  WorkflowController* workflow_;
+  Document* document_;
   QWidget* window_;
   Prompts prompts_;
-  QString path_;
   QTimer autosave_;
   bool autosaveCurrent_ = true;
 };

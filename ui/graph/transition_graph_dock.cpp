@@ -7,9 +7,8 @@
 #include <QVBoxLayout>
 
 #include "core/grammar/grammar_model.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/graph/transition_graph_view.h"
-#include "ui/workflow/workflow_session.h"
 
 namespace chaoreo {
 namespace {
@@ -17,9 +16,8 @@ constexpr int kDefaultShownStates = 40;  // readable in a dock; the user can ask
 constexpr int kMostShownStates = 300;    // the force layout is quadratic in the states
 }  // namespace
 
-TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocument* document,
-                                         QWidget* parent)
-    : QDockWidget(tr("Transition Graph"), parent), session_(session), document_(document) {
+TransitionGraphDock::TransitionGraphDock(Document* document, QWidget* parent)
+    : QDockWidget(tr("Transition Graph"), parent), document_(document) {
   setObjectName("TransitionGraphDock");
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -42,13 +40,11 @@ TransitionGraphDock::TransitionGraphDock(WorkflowSession* session, EditorDocumen
   view_->setObjectName("TransitionGraphView");
   layout->addWidget(view_, 1);
   setWidget(body);
-  connect(session_, &WorkflowSession::modelChanged, this, &TransitionGraphDock::fillJoints);
+  connect(document_, &Document::modelChanged, this, &TransitionGraphDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &TransitionGraphDock::showGraph);
   connect(shownStates_, &QSpinBox::valueChanged, this, &TransitionGraphDock::showGraph);
-  connect(document_, &EditorDocument::currentFrameChanged, this,
-          &TransitionGraphDock::showCurrentState);
-  connect(document_, &EditorDocument::activeClipChanged, this,
-          &TransitionGraphDock::showCurrentState);
+  connect(document_, &Document::currentFrameChanged, this, &TransitionGraphDock::showCurrentState);
+  connect(document_, &Document::activeClipChanged, this, &TransitionGraphDock::showCurrentState);
   fillJoints();
 }
 
@@ -56,7 +52,7 @@ void TransitionGraphDock::fillJoints() {
   const QString previous = joint_->currentText();
   QSignalBlocker block(joint_);
   joint_->clear();
-  const GrammarModel* model = session_->model();
+  const GrammarModel* model = document_->model();
   if (model) {
     // Moving joints only: a static joint's graph is one state with a self-loop. The first one
     // shown is the richest graph that is drawn whole (every state, so the lit one is always
@@ -94,12 +90,12 @@ void TransitionGraphDock::showJoint(const QString& name) {
 
 void TransitionGraphDock::showGraph() {
   const int joint = joint_->currentIndex() >= 0 ? joint_->currentData().toInt() : -1;
-  view_->setGraph(session_->sharedModel(), joint, shownStates_->value());
+  view_->setGraph(document_->sharedModel(), joint, shownStates_->value());
   showCurrentState();
 }
 
 void TransitionGraphDock::showCurrentState() {
-  const GrammarModel* model = session_->model();
+  const GrammarModel* model = document_->model();
   const LoadedClip* clip = document_->activeClip();
   const int joint = view_->joint();
   if (!model || !clip || joint < 0 || clip->clip->skeleton.jointCount() != model->jointCount() ||

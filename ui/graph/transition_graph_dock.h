@@ -10,16 +10,14 @@ class QSpinBox;
 
 namespace chaoreo {
 
-class EditorDocument;
+class Document;
 class TransitionGraphView;
-class WorkflowSession;
 
 class TransitionGraphDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  TransitionGraphDock(WorkflowSession* session, EditorDocument* document,
-                      QWidget* parent = nullptr);
+  explicit TransitionGraphDock(Document* document, QWidget* parent = nullptr);
 
   TransitionGraphView* view() { return view_; }
   QComboBox* jointBox() { return joint_; }
@@ -32,8 +30,7 @@ class TransitionGraphDock : public QDockWidget {
   void showGraph();
   void showCurrentState();
 
-  WorkflowSession* session_;
-  EditorDocument* document_;
+  Document* document_;
   QComboBox* joint_;
   QSpinBox* shownStates_;
   TransitionGraphView* view_;

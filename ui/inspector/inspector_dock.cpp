@@ -22,7 +22,7 @@ QLabel* valueLabel(QWidget* parent) {
 
 }  // namespace
 
-InspectorDock::InspectorDock(EditorDocument* document, ViewerWidget* viewer, QWidget* parent)
+InspectorDock::InspectorDock(Document* document, ViewerWidget* viewer, QWidget* parent)
     : QDockWidget(tr("Inspector"), parent), document_(document), viewer_(viewer) {
   setObjectName("InspectorDock");
   auto* body = new QWidget;
@@ -95,8 +95,8 @@ InspectorDock::InspectorDock(EditorDocument* document, ViewerWidget* viewer, QWi
   }
   connect(viewer_, &ViewerWidget::optionsChanged, this, &InspectorDock::showOptions);
   connect(viewer_, &ViewerWidget::jointPicked, this, &InspectorDock::showSelection);
-  connect(document_, &EditorDocument::activeClipChanged, this, &InspectorDock::showClip);
-  connect(document_, &EditorDocument::currentFrameChanged, this, &InspectorDock::showSelection);
+  connect(document_, &Document::activeClipChanged, this, &InspectorDock::showClip);
+  connect(document_, &Document::currentFrameChanged, this, &InspectorDock::showSelection);
   showClip();
   showOptions(viewer_->options());
 }
@@ -143,7 +143,8 @@ void InspectorDock::showSelection() {
   const Joint& joint = clip.skeleton.joints.at(static_cast<std::size_t>(pick.joint));
   jointName_->setText(QString::fromStdString(joint.name));
   const QString parent =
-      joint.parent >= 0 ? QString::fromStdString(clip.skeleton.joints[static_cast<std::size_t>(joint.parent)].name)
+      joint.parent >= 0 ? QString::fromStdString(
+                              clip.skeleton.joints[static_cast<std::size_t>(joint.parent)].name)
                         : tr("(root)");
   const BodyPose pose = bodyPoseAt(clip, document_->currentFrame());
   const glm::vec3 p = pose.joints.at(static_cast<std::size_t>(pick.joint));
@@ -156,10 +157,10 @@ void InspectorDock::showSelection() {
 }
 
 void InspectorDock::showOptions(const ViewOptions& options) {
-  const QSignalBlocker blocks[] = {QSignalBlocker(onion_),      QSignalBlocker(onionCount_),
-                                   QSignalBlocker(onionStep_),  QSignalBlocker(trail_),
-                                   QSignalBlocker(follow_),     QSignalBlocker(sideBySide_),
-                                   QSignalBlocker(grid_),       QSignalBlocker(shadows_)};
+  const QSignalBlocker blocks[] = {QSignalBlocker(onion_),     QSignalBlocker(onionCount_),
+                                   QSignalBlocker(onionStep_), QSignalBlocker(trail_),
+                                   QSignalBlocker(follow_),    QSignalBlocker(sideBySide_),
+                                   QSignalBlocker(grid_),      QSignalBlocker(shadows_)};
   onion_->setChecked(options.onionSkins);
   onionCount_->setValue(options.onionCount);
   onionStep_->setValue(options.onionStep);

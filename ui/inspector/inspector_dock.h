@@ -5,7 +5,7 @@
 #include <QDockWidget>
 
 #include "render/joint_picking.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/viewer/viewer_widget.h"
 
 class QCheckBox;
@@ -18,7 +18,7 @@ class InspectorDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  InspectorDock(EditorDocument* document, ViewerWidget* viewer, QWidget* parent = nullptr);
+  InspectorDock(Document* document, ViewerWidget* viewer, QWidget* parent = nullptr);
 
   QSpinBox* onionCountBox() { return onionCount_; }
 
@@ -28,7 +28,7 @@ class InspectorDock : public QDockWidget {
   void showOptions(const ViewOptions& options);
   void applyOptions();
 
-  EditorDocument* document_;
+  Document* document_;
   ViewerWidget* viewer_;
   QLabel* clipName_;
   QLabel* clipFile_;

@@ -5,14 +5,14 @@
 
 namespace chaoreo {
 
-PlaybackController::PlaybackController(EditorDocument* document, QObject* parent)
+PlaybackController::PlaybackController(Document* document, QObject* parent)
     : QObject(parent), document_(document) {
   // 60 Hz ticks: the tick only decides which frame is due, it does not pace the motion.
   timer_.setInterval(16);
   timer_.setTimerType(Qt::PreciseTimer);
   connect(&timer_, &QTimer::timeout, this, &PlaybackController::tick);
-  connect(document_, &EditorDocument::currentFrameChanged, this, &PlaybackController::onFrameChanged);
-  connect(document_, &EditorDocument::activeClipChanged, this, [this] { anchor(); });
+  connect(document_, &Document::currentFrameChanged, this, &PlaybackController::onFrameChanged);
+  connect(document_, &Document::activeClipChanged, this, [this] { anchor(); });
 }
 
 void PlaybackController::play() {
@@ -33,7 +33,9 @@ void PlaybackController::pause() {
   emit playingChanged(false);
 }
 
-void PlaybackController::togglePlay() { isPlaying() ? pause() : play(); }
+void PlaybackController::togglePlay() {
+  isPlaying() ? pause() : play();
+}
 
 void PlaybackController::setSpeed(double speed) {
   speed = std::clamp(speed, kMinSpeed, kMaxSpeed);
@@ -59,8 +61,12 @@ void PlaybackController::stepBackward() {
   document_->setCurrentFrame(document_->currentFrame() - 1);
 }
 
-void PlaybackController::goToStart() { document_->setCurrentFrame(document_->playRange().in); }
-void PlaybackController::goToEnd() { document_->setCurrentFrame(document_->playRange().out); }
+void PlaybackController::goToStart() {
+  document_->setCurrentFrame(document_->playRange().in);
+}
+void PlaybackController::goToEnd() {
+  document_->setCurrentFrame(document_->playRange().out);
+}
 
 void PlaybackController::anchor() {
   anchorFrame_ = document_->currentFrame();

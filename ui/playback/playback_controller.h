@@ -8,7 +8,7 @@
 #include <QObject>
 #include <QTimer>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
@@ -19,7 +19,7 @@ class PlaybackController : public QObject {
   static constexpr double kMinSpeed = 0.25;
   static constexpr double kMaxSpeed = 2.0;
 
-  explicit PlaybackController(EditorDocument* document, QObject* parent = nullptr);
+  explicit PlaybackController(Document* document, QObject* parent = nullptr);
 
   bool isPlaying() const { return timer_.isActive(); }
   double speed() const { return speed_; }
@@ -47,7 +47,7 @@ class PlaybackController : public QObject {
   void anchor();  // restart the clock from the current frame
   void onFrameChanged(int frame);
 
-  EditorDocument* document_;
+  Document* document_;
   QTimer timer_;
   QElapsedTimer clock_;
   int anchorFrame_ = 0;

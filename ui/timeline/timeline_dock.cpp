@@ -23,7 +23,7 @@ QToolButton* buttonFor(QAction* action, QWidget* parent) {
 
 }  // namespace
 
-TimelineDock::TimelineDock(EditorDocument* document, PlaybackController* playback,
+TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
                            const EditorActions& actions, QWidget* parent)
     : QDockWidget(tr("Timeline"), parent), document_(document), playback_(playback) {
   setObjectName("TimelineDock");
@@ -82,9 +82,9 @@ TimelineDock::TimelineDock(EditorDocument* document, PlaybackController* playbac
   column->addWidget(ruler_);
   setWidget(body);
 
-  connect(frame_, &QSpinBox::valueChanged, document_, &EditorDocument::setCurrentFrame);
-  connect(document_, &EditorDocument::currentFrameChanged, this, &TimelineDock::showFrame);
-  connect(document_, &EditorDocument::activeClipChanged, this, [this] {
+  connect(frame_, &QSpinBox::valueChanged, document_, &Document::setCurrentFrame);
+  connect(document_, &Document::currentFrameChanged, this, &TimelineDock::showFrame);
+  connect(document_, &Document::activeClipChanged, this, [this] {
     QSignalBlocker block(frame_);
     frame_->setRange(0, std::max(document_->frameCount() - 1, 0));
     showFrame(document_->currentFrame());

@@ -5,7 +5,7 @@
 #include <QDockWidget>
 
 #include "ui/app/editor_actions.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/playback/playback_controller.h"
 #include "ui/timeline/timeline_ruler.h"
 
@@ -21,8 +21,8 @@ class TimelineDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  TimelineDock(EditorDocument* document, PlaybackController* playback,
-               const EditorActions& actions, QWidget* parent = nullptr);
+  TimelineDock(Document* document, PlaybackController* playback, const EditorActions& actions,
+               QWidget* parent = nullptr);
 
   TimelineRuler* ruler() { return ruler_; }
   QComboBox* speedBox() { return speed_; }
@@ -30,7 +30,7 @@ class TimelineDock : public QDockWidget {
  private:
   void showFrame(int frame);
 
-  EditorDocument* document_;
+  Document* document_;
   PlaybackController* playback_;
   TimelineRuler* ruler_;
   QSpinBox* frame_;

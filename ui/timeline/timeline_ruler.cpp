@@ -37,16 +37,16 @@ int niceFrameStep(double pixelsPerFrame, double minPixels) {
 
 }  // namespace
 
-TimelineRuler::TimelineRuler(EditorDocument* document, QWidget* parent)
+TimelineRuler::TimelineRuler(Document* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   setMouseTracking(false);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   auto repaint = [this] { update(); };
-  connect(document_, &EditorDocument::currentFrameChanged, this, repaint);
-  connect(document_, &EditorDocument::playRangeChanged, this, repaint);
-  connect(document_, &EditorDocument::markersChanged, this, repaint);
-  connect(document_, &EditorDocument::activeClipChanged, this, repaint);
+  connect(document_, &Document::currentFrameChanged, this, repaint);
+  connect(document_, &Document::playRangeChanged, this, repaint);
+  connect(document_, &Document::markersChanged, this, repaint);
+  connect(document_, &Document::activeClipChanged, this, repaint);
   setToolTip(
       tr("Drag to scrub. Drag the triangles to set the in/out range.\n"
          "Right-click to add markers or set the range."));

@@ -6,7 +6,7 @@
 
 #include <QWidget>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 
@@ -14,7 +14,7 @@ class TimelineRuler : public QWidget {
   Q_OBJECT
 
  public:
-  explicit TimelineRuler(EditorDocument* document, QWidget* parent = nullptr);
+  explicit TimelineRuler(Document* document, QWidget* parent = nullptr);
 
   bool showsCounts() const { return showCounts_; }
   double tempo() const { return tempo_; }
@@ -51,7 +51,7 @@ class TimelineRuler : public QWidget {
   void paintMarkers(QPainter& painter, const QRect& area);
   void dragRangeTo(double x, bool open);
 
-  EditorDocument* document_;
+  Document* document_;
   Drag drag_ = Drag::None;
   bool showCounts_ = false;
   double tempo_ = 120.0;

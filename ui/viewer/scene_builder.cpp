@@ -9,7 +9,7 @@ namespace {
 constexpr glm::vec3 kPastGhost(0.45f, 0.62f, 1.0f);    // where the dancer was: cool blue
 constexpr glm::vec3 kFutureGhost(0.55f, 0.92f, 0.6f);  // where the dancer goes: green
 
-std::vector<int> shownClips(const EditorDocument& document) {
+std::vector<int> shownClips(const Document& document) {
   std::vector<int> clips;
   if (document.activeClipIndex() >= 0) clips.push_back(document.activeClipIndex());
   if (document.compareClipIndex() >= 0) clips.push_back(document.compareClipIndex());
@@ -22,7 +22,8 @@ void addGhosts(CharacterView& view, const Clip& clip, int frame, const ViewOptio
   const int step = std::max(options.onionStep, 1);
   // Farthest first, so nearer ghosts blend over farther ones.
   for (int k = count; k >= 1; --k) {
-    const float opacity = 0.06f + 0.3f * (1.0f - static_cast<float>(k - 1) / static_cast<float>(count));
+    const float opacity =
+        0.06f + 0.3f * (1.0f - static_cast<float>(k - 1) / static_cast<float>(count));
     for (int direction : {-1, 1}) {
       const int ghostFrame = frame + direction * k * step;
       if (ghostFrame < 0 || ghostFrame >= clip.motion.frameCount()) continue;
@@ -52,8 +53,8 @@ void addTrail(CharacterView& view, const LoadedClip& loaded, FrameRange range, i
 }  // namespace
 
 glm::vec3 characterColor(int character) {
-  static const glm::vec3 colors[] = {{0.93f, 0.56f, 0.26f}, {0.26f, 0.72f, 0.82f},
-                                     {0.78f, 0.48f, 0.86f}};
+  static const glm::vec3 colors[] = {
+      {0.93f, 0.56f, 0.26f}, {0.26f, 0.72f, 0.82f}, {0.78f, 0.48f, 0.86f}};
   return colors[static_cast<std::size_t>(character) % 3];
 }
 
@@ -63,7 +64,7 @@ int frameAtSameTime(const Clip& clip, int frame, double frameTime) {
   return std::clamp(f, 0, std::max(clip.motion.frameCount() - 1, 0));
 }
 
-std::vector<glm::vec3> characterOffsets(const EditorDocument& document, const ViewOptions& options) {
+std::vector<glm::vec3> characterOffsets(const Document& document, const ViewOptions& options) {
   std::vector<glm::vec3> offsets;
   float nextLeft = 0.0f;
   for (int index : shownClips(document)) {
@@ -79,7 +80,7 @@ std::vector<glm::vec3> characterOffsets(const EditorDocument& document, const Vi
   return offsets;
 }
 
-RenderScene buildScene(const EditorDocument& document, const ViewOptions& options,
+RenderScene buildScene(const Document& document, const ViewOptions& options,
                        const JointPick& highlight) {
   RenderScene scene;
   scene.showGrid = options.showGrid;
@@ -105,8 +106,8 @@ RenderScene buildScene(const EditorDocument& document, const ViewOptions& option
     if (highlight.character == static_cast<int>(c)) view.highlightedJoint = highlight.joint;
     if (options.onionSkins) addGhosts(view, clip, frame, options, offsets[c]);
     if (options.showTrail) {
-      const FrameRange range = c == 0 ? document.playRange()
-                                      : FrameRange{0, std::max(clip.motion.frameCount() - 1, 0)};
+      const FrameRange range =
+          c == 0 ? document.playRange() : FrameRange{0, std::max(clip.motion.frameCount() - 1, 0)};
       addTrail(view, loaded, range, frame, scene.floorHeight,
                scene.bodyHeight * BodyProportions::trailRadius, offsets[c]);
     }

@@ -4,7 +4,7 @@
 
 #include "render/joint_picking.h"
 #include "render/render_scene.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/viewer/view_options.h"
 
 namespace chaoreo {
@@ -16,10 +16,10 @@ glm::vec3 characterColor(int character);
 int frameAtSameTime(const Clip& clip, int frame, double frameTime);
 
 // An empty scene when the document has no clip. `highlight` marks the picked joint.
-RenderScene buildScene(const EditorDocument& document, const ViewOptions& options,
+RenderScene buildScene(const Document& document, const ViewOptions& options,
                        const JointPick& highlight = {});
 
 // Where each shown character is shifted to (side-by-side layout), in character order.
-std::vector<glm::vec3> characterOffsets(const EditorDocument& document, const ViewOptions& options);
+std::vector<glm::vec3> characterOffsets(const Document& document, const ViewOptions& options);
 
 }  // namespace chaoreo

@@ -20,7 +20,7 @@
 
 namespace chaoreo {
 
-ViewerWidget::ViewerWidget(EditorDocument* document, QWidget* parent)
+ViewerWidget::ViewerWidget(Document* document, QWidget* parent)
     : QWidget(parent), document_(document) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 200);
@@ -33,13 +33,13 @@ ViewerWidget::ViewerWidget(EditorDocument* document, QWidget* parent)
   layout->addWidget(container);
   connect(surface_, &QOpenGLWindow::frameSwapped, this, &ViewerWidget::frameDrawn);
   auto repaint = [this] { redraw(); };
-  connect(document_, &EditorDocument::currentFrameChanged, this, repaint);
-  connect(document_, &EditorDocument::playRangeChanged, this, repaint);
-  connect(document_, &EditorDocument::compareClipChanged, this, [this] {
+  connect(document_, &Document::currentFrameChanged, this, repaint);
+  connect(document_, &Document::playRangeChanged, this, repaint);
+  connect(document_, &Document::compareClipChanged, this, [this] {
     frameOnNextPaint_ = true;
     redraw();
   });
-  connect(document_, &EditorDocument::activeClipChanged, this, [this] {
+  connect(document_, &Document::activeClipChanged, this, [this] {
     selection_ = {};
     frameOnNextPaint_ = true;
     redraw();

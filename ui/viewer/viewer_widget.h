@@ -15,7 +15,7 @@
 #include "render/joint_picking.h"
 #include "render/orbit_camera.h"
 #include "render/render_scene.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/viewer/view_options.h"
 
 class QPainter;
@@ -29,7 +29,7 @@ class ViewerWidget : public QWidget {
   Q_OBJECT
 
  public:
-  explicit ViewerWidget(EditorDocument* document, QWidget* parent = nullptr);
+  explicit ViewerWidget(Document* document, QWidget* parent = nullptr);
   ~ViewerWidget() override;
 
   const ViewOptions& options() const { return options_; }
@@ -96,7 +96,7 @@ class ViewerWidget : public QWidget {
   void releaseAt(QMouseEvent* event);
   void zoomByWheel(QWheelEvent* event);
 
-  EditorDocument* document_;
+  Document* document_;
   ViewOptions options_;
   OrbitCamera camera_;
   std::shared_ptr<const GrammarModel> model_;

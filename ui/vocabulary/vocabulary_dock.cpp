@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "core/grammar/grammar_model.h"
+#include "ui/document/document.h"
 #include "ui/vocabulary/posture_thumbnail.h"
 #include "ui/workflow/workflow_controller.h"
 
@@ -20,8 +21,8 @@ namespace {
 enum Column { Preview, State, Label, Visits, ColumnCount };
 }  // namespace
 
-VocabularyDock::VocabularyDock(WorkflowController* controller, QWidget* parent)
-    : QDockWidget(tr("Vocabulary"), parent), controller_(controller) {
+VocabularyDock::VocabularyDock(Document* document, WorkflowController* controller, QWidget* parent)
+    : QDockWidget(tr("Vocabulary"), parent), document_(document), controller_(controller) {
   setObjectName("VocabularyDock");
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -52,8 +53,7 @@ VocabularyDock::VocabularyDock(WorkflowController* controller, QWidget* parent)
   layout->addLayout(buttons);
   setWidget(body);
 
-  connect(controller_->session(), &WorkflowSession::modelChanged, this,
-          &VocabularyDock::fillJoints);
+  connect(document_, &Document::modelChanged, this, &VocabularyDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &VocabularyDock::showJoint);
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (filling_ || item->column() != Label) return;
@@ -88,7 +88,7 @@ void VocabularyDock::fillJoints() {
   {
     QSignalBlocker block(joint_);
     joint_->clear();
-    if (const GrammarModel* model = controller_->session()->model()) {
+    if (const GrammarModel* model = document_->model()) {
       for (int joint : model->modelledJoints()) {
         if (model->stats(joint).isStatic) continue;
         joint_->addItem(
@@ -104,7 +104,7 @@ void VocabularyDock::fillJoints() {
 void VocabularyDock::showJoint() {
   filling_ = true;
   table_->setRowCount(0);
-  const GrammarModel* model = controller_->session()->model();
+  const GrammarModel* model = document_->model();
   if (model && joint_->currentIndex() >= 0) {
     const int joint = joint_->currentData().toInt();
     const Vocabulary& vocabulary = model->vocabulary(joint);
@@ -139,7 +139,7 @@ std::vector<int> VocabularyDock::selectedStates() const {
 }
 
 bool VocabularyDock::renameState(int state, const QString& label) {
-  const GrammarModel* model = controller_->session()->model();
+  const GrammarModel* model = document_->model();
   if (!model) return false;
   VocabularySet set = vocabulariesOf(*model);
   Vocabulary& v = set.at(jointName().toStdString());
@@ -150,7 +150,7 @@ bool VocabularyDock::renameState(int state, const QString& label) {
 }
 
 bool VocabularyDock::deleteStates(std::vector<int> states) {
-  const GrammarModel* model = controller_->session()->model();
+  const GrammarModel* model = document_->model();
   if (!model || states.empty()) return false;
   VocabularySet set = vocabulariesOf(*model);
   Vocabulary& v = set.at(jointName().toStdString());
@@ -164,7 +164,7 @@ bool VocabularyDock::deleteStates(std::vector<int> states) {
 }
 
 bool VocabularyDock::mergeStates(std::vector<int> states) {
-  const GrammarModel* model = controller_->session()->model();
+  const GrammarModel* model = document_->model();
   if (!model || states.size() < 2) return false;
   VocabularySet set = vocabulariesOf(*model);
   Vocabulary& v = set.at(jointName().toStdString());
@@ -196,7 +196,7 @@ bool VocabularyDock::importVocabularies(const QString& path) {
   try {
     VocabularySet imported = loadVocabularies(path.toStdString());
     VocabularySet set;
-    if (const GrammarModel* model = controller_->session()->model()) set = vocabulariesOf(*model);
+    if (const GrammarModel* model = document_->model()) set = vocabulariesOf(*model);
     for (auto& [joint, vocabulary] : imported) set[joint] = std::move(vocabulary);
     return controller_->startRetraining(std::move(set), tr("Import vocabulary"));
   } catch (const std::exception& e) {
@@ -206,7 +206,7 @@ bool VocabularyDock::importVocabularies(const QString& path) {
 }
 
 void VocabularyDock::exportVocabularies(const QString& path) const {
-  const GrammarModel* model = controller_->session()->model();
+  const GrammarModel* model = document_->model();
   if (!model) throw std::invalid_argument("there is no grammar to export");
   saveVocabularies(path.toStdString(), vocabulariesOf(*model));
 }

@@ -14,13 +14,14 @@ class QTableWidget;
 
 namespace chaoreo {
 
+class Document;
 class WorkflowController;
 
 class VocabularyDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  VocabularyDock(WorkflowController* controller, QWidget* parent = nullptr);
+  VocabularyDock(Document* document, WorkflowController* controller, QWidget* parent = nullptr);
 
   QComboBox* jointBox() { return joint_; }
   QTableWidget* table() { return table_; }
@@ -37,6 +38,7 @@ class VocabularyDock : public QDockWidget {
   std::vector<int> selectedStates() const;
   QString jointName() const;
 
+  Document* document_;
   WorkflowController* controller_;
   QComboBox* joint_;
   QTableWidget* table_;

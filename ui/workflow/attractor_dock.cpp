@@ -6,14 +6,13 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/workflow/attractor_view.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
 
-AttractorDock::AttractorDock(WorkflowController* controller, EditorDocument* document,
-                             QWidget* parent)
+AttractorDock::AttractorDock(Document* document, WorkflowController* controller, QWidget* parent)
     : QDockWidget(tr("Attractor"), parent) {
   setObjectName("AttractorDock");
   auto* body = new QWidget(this);
@@ -31,7 +30,7 @@ AttractorDock::AttractorDock(WorkflowController* controller, EditorDocument* doc
   bar->addWidget(threeD_);
   bar->addStretch();
   layout->addLayout(bar);
-  view_ = new AttractorView(controller->session(), body);
+  view_ = new AttractorView(document, body);
   view_->setObjectName("AttractorView");
   layout->addWidget(view_, 1);
   setWidget(body);
@@ -39,13 +38,13 @@ AttractorDock::AttractorDock(WorkflowController* controller, EditorDocument* doc
   connect(plane_, &QComboBox::currentIndexChanged, this,
           [this] { view_->setProjection(static_cast<Projection>(plane_->currentData().toInt())); });
   connect(threeD_, &QCheckBox::toggled, view_, &AttractorView::setThreeD);
-  auto follow = [controller, document, this] {
-    if (document->activeClipIndex() == controller->shownVariationClip()) {
+  auto follow = [document, this] {
+    if (document->activeClipIndex() == document->shownVariationClip()) {
       view_->setCurrentFrame(document->currentFrame());
     }
   };
-  connect(document, &EditorDocument::currentFrameChanged, this, follow);
-  connect(document, &EditorDocument::activeClipChanged, this, follow);
+  connect(document, &Document::currentFrameChanged, this, follow);
+  connect(document, &Document::activeClipChanged, this, follow);
   connect(view_, &AttractorView::cellClicked, controller, &WorkflowController::showSourcePosture);
 }
 

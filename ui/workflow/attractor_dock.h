@@ -11,15 +11,14 @@ class QCheckBox;
 namespace chaoreo {
 
 class AttractorView;
-class EditorDocument;
+class Document;
 class WorkflowController;
 
 class AttractorDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  AttractorDock(WorkflowController* controller, EditorDocument* document,
-                QWidget* parent = nullptr);
+  AttractorDock(Document* document, WorkflowController* controller, QWidget* parent = nullptr);
 
   AttractorView* view() { return view_; }
   QComboBox* planeBox() { return plane_; }

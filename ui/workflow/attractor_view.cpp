@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "core/chaos/voronoi_cells.h"
-#include "ui/workflow/workflow_session.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 namespace {
@@ -16,11 +16,11 @@ const QColor kReference(110, 170, 255);
 const QColor kVariation(255, 140, 70);
 }  // namespace
 
-AttractorView::AttractorView(WorkflowSession* session, QWidget* parent)
-    : QWidget(parent), session_(session) {
+AttractorView::AttractorView(Document* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
   setMinimumSize(240, 220);
-  connect(session_, &WorkflowSession::activeVariationChanged, this, [this] { rebuild(); });
-  connect(session_, &WorkflowSession::variationsChanged, this, [this] { rebuild(); });
+  connect(document_, &Document::activeVariationChanged, this, [this] { rebuild(); });
+  connect(document_, &Document::variationsChanged, this, [this] { rebuild(); });
 }
 
 void AttractorView::setCurrentFrame(int frame) {
@@ -43,9 +43,9 @@ void AttractorView::rebuild() {
   trajectory2d_.clear();
   cells_.clear();
   clickedCell_ = -1;
-  const int active = session_->activeVariation();
+  const int active = document_->activeVariation();
   if (active >= 0) {
-    const GeneratedVariation& g = session_->variation(active);
+    const GeneratedVariation& g = document_->variation(active);
     reference2d_ = project(g.reference, projection_);
     trajectory2d_ = project(g.trajectory, projection_);
     std::vector<Eigen::Vector2d> all = reference2d_;
@@ -118,9 +118,9 @@ int AttractorView::cellAt(const QPointF& pos) const {
 }
 
 int AttractorView::currentCell() const {
-  const int active = session_->activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) return -1;
-  const auto& order = session_->variation(active).variation.order;
+  const auto& order = document_->variation(active).variation.order;
   return order.empty() ? -1 : order[std::clamp<std::size_t>(frame_, 0, order.size() - 1)];
 }
 
@@ -128,14 +128,14 @@ void AttractorView::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
   p.fillRect(rect(), QColor(24, 26, 32));
-  const int active = session_->activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) {
     p.setPen(QColor(160, 160, 170));
     p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
                tr("The attractor appears here once a variation is generated."));
     return;
   }
-  const GeneratedVariation& g = session_->variation(active);
+  const GeneratedVariation& g = document_->variation(active);
   const int cell = currentCell();
   const int sample = std::clamp(frame_, 0, static_cast<int>(g.trajectory.size()) - 1);
 

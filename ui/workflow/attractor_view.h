@@ -13,13 +13,13 @@
 
 namespace chaoreo {
 
-class WorkflowSession;
+class Document;
 
 class AttractorView : public QWidget {
   Q_OBJECT
 
  public:
-  explicit AttractorView(WorkflowSession* session, QWidget* parent = nullptr);
+  explicit AttractorView(Document* document, QWidget* parent = nullptr);
 
   void setCurrentFrame(int frame);  // output frame of the active variation
   void setProjection(Projection projection);
@@ -47,7 +47,7 @@ class AttractorView : public QWidget {
   Eigen::Vector2d fromWidget(const QPointF& p) const;
   Eigen::Vector2d view3d(const Eigen::Vector3d& p) const;
 
-  WorkflowSession* session_;
+  Document* document_;
   Projection projection_ = Projection::XY;
   bool threeD_ = false;
   int frame_ = 0;

@@ -8,6 +8,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "ui/document/document.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
@@ -24,8 +25,8 @@ QTableWidgetItem* number(double value, int decimals) {
 
 }  // namespace
 
-GrammarDock::GrammarDock(WorkflowController* controller, QWidget* parent)
-    : QDockWidget(tr("Grammar"), parent), controller_(controller) {
+GrammarDock::GrammarDock(Document* document, WorkflowController* controller, QWidget* parent)
+    : QDockWidget(tr("Grammar"), parent), document_(document) {
   setObjectName("GrammarDock");
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -53,14 +54,14 @@ GrammarDock::GrammarDock(WorkflowController* controller, QWidget* parent)
   table_->setSortingEnabled(true);
   layout->addWidget(table_);
   setWidget(body);
-  connect(controller_->session(), &WorkflowSession::modelChanged, this, &GrammarDock::showModel);
+  connect(document_, &Document::modelChanged, this, &GrammarDock::showModel);
   showModel();
 }
 
 void GrammarDock::showModel() {
   table_->setSortingEnabled(false);
   table_->setRowCount(0);
-  const GrammarModel* model = controller_->session()->model();
+  const GrammarModel* model = document_->model();
   if (!model) {
     summary_->setText(
         tr("No grammar yet. Mark the clips of one genre as training corpus in the "

@@ -9,13 +9,15 @@ class QTableWidget;
 
 namespace chaoreo {
 
+class Document;
 class WorkflowController;
 
 class GrammarDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  GrammarDock(WorkflowController* controller, QWidget* parent = nullptr);
+  // The Train, Load and Save buttons are `controller`'s actions.
+  GrammarDock(Document* document, WorkflowController* controller, QWidget* parent = nullptr);
 
   QTableWidget* table() { return table_; }
   QLabel* summary() { return summary_; }
@@ -23,7 +25,7 @@ class GrammarDock : public QDockWidget {
  private:
   void showModel();
 
-  WorkflowController* controller_;
+  Document* document_;
   QLabel* summary_;
   QTableWidget* table_;
 };

@@ -10,6 +10,8 @@
 #include <QVBoxLayout>
 
 #include "core/chaos/chaotic_system.h"
+#include "ui/commands/edit_variation_parameters_command.h"
+#include "ui/document/document.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
@@ -33,8 +35,9 @@ QWidget* row(QWidget* parent, const std::array<QDoubleSpinBox*, 3>& boxes) {
 
 }  // namespace
 
-VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, QWidget* parent)
-    : QDockWidget(tr("Variation"), parent), controller_(controller) {
+VariationInspectorDock::VariationInspectorDock(Document* document, WorkflowController* controller,
+                                               QWidget* parent)
+    : QDockWidget(tr("Variation"), parent), document_(document), controller_(controller) {
   setObjectName("VariationInspectorDock");
   auto* body = new QWidget(this);
   auto* layout = new QVBoxLayout(body);
@@ -74,15 +77,18 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
   layout->addStretch();
   setWidget(body);
 
-  showParameters(controller_->parameters());
+  showParameters(document_->variationParameters());
   // Each user edit is one undo step that changes only its own field (the others keep their
   // exact values, not the boxes' rounded ones).
   auto edit = [this](const QString& field, auto change) {
     return [this, field, change] {
       if (showing_) return;
-      VariationParameters p = controller_->parameters();
-      change(p);
-      controller_->editParameters(p, field);
+      const VariationParameters before = document_->variationParameters();
+      VariationParameters after = before;
+      change(after);
+      if (after == before) return;
+      document_->undoStack()->push(
+          new EditVariationParametersCommand(document_, before, after, field));
     };
   };
   // Picking a system also picks its classic a, b, c, so the flow is chaotic: one step.
@@ -91,10 +97,12 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
             p.systemParameters =
                 (p.system == "lorenz" ? lorenzClassic() : rosslerBradleyStuart()).parameters;
           }));
-  connect(mapping_, &QComboBox::activated, this, edit(tr("mapping"), [this](VariationParameters& p) {
+  connect(mapping_, &QComboBox::activated, this,
+          edit(tr("mapping"), [this](VariationParameters& p) {
             p.mapping = mapping_->currentData().toString().toStdString();
           }));
-  connect(length_, &QSpinBox::valueChanged, this, edit(tr("length"), [this](VariationParameters& p) {
+  connect(length_, &QSpinBox::valueChanged, this,
+          edit(tr("length"), [this](VariationParameters& p) {
             p.length = length_->value() > 0 ? std::optional<int>(length_->value()) : std::nullopt;
           }));
   connect(threshold_, &QDoubleSpinBox::valueChanged, this,
@@ -116,11 +124,11 @@ VariationInspectorDock::VariationInspectorDock(WorkflowController* controller, Q
             }));
   }
   // Undo, redo and a shown variation change the parameters: the boxes follow.
-  connect(controller_, &WorkflowController::parametersChanged, this,
-          [this] { showParameters(controller_->parameters()); });
-  connect(controller_->session(), &WorkflowSession::activeVariationChanged, this,
+  connect(document_, &Document::variationParametersChanged, this,
+          [this] { showParameters(document_->variationParameters()); });
+  connect(document_, &Document::activeVariationChanged, this,
           &VariationInspectorDock::showActiveVariation);
-  connect(controller_->session(), &WorkflowSession::variationChanged, this,
+  connect(document_, &Document::variationChanged, this,
           &VariationInspectorDock::showActiveVariation);
   showActiveVariation();
 }
@@ -141,15 +149,14 @@ void VariationInspectorDock::showParameters(const VariationParameters& p) {
 }
 
 void VariationInspectorDock::showActiveVariation() {
-  const WorkflowSession* session = controller_->session();
-  const int active = session->activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) {
     facts_->setText(tr("Generate makes a variation of the clip shown in the viewer."));
     return;
   }
-  const ProjectVariation& v = session->variation(active).variation;
+  const ProjectVariation& v = document_->variation(active).variation;
   // Showing a variation makes its parameters the next Generate's: not an edit, no undo step.
-  controller_->setParameters(v.parameters);
+  document_->setVariationParameters(v.parameters);
   int jarring = 0;
   for (const ProjectTransition& t : v.transitions) jarring += t.jarring ? 1 : 0;
   facts_->setText(tr("<b>%1</b><br>%2 frames, %3 abrupt transitions, %4 jarring, %5 smoothed.")

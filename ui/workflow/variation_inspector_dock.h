@@ -16,13 +16,15 @@ class QSpinBox;
 
 namespace chaoreo {
 
+class Document;
 class WorkflowController;
 
 class VariationInspectorDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  VariationInspectorDock(WorkflowController* controller, QWidget* parent = nullptr);
+  VariationInspectorDock(Document* document, WorkflowController* controller,
+                         QWidget* parent = nullptr);
 
   // Shows `parameters` in the boxes without making an edit.
   void showParameters(const VariationParameters& parameters);
@@ -33,6 +35,7 @@ class VariationInspectorDock : public QDockWidget {
  private:
   void showActiveVariation();
 
+  Document* document_;
   WorkflowController* controller_;
   QComboBox* system_;
   std::array<QDoubleSpinBox*, 3> abc_{};

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/workflow/workflow_session.h"
+#include "ui/document/document.h"
 
 namespace chaoreo {
 namespace {
@@ -14,15 +14,15 @@ constexpr double kPickPixels = 5.0;
 constexpr double kMinFillPixels = 8.0;
 }  // namespace
 
-VariationTrack::VariationTrack(WorkflowSession* session, QWidget* parent)
-    : QWidget(parent), session_(session) {
+VariationTrack::VariationTrack(Document* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
   setMinimumHeight(56);
   setMouseTracking(false);
   auto refresh = [this] { update(); };
-  connect(session_, &WorkflowSession::activeVariationChanged, this, refresh);
-  connect(session_, &WorkflowSession::variationChanged, this, refresh);
-  connect(session_, &WorkflowSession::selectionChanged, this, refresh);
-  connect(session_, &WorkflowSession::previewChanged, this, refresh);
+  connect(document_, &Document::activeVariationChanged, this, refresh);
+  connect(document_, &Document::variationChanged, this, refresh);
+  connect(document_, &Document::selectionChanged, this, refresh);
+  connect(document_, &Document::previewChanged, this, refresh);
 }
 
 void VariationTrack::setCurrentFrame(int frame) {
@@ -31,8 +31,8 @@ void VariationTrack::setCurrentFrame(int frame) {
 }
 
 int VariationTrack::frameCount() const {
-  const int active = session_->activeVariation();
-  return active < 0 ? 0 : static_cast<int>(session_->variation(active).variation.order.size());
+  const int active = document_->activeVariation();
+  return active < 0 ? 0 : static_cast<int>(document_->variation(active).variation.order.size());
 }
 
 double VariationTrack::xOfFrame(int frame) const {
@@ -41,11 +41,11 @@ double VariationTrack::xOfFrame(int frame) const {
 }
 
 int VariationTrack::transitionNear(double x) const {
-  const int active = session_->activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) return -1;
   int best = -1;
   double bestDistance = kPickPixels;
-  for (const ProjectTransition& t : session_->variation(active).variation.transitions) {
+  for (const ProjectTransition& t : document_->variation(active).variation.transitions) {
     const double d = std::abs(xOfFrame(t.index) - x);
     if (d <= bestDistance) {
       bestDistance = d;
@@ -66,13 +66,13 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   QPainter p(this);
   p.setRenderHint(QPainter::Antialiasing);
   p.fillRect(rect(), palette().color(QPalette::Base));
-  const int active = session_->activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) {
     p.setPen(palette().color(QPalette::PlaceholderText));
     p.drawText(rect(), Qt::AlignCenter, tr("No variation yet: train a grammar, then Generate."));
     return;
   }
-  const ProjectVariation& v = session_->variation(active).variation;
+  const ProjectVariation& v = document_->variation(active).variation;
   const int n = static_cast<int>(v.order.size());
   const QRectF bar(kMargin, 18, width() - 2.0 * kMargin, height() - 30);
 
@@ -90,14 +90,14 @@ void VariationTrack::paintEvent(QPaintEvent*) {
     const double w = std::max(x1 - x0, kMinFillPixels);
     return QRectF((x0 + x1 - w) / 2, bar.top() + 3, w, bar.height() - 6);
   };
-  for (const ProjectFill& preview : session_->previews()) {
+  for (const ProjectFill& preview : document_->previews()) {
     const QRectF seg = segment(preview);
     p.setPen(QPen(QColor(255, 255, 255), 1, Qt::DashLine));
     p.setBrush(QBrush(QColor(200, 200, 255, 160), Qt::BDiagPattern));
     p.drawRect(seg);
   }
   // Transitions: ticks coloured by score; selected ones get a white ring above.
-  const auto& selected = session_->selectedTransitions();
+  const auto& selected = document_->selectedTransitions();
   for (const ProjectTransition& t : v.transitions) {
     const double x = xOfFrame(t.index);
     const bool filled = overlapsFill(v, t.index, t.index + 1);
@@ -146,10 +146,10 @@ void VariationTrack::mousePressEvent(QMouseEvent* event) {
       const double f = (event->position().x() - kMargin) / (width() - 2.0 * kMargin) * n;
       emit frameRequested(std::clamp(static_cast<int>(std::floor(f)), 0, n - 1));
     }
-    if (!(event->modifiers() & Qt::ShiftModifier)) session_->setSelectedTransitions({});
+    if (!(event->modifiers() & Qt::ShiftModifier)) document_->setSelectedTransitions({});
     return;
   }
-  std::vector<int> selection = session_->selectedTransitions();
+  std::vector<int> selection = document_->selectedTransitions();
   if (event->modifiers() & Qt::ShiftModifier) {
     auto it = std::find(selection.begin(), selection.end(), hit);
     if (it == selection.end()) {
@@ -160,7 +160,7 @@ void VariationTrack::mousePressEvent(QMouseEvent* event) {
   } else {
     selection = {hit};
   }
-  session_->setSelectedTransitions(std::move(selection));
+  document_->setSelectedTransitions(std::move(selection));
   emit frameRequested(hit);
 }
 

@@ -9,13 +9,13 @@
 
 namespace chaoreo {
 
-class WorkflowSession;
+class Document;
 
 class VariationTrack : public QWidget {
   Q_OBJECT
 
  public:
-  explicit VariationTrack(WorkflowSession* session, QWidget* parent = nullptr);
+  explicit VariationTrack(Document* document, QWidget* parent = nullptr);
 
   void setCurrentFrame(int frame);
   QSize sizeHint() const override { return {600, 64}; }
@@ -35,7 +35,7 @@ class VariationTrack : public QWidget {
 
  private:
   int frameCount() const;
-  WorkflowSession* session_;
+  Document* document_;
   int frame_ = 0;
 };
 

@@ -4,20 +4,20 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/workflow/variation_track.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
 
-VariationTrackDock::VariationTrackDock(WorkflowController* controller, EditorDocument* document,
+VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* controller,
                                        QWidget* parent)
     : QDockWidget(tr("Variation Track"), parent) {
   setObjectName("VariationTrackDock");
   auto* body = new QWidget(this);
   auto* layout = new QHBoxLayout(body);
   layout->setContentsMargins(4, 2, 4, 2);
-  track_ = new VariationTrack(controller->session(), body);
+  track_ = new VariationTrack(document, body);
   track_->setObjectName("VariationTrack");
   layout->addWidget(track_, 1);
   auto* buttons = new QVBoxLayout;
@@ -33,16 +33,16 @@ VariationTrackDock::VariationTrackDock(WorkflowController* controller, EditorDoc
   layout->addLayout(buttons);
   setWidget(body);
 
-  auto follow = [controller, document, this] {
-    if (document->activeClipIndex() == controller->shownVariationClip()) {
+  auto follow = [document, this] {
+    if (document->activeClipIndex() == document->shownVariationClip()) {
       track_->setCurrentFrame(document->currentFrame());
     }
   };
-  connect(document, &EditorDocument::currentFrameChanged, this, follow);
-  connect(document, &EditorDocument::activeClipChanged, this, follow);
-  connect(track_, &VariationTrack::frameRequested, this, [controller, document](int frame) {
-    if (document->activeClipIndex() != controller->shownVariationClip()) {
-      document->setActiveClip(controller->shownVariationClip());
+  connect(document, &Document::currentFrameChanged, this, follow);
+  connect(document, &Document::activeClipChanged, this, follow);
+  connect(track_, &VariationTrack::frameRequested, this, [document](int frame) {
+    if (document->activeClipIndex() != document->shownVariationClip()) {
+      document->setActiveClip(document->shownVariationClip());
     }
     document->setCurrentFrame(frame);
   });

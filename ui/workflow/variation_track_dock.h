@@ -7,7 +7,7 @@
 
 namespace chaoreo {
 
-class EditorDocument;
+class Document;
 class VariationTrack;
 class WorkflowController;
 
@@ -15,8 +15,7 @@ class VariationTrackDock : public QDockWidget {
   Q_OBJECT
 
  public:
-  VariationTrackDock(WorkflowController* controller, EditorDocument* document,
-                     QWidget* parent = nullptr);
+  VariationTrackDock(Document* document, WorkflowController* controller, QWidget* parent = nullptr);
 
   VariationTrack* track() { return track_; }
 

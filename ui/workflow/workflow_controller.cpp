@@ -11,11 +11,10 @@
 #include "core/io/file_error.h"
 #include "core/project/transition_smoothing.h"
 #include "ui/app/app_icon.h"
-#include "ui/workflow/accept_fill_command.h"
+#include "ui/commands/accept_fill_command.h"
+#include "ui/commands/generate_variation_command.h"
+#include "ui/commands/set_model_command.h"
 #include "ui/workflow/background_task.h"
-#include "ui/workflow/edit_variation_parameters_command.h"
-#include "ui/workflow/generate_variation_command.h"
-#include "ui/workflow/set_model_command.h"
 
 namespace chaoreo {
 namespace {
@@ -41,39 +40,27 @@ QAction* makeAction(QObject* parent, const QString& text, const QString& icon, c
 
 }  // namespace
 
-WorkflowController::WorkflowController(EditorDocument* document, QWidget* window)
-    : QObject(window), document_(document), window_(window), session_(document->undoStack()) {
-  trainingOptions_.threads = 0;
-  // As chaoreo-cli vary (docs/chaos.md): enough to reshuffle a dance visibly.
-  parameters_.perturbation = Eigen::Vector3d(0.05, 0.0, 0.0);
+WorkflowController::WorkflowController(Document* document, QWidget* window)
+    : QObject(window), document_(document), window_(window) {
   createActions();
-  // Capture clips become sources of variations under their document index.
-  connect(document_, &EditorDocument::clipAdded, this, [this](int index) {
-    if (!document_->isDerived(index)) session_.setSourceClip(index, document_->clip(index).clip);
-    updateActions();
-  });
-  connect(document_, &EditorDocument::cleared, this, [this] {
-    shownClip_ = -1;
-    modelPath_.clear();
-    session_.clear();
-    updateActions();
-  });
-  connect(document_, &EditorDocument::clipChanged, this, [this] { updateActions(); });
-  connect(document_, &EditorDocument::activeClipChanged, this, [this] { updateActions(); });
-  connect(&session_, &WorkflowSession::modelChanged, this, [this] { updateActions(); });
-  connect(&session_, &WorkflowSession::activeVariationChanged, this, [this] {
+  connect(document_, &Document::clipAdded, this, [this] { updateActions(); });
+  connect(document_, &Document::cleared, this, [this] { updateActions(); });
+  connect(document_, &Document::clipChanged, this, [this] { updateActions(); });
+  connect(document_, &Document::activeClipChanged, this, [this] { updateActions(); });
+  connect(document_, &Document::modelChanged, this, [this] { updateActions(); });
+  connect(document_, &Document::activeVariationChanged, this, [this] {
     showVariation();
     updateActions();
   });
-  connect(&session_, &WorkflowSession::variationChanged, this, [this](int index) {
-    if (index == session_.activeVariation()) showVariation();
+  connect(document_, &Document::variationChanged, this, [this](int index) {
+    if (index == document_->activeVariation()) showVariation();
     updateActions();
   });
-  connect(&session_, &WorkflowSession::previewChanged, this, [this] {
+  connect(document_, &Document::previewChanged, this, [this] {
     showVariation();
     updateActions();
   });
-  connect(&session_, &WorkflowSession::selectionChanged, this, [this] { updateActions(); });
+  connect(document_, &Document::selectionChanged, this, [this] { updateActions(); });
   updateActions();
 }
 
@@ -121,7 +108,7 @@ void WorkflowController::createActions() {
     }
   });
   connect(a.generateVariation, &QAction::triggered, this, [this] { generateVariation(); });
-  connect(a.selectJarring, &QAction::triggered, &session_, &WorkflowSession::selectJarring);
+  connect(a.selectJarring, &QAction::triggered, document_, &Document::selectJarring);
   connect(a.smooth, &QAction::triggered, this, [this] { startSmoothing(); });
   connect(a.acceptFills, &QAction::triggered, this, [this] { acceptPreviews(); });
   connect(a.rejectFills, &QAction::triggered, this, [this] { rejectPreviews(); });
@@ -129,16 +116,16 @@ void WorkflowController::createActions() {
 
 void WorkflowController::updateActions() {
   const bool busy = task_ && task_->isRunning();
-  const bool hasVariation = session_.activeVariation() >= 0;
+  const bool hasVariation = document_->activeVariation() >= 0;
   actions_.trainGrammar->setEnabled(!busy && !trainingClips().empty());
-  actions_.saveModel->setEnabled(!busy && session_.model() != nullptr);
+  actions_.saveModel->setEnabled(!busy && document_->model() != nullptr);
   actions_.loadModel->setEnabled(!busy);
   actions_.generateVariation->setEnabled(!busy && variationSourceClip() >= 0);
   actions_.selectJarring->setEnabled(!busy && hasVariation);
-  actions_.smooth->setEnabled(!busy && hasVariation && session_.model() &&
-                              !session_.selectedTransitions().empty());
-  actions_.acceptFills->setEnabled(!busy && !session_.previews().empty());
-  actions_.rejectFills->setEnabled(!busy && !session_.previews().empty());
+  actions_.smooth->setEnabled(!busy && hasVariation && document_->model() &&
+                              !document_->selectedTransitions().empty());
+  actions_.acceptFills->setEnabled(!busy && !document_->previews().empty());
+  actions_.rejectFills->setEnabled(!busy && !document_->previews().empty());
 }
 
 void WorkflowController::report(const QString& title, const QString& message) {
@@ -186,11 +173,11 @@ std::vector<int> WorkflowController::trainingClips(QStringList* skipped) const {
 }
 
 bool WorkflowController::startTraining() {
-  return runTraining(trainingOptions_, tr("Train grammar"));
+  return runTraining(document_->trainingOptions(), tr("Train grammar"));
 }
 
 bool WorkflowController::startRetraining(VocabularySet vocabularies, const QString& what) {
-  TrainingOptions options = trainingOptions_;
+  TrainingOptions options = document_->trainingOptions();
   options.fixedVocabularies = std::move(vocabularies);
   return runTraining(std::move(options), what);
 }
@@ -228,8 +215,7 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
               emit trainingFinished(false, error);
               return;
             }
-            modelPath_.clear();
-            document_->undoStack()->push(new SetModelCommand(&session_, *result, commandText));
+            document_->undoStack()->push(new SetModelCommand(document_, *result, {}, commandText));
             QString message = tr("Trained on %n clip(s)", nullptr, static_cast<int>(count));
             if (!skipped.isEmpty()) {
               message += tr("; left out (other skeleton): %1").arg(skipped.join(", "));
@@ -243,16 +229,16 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
 }
 
 void WorkflowController::saveModelTo(const QString& path) {
-  if (!session_.model()) throw std::invalid_argument("there is no trained model to save");
-  saveGrammarModel(path.toStdString(), *session_.model());
-  modelPath_ = QFileInfo(path).absoluteFilePath();
+  if (!document_->model()) throw std::invalid_argument("there is no trained model to save");
+  saveGrammarModel(path.toStdString(), *document_->model());
+  document_->setModelPath(QFileInfo(path).absoluteFilePath());
 }
 
 void WorkflowController::loadModelFrom(const QString& path) {
   auto model = std::make_shared<GrammarModel>(loadGrammarModel(path.toStdString()));
-  modelPath_ = QFileInfo(path).absoluteFilePath();
-  document_->undoStack()->push(new SetModelCommand(
-      &session_, std::move(model), tr("Load grammar %1").arg(QFileInfo(path).fileName())));
+  document_->undoStack()->push(
+      new SetModelCommand(document_, std::move(model), QFileInfo(path).absoluteFilePath(),
+                          tr("Load grammar %1").arg(QFileInfo(path).fileName())));
 }
 
 // --- variations -------------------------------------------------------------------------
@@ -260,21 +246,8 @@ void WorkflowController::loadModelFrom(const QString& path) {
 int WorkflowController::variationSourceClip() const {
   const int active = document_->activeClipIndex();
   if (active >= 0 && !document_->isDerived(active)) return active;
-  const int variation = session_.activeVariation();
-  return variation >= 0 ? session_.variation(variation).variation.sourceClip : -1;
-}
-
-void WorkflowController::setParameters(const VariationParameters& parameters) {
-  if (parameters == parameters_) return;
-  parameters_ = parameters;
-  emit parametersChanged();
-}
-
-void WorkflowController::editParameters(const VariationParameters& parameters,
-                                        const QString& field) {
-  if (parameters == parameters_) return;
-  document_->undoStack()->push(
-      new EditVariationParametersCommand(this, parameters_, parameters, field));
+  const int variation = document_->activeVariation();
+  return variation >= 0 ? document_->variation(variation).variation.sourceClip : -1;
 }
 
 bool WorkflowController::generateVariation() {
@@ -282,9 +255,9 @@ bool WorkflowController::generateVariation() {
   if (source < 0) return false;
   try {
     const Clip& clip = *document_->clip(source).clip;
-    const std::string name = "variation " + std::to_string(++variationsMade_) + " of " + clip.name;
-    GeneratedVariation result = chaoreo::generateVariation(clip, source, parameters_, name);
-    document_->undoStack()->push(new GenerateVariationCommand(&session_, std::move(result)));
+    GeneratedVariation result = chaoreo::generateVariation(
+        clip, source, document_->variationParameters(), document_->nextVariationName(clip.name));
+    document_->undoStack()->push(new GenerateVariationCommand(document_, std::move(result)));
     return true;
   } catch (const std::exception& error) {
     report(tr("Could Not Make the Variation"), QString::fromStdString(error.what()));
@@ -292,38 +265,39 @@ bool WorkflowController::generateVariation() {
   }
 }
 
-// The active variation, with the previews spliced in, is the document clip shownClip_; the
+// The active variation, with the previews spliced in, is the document's derived clip; the
 // timeline follows it and the original stands beside it.
 void WorkflowController::showVariation() {
-  const int active = session_.activeVariation();
+  const int active = document_->activeVariation();
+  int shownClip = document_->shownVariationClip();
   if (active < 0) {
-    if (shownClip_ >= 0 && document_->activeClipIndex() == shownClip_) {
+    if (shownClip >= 0 && document_->activeClipIndex() == shownClip) {
       const int source = document_->compareClipIndex();
       document_->setActiveClip(source >= 0 ? source : 0);
     }
     return;
   }
-  const GeneratedVariation& g = session_.variation(active);
-  std::shared_ptr<const Clip> played = session_.playedVariation(active);
-  if (!session_.previews().empty()) {
+  const GeneratedVariation& g = document_->variation(active);
+  std::shared_ptr<const Clip> played = document_->playedVariation(active);
+  if (!document_->previews().empty()) {
     ProjectVariation withPreview = g.variation;
-    for (const ProjectFill& fill : session_.previews()) {
+    for (const ProjectFill& fill : document_->previews()) {
       if (!overlapsFill(withPreview, fill.begin, fill.end)) insertFill(withPreview, fill);
     }
     played = std::make_shared<const Clip>(
-        playVariation(*session_.sourceClip(g.variation.sourceClip), withPreview));
+        playVariation(*document_->sourceClip(g.variation.sourceClip), withPreview));
   }
   Clip shown = *played;
   shown.name = g.variation.name;
   LoadedClip loaded = makeLoadedClip(std::move(shown));
   const int frame = document_->currentFrame();
-  if (shownClip_ < 0) {
-    shownClip_ = document_->addDerivedClip(std::move(loaded));
+  if (shownClip < 0) {
+    shownClip = document_->addDerivedClip(std::move(loaded));
   } else {
-    document_->replaceClip(shownClip_, std::move(loaded));
+    document_->replaceClip(shownClip, std::move(loaded));
   }
-  const bool switching = document_->activeClipIndex() != shownClip_;
-  document_->setActiveClip(shownClip_);
+  const bool switching = document_->activeClipIndex() != shownClip;
+  document_->setActiveClip(shownClip);
   document_->setCompareClip(g.variation.sourceClip);
   if (!switching) document_->setCurrentFrame(frame);
 }
@@ -332,28 +306,28 @@ void WorkflowController::showVariation() {
 
 bool WorkflowController::startSmoothing() {
   if (task_ && task_->isRunning()) return false;
-  const int active = session_.activeVariation();
-  if (active < 0 || !session_.model()) {
+  const int active = document_->activeVariation();
+  if (active < 0 || !document_->model()) {
     report(tr("Cannot Smooth"), tr("Train or load a grammar and generate a variation first."));
     return false;
   }
-  const ProjectVariation& variation = session_.variation(active).variation;
+  const ProjectVariation& variation = document_->variation(active).variation;
   std::vector<int> transitions;
-  for (int t : session_.selectedTransitions()) {
+  for (int t : document_->selectedTransitions()) {
     if (!overlapsFill(variation, t, t + 1)) transitions.push_back(t);
   }
   if (transitions.empty()) {
     report(tr("Nothing to Smooth"), tr("Select transitions that are not smoothed yet."));
     return false;
   }
-  session_.setPreviews({});
+  document_->setPreviews({});
   struct Outcome {
     std::vector<ProjectFill> fills;
     QStringList failures;
   };
   auto outcome = std::make_shared<Outcome>();
-  std::shared_ptr<const GrammarModel> model = session_.sharedModel();
-  std::shared_ptr<const Clip> played = session_.playedVariation(active);
+  std::shared_ptr<const GrammarModel> model = document_->sharedModel();
+  std::shared_ptr<const Clip> played = document_->playedVariation(active);
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Smoothing %n transition(s)", nullptr, static_cast<int>(transitions.size())),
       [model, played, transitions, outcome](const Progress& progress) {
@@ -389,20 +363,21 @@ bool WorkflowController::startSmoothing() {
   connect(task_.get(), &BackgroundTask::finished, this,
           [this, outcome, active](bool cancelled, const QString& error) {
             updateActions();
-            smoothingFailures_ = outcome->failures;
-            if (cancelled || !error.isEmpty() || session_.activeVariation() != active) {
+            document_->setSmoothingFailures(outcome->failures);
+            const QStringList& failures = document_->smoothingFailures();
+            if (cancelled || !error.isEmpty() || document_->activeVariation() != active) {
               emit statusMessage(cancelled ? tr("Smoothing cancelled") : error);
               emit smoothingFinished(0, static_cast<int>(outcome->failures.size()));
               return;
             }
             const int found = static_cast<int>(outcome->fills.size());
-            session_.setPreviews(std::move(outcome->fills));
+            document_->setPreviews(std::move(outcome->fills));
             QString message = tr("%n fill(s) to preview: Accept or Reject", nullptr, found);
-            if (!smoothingFailures_.isEmpty()) {
-              message += tr("; not smoothed: %1").arg(smoothingFailures_.join("; "));
+            if (!failures.isEmpty()) {
+              message += tr("; not smoothed: %1").arg(failures.join("; "));
             }
             emit statusMessage(message);
-            emit smoothingFinished(found, static_cast<int>(smoothingFailures_.size()));
+            emit smoothingFinished(found, static_cast<int>(failures.size()));
           });
   task_->start();
   updateActions();
@@ -410,23 +385,23 @@ bool WorkflowController::startSmoothing() {
 }
 
 int WorkflowController::acceptPreviews() {
-  const int active = session_.activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) return 0;
-  std::vector<ProjectFill> fills = session_.previews();
-  session_.setPreviews({});
+  std::vector<ProjectFill> fills = document_->previews();
+  document_->setPreviews({});
   int accepted = 0;
   for (ProjectFill& fill : fills) {
-    if (overlapsFill(session_.variation(active).variation, fill.begin, fill.end)) continue;
-    document_->undoStack()->push(new AcceptFillCommand(&session_, active, std::move(fill)));
+    if (overlapsFill(document_->variation(active).variation, fill.begin, fill.end)) continue;
+    document_->undoStack()->push(new AcceptFillCommand(document_, active, std::move(fill)));
     ++accepted;
   }
-  session_.setSelectedTransitions({});
+  document_->setSelectedTransitions({});
   emit statusMessage(tr("Accepted %n smoothing(s)", nullptr, accepted));
   return accepted;
 }
 
 void WorkflowController::rejectPreviews() {
-  session_.setPreviews({});
+  document_->setPreviews({});
   emit statusMessage(tr("Smoothing rejected"));
 }
 
@@ -435,16 +410,17 @@ void WorkflowController::waitForTask() {
 }
 
 void WorkflowController::showSourcePosture(int sourceFrame) {
-  const int active = session_.activeVariation();
+  const int active = document_->activeVariation();
   if (active < 0) return;
-  const std::vector<int>& order = session_.variation(active).variation.order;
+  const std::vector<int>& order = document_->variation(active).variation.order;
   int best = -1;
   for (int f = 0; f < static_cast<int>(order.size()); ++f) {
     if (best < 0 || std::abs(order[f] - sourceFrame) < std::abs(order[best] - sourceFrame))
       best = f;
   }
   if (best < 0) return;
-  if (document_->activeClipIndex() != shownClip_) document_->setActiveClip(shownClip_);
+  const int shownClip = document_->shownVariationClip();
+  if (document_->activeClipIndex() != shownClip) document_->setActiveClip(shownClip);
   document_->setCurrentFrame(best);
   emit statusMessage(tr("Source posture %1, played at frame %2").arg(sourceFrame).arg(best));
 }

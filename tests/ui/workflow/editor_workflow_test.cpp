@@ -5,17 +5,17 @@
 // clips moved.
 
 #include <QComboBox>
-#include <QDoubleSpinBox>
-#include <QSpinBox>
-#include <QUndoStack>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QLabel>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUndoStack>
 #include <filesystem>
 
 #include "core/grammar/vocabulary_file.h"
@@ -78,7 +78,7 @@ struct ScriptedPrompts {
 bool train(MainWindow& window) {
   if (!window.workflow()->startTraining()) return false;
   window.workflow()->waitForTask();
-  return window.workflow()->session()->model() != nullptr;
+  return window.document()->model() != nullptr;
 }
 
 }  // namespace
@@ -122,19 +122,19 @@ class EditorWorkflowTest : public QObject {
       // Train: the statistics table fills, one row per modelled joint.
       QVERIFY(window.workflow()->actions().trainGrammar->isEnabled());
       QVERIFY(train(window));
-      const GrammarModel* model = window.workflow()->session()->model();
+      const GrammarModel* model = window.document()->model();
       QCOMPARE(window.grammarDock()->table()->rowCount(),
                static_cast<int>(model->modelledJoints().size()));
       QVERIFY(window.grammarDock()->summary()->text().contains("2 clips"));
 
       // Generate: the variation is shown, the original beside it; the track marks transitions.
-      VariationParameters parameters = window.workflow()->parameters();
+      VariationParameters parameters = window.document()->variationParameters();
       parameters.perturbation = Eigen::Vector3d(0.05, 0, 0);
-      window.workflow()->setParameters(parameters);
+      window.document()->setVariationParameters(parameters);
       window.workflow()->actions().generateVariation->trigger();
-      WorkflowSession* session = window.workflow()->session();
+      Document* session = window.document();
       QCOMPARE(session->variationCount(), 1);
-      const int shown = window.workflow()->shownVariationClip();
+      const int shown = window.document()->shownVariationClip();
       QCOMPARE(window.document()->activeClipIndex(), shown);
       QCOMPARE(window.document()->compareClipIndex(), 0);
       QVERIFY(window.document()->isDerived(shown));
@@ -176,7 +176,7 @@ class EditorWorkflowTest : public QObject {
       window.workflow()->actions().smooth->trigger();
       window.workflow()->waitForTask();
       QVERIFY2(session->previews().size() == 2,
-               qPrintable(window.workflow()->smoothingFailures().join("; ")));
+               qPrintable(window.document()->smoothingFailures().join("; ")));
       // The preview plays in the viewer's variation clip, not yet in the variation.
       QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{0});
       const int undoBefore = window.document()->undoStack()->count();
@@ -213,7 +213,7 @@ class EditorWorkflowTest : public QObject {
     QVERIFY(window.project()->open(projectPath));
     QVERIFY2(prompts.errors.isEmpty(), qPrintable(prompts.errors.join("\n")));
     QCOMPARE(prompts.recoveryOffers, 0);
-    WorkflowSession* session = window.workflow()->session();
+    Document* session = window.document();
     QVERIFY(session->model() != nullptr);
     QCOMPARE(window.grammarDock()->table()->rowCount(),
              static_cast<int>(session->model()->modelledJoints().size()));
@@ -224,7 +224,7 @@ class EditorWorkflowTest : public QObject {
     QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{1});
     QCOMPARE(session->variation(0).variation.fills[0].begin, fillBegins[0]);
     QCOMPARE(session->selectedTransitions().size(), std::size_t{1});
-    QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
+    QCOMPARE(window.document()->activeClipIndex(), window.document()->shownVariationClip());
     QVERIFY(!window.isWindowModified());
     qInfo("walkthrough took %lld ms", static_cast<long long>(clock.elapsed()));
   }
@@ -233,7 +233,7 @@ class EditorWorkflowTest : public QObject {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
     openAndWait(window, {salsaClips().front()});
-    WorkflowSession* session = window.workflow()->session();
+    Document* session = window.document();
     QUndoStack* stack = window.document()->undoStack();
     QVERIFY(train(window));
     const GrammarModel* trained = session->model();
@@ -260,13 +260,13 @@ class EditorWorkflowTest : public QObject {
     // Generate: push, undo (the original is shown again), redo.
     window.workflow()->generateVariation();
     QCOMPARE(session->variationCount(), 1);
-    QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
+    QCOMPARE(window.document()->activeClipIndex(), window.document()->shownVariationClip());
     stack->undo();
     QCOMPARE(session->variationCount(), 0);
     QCOMPARE(window.document()->activeClipIndex(), 0);
     stack->redo();
     QCOMPARE(session->variationCount(), 1);
-    QCOMPARE(window.document()->activeClipIndex(), window.workflow()->shownVariationClip());
+    QCOMPARE(window.document()->activeClipIndex(), window.document()->shownVariationClip());
     // Reject throws previews away without an edit.
     session->selectJarring();
     std::vector<int> one = {
@@ -286,10 +286,10 @@ class EditorWorkflowTest : public QObject {
   void variationPanelEditsUndoRedo() {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
-    WorkflowController* workflow = window.workflow();
-    QUndoStack* stack = window.document()->undoStack();
+    Document* document = window.document();
+    QUndoStack* stack = document->undoStack();
     VariationInspectorDock* panel = window.variationInspector();
-    const VariationParameters start = workflow->parameters();
+    const VariationParameters start = document->variationParameters();
     const int steps = stack->count();
 
     // Spinning one box through several values is one step, and only that field changes.
@@ -298,24 +298,24 @@ class EditorWorkflowTest : public QObject {
     x->setValue(0.25);
     x->setValue(0.3);
     QCOMPARE(stack->count(), steps + 1);
-    QCOMPARE(workflow->parameters().perturbation.x(), 0.3);
+    QCOMPARE(document->variationParameters().perturbation.x(), 0.3);
     VariationParameters expected = start;
     expected.perturbation.x() = 0.3;
-    QVERIFY(workflow->parameters() == expected);
+    QVERIFY(document->variationParameters() == expected);
     // Another field is another step.
     panel->perturbationBox(1)->setValue(0.1);
     QCOMPARE(stack->count(), steps + 2);
 
     stack->undo();
-    QCOMPARE(workflow->parameters().perturbation.y(), start.perturbation.y());
+    QCOMPARE(document->variationParameters().perturbation.y(), start.perturbation.y());
     QCOMPARE(panel->perturbationBox(1)->value(), start.perturbation.y());  // the box follows
-    QCOMPARE(workflow->parameters().perturbation.x(), 0.3);
+    QCOMPARE(document->variationParameters().perturbation.x(), 0.3);
     stack->undo();
-    QVERIFY(workflow->parameters() == start);
+    QVERIFY(document->variationParameters() == start);
     QCOMPARE(x->value(), start.perturbation.x());
     QCOMPARE(stack->count(), steps + 2);  // undone, not dropped
     stack->redo();
-    QCOMPARE(workflow->parameters().perturbation.x(), 0.3);
+    QCOMPARE(document->variationParameters().perturbation.x(), 0.3);
     QCOMPARE(x->value(), 0.3);
 
     // Spinning back to where it started leaves no step behind.
@@ -330,14 +330,14 @@ class EditorWorkflowTest : public QObject {
     // Picking Lorenz brings its classic a, b, c: one step, undone as one.
     auto* system = panel->findChild<QComboBox*>();  // the first combo box is the system
     QVERIFY(system);
-    const VariationParameters rossler = workflow->parameters();
+    const VariationParameters rossler = document->variationParameters();
     system->setCurrentIndex(system->findData("lorenz"));
     emit system->activated(system->currentIndex());  // what a user's pick emits
     QCOMPARE(stack->count(), before + 1);
-    QCOMPARE(workflow->parameters().system, std::string("lorenz"));
-    QCOMPARE(workflow->parameters().systemParameters[1], 28.0);
+    QCOMPARE(document->variationParameters().system, std::string("lorenz"));
+    QCOMPARE(document->variationParameters().systemParameters[1], 28.0);
     stack->undo();
-    QVERIFY(workflow->parameters() == rossler);
+    QVERIFY(document->variationParameters() == rossler);
     QCOMPARE(system->currentData().toString(), QString("rossler"));
   }
 
@@ -346,7 +346,7 @@ class EditorWorkflowTest : public QObject {
     window.show();
     openAndWait(window, {salsaClips().front()});
     QVERIFY(train(window));
-    WorkflowSession* session = window.workflow()->session();
+    Document* session = window.document();
     QUndoStack* stack = window.document()->undoStack();
 
     // The graph of the joint with most transitions; the lit state follows the playhead.
@@ -420,7 +420,7 @@ class EditorWorkflowTest : public QObject {
     QVERIFY(!window.workflow()->actions().trainGrammar->isEnabled());  // one job at a time
     window.workflow()->runningTask()->cancel();
     window.workflow()->waitForTask();
-    QVERIFY(window.workflow()->session()->model() == nullptr);
+    QVERIFY(window.document()->model() == nullptr);
     QCOMPARE(window.document()->undoStack()->count(), 0);
     QVERIFY(window.workflow()->actions().trainGrammar->isEnabled());
   }
@@ -448,8 +448,8 @@ class EditorWorkflowTest : public QObject {
       QCOMPARE(prompts.errors.size(), 1);
       QVERIFY2(prompts.errors[0].contains(QFileInfo(bad).fileName()),
                qPrintable(prompts.errors[0]));
-      QCOMPARE(window.project()->path(), good);
-      QCOMPARE(window.workflow()->session()->variationCount(), 1);
+      QCOMPARE(window.document()->fileName(), good);
+      QCOMPARE(window.document()->variationCount(), 1);
       QCOMPARE(window.document()->clipCount(), 2);
     }
     QVERIFY(prompts.errors.last().contains("99") || prompts.errors.last().contains("none"));
@@ -477,7 +477,7 @@ class EditorWorkflowTest : public QObject {
     QCOMPARE(window.document()->clipCount(), 0);
     prompts.clipAnswer = folder + "/after/take.bvh";
     QVERIFY(window.project()->open(project));
-    QCOMPARE(window.workflow()->session()->variationCount(), 1);
+    QCOMPARE(window.document()->variationCount(), 1);
     QCOMPARE(QString::fromStdString(window.document()->clip(0).clip->sourcePath),
              prompts.clipAnswer);
     QVERIFY(window.isWindowModified());  // the new place is not saved yet
@@ -505,7 +505,7 @@ class EditorWorkflowTest : public QObject {
     prompts.recover = true;
     QVERIFY(window.project()->open(project));
     QCOMPARE(prompts.recoveryOffers, 1);
-    QCOMPARE(window.workflow()->session()->variationCount(), 1);
+    QCOMPARE(window.document()->variationCount(), 1);
     QVERIFY(window.isWindowModified());
   }
 };

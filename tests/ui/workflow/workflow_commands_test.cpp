@@ -1,4 +1,4 @@
-// Every workflow command pushed, undone and redone; the session saved to a project and read
+// Every workflow command pushed, undone and redone; the document saved to a project and read
 // back; recovery of an autosave left by an editor killed with SIGKILL.
 
 #include <signal.h>
@@ -14,10 +14,10 @@
 #include "core/project/autosave.h"
 #include "core/project/project_file.h"
 #include "tests/support/corpus.h"
-#include "ui/workflow/accept_fill_command.h"
-#include "ui/workflow/generate_variation_command.h"
+#include "ui/commands/accept_fill_command.h"
+#include "ui/commands/generate_variation_command.h"
+#include "ui/document/document.h"
 #include "ui/workflow/variation_track.h"
-#include "ui/workflow/workflow_session.h"
 
 namespace chaoreo {
 namespace {
@@ -28,6 +28,10 @@ std::shared_ptr<const Clip> danceClip() {
   static const auto clip = std::make_shared<const Clip>(
       sliceClip(loadBvh(testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh")), 0, 240));
   return clip;
+}
+
+LoadedClip danceLoaded() {
+  return {danceClip(), ClipExtent{}};
 }
 
 GeneratedVariation makeOne(const std::string& name, double perturbation = 0.5) {
@@ -61,105 +65,105 @@ class WorkflowCommandsTest : public QObject {
 
  private slots:
   void generateVariationPushUndoRedo() {
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
-    QSignalSpy changed(&session, &WorkflowSession::variationsChanged);
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    QSignalSpy changed(&document, &Document::variationsChanged);
     const GeneratedVariation result = makeOne("v1");
-    stack.push(new GenerateVariationCommand(&session, result));
-    QCOMPARE(session.variationCount(), 1);
-    QCOMPARE(session.activeVariation(), 0);
-    QCOMPARE(session.variation(0).variation.order, result.variation.order);
-    QCOMPARE(session.playedVariation(0)->motion.frameCount(),
+    stack.push(new GenerateVariationCommand(&document, result));
+    QCOMPARE(document.variationCount(), 1);
+    QCOMPARE(document.activeVariation(), 0);
+    QCOMPARE(document.variation(0).variation.order, result.variation.order);
+    QCOMPARE(document.playedVariation(0)->motion.frameCount(),
              static_cast<int>(result.variation.order.size()));
     stack.undo();
-    QCOMPARE(session.variationCount(), 0);
-    QCOMPARE(session.activeVariation(), -1);
+    QCOMPARE(document.variationCount(), 0);
+    QCOMPARE(document.activeVariation(), -1);
     stack.redo();
-    QCOMPARE(session.variationCount(), 1);
-    QCOMPARE(session.variation(0).variation.transitions.size(),
+    QCOMPARE(document.variationCount(), 1);
+    QCOMPARE(document.variation(0).variation.transitions.size(),
              result.variation.transitions.size());
     QCOMPARE(changed.count(), 3);
     QVERIFY(stack.text(0).contains("v1"));
   }
 
   void acceptFillPushUndoRedo() {
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
-    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
-    const auto before = session.playedVariation(0);
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    stack.push(new GenerateVariationCommand(&document, makeOne("v")));
+    const auto before = document.playedVariation(0);
     const int joint = 3;
-    stack.push(new AcceptFillCommand(&session, 0, fillAt(30)));
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
-    const auto after = session.playedVariation(0);
+    stack.push(new AcceptFillCommand(&document, 0, fillAt(30)));
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{1});
+    const auto after = document.playedVariation(0);
     QVERIFY(sameRotation(*after, 31, *danceClip(), 0, joint));
     QVERIFY(sameRotation(*after, 40, *before, 40, joint));
     stack.undo();
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{0});
-    QVERIFY(sameRotation(*session.playedVariation(0), 31, *before, 31, joint));
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{0});
+    QVERIFY(sameRotation(*document.playedVariation(0), 31, *before, 31, joint));
     stack.redo();
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{1});
     // A second fill before the first is kept sorted; undoing it leaves the first in place.
-    stack.push(new AcceptFillCommand(&session, 0, fillAt(10)));
-    QCOMPARE(session.variation(0).variation.fills[0].begin, 10);
+    stack.push(new AcceptFillCommand(&document, 0, fillAt(10)));
+    QCOMPARE(document.variation(0).variation.fills[0].begin, 10);
     stack.undo();
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
-    QCOMPARE(session.variation(0).variation.fills[0].begin, 30);
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(document.variation(0).variation.fills[0].begin, 30);
     // Undo everything, back to no variation.
     while (stack.canUndo()) stack.undo();
-    QCOMPARE(session.variationCount(), 0);
+    QCOMPARE(document.variationCount(), 0);
   }
 
   void removeFillPushUndoRedo() {
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
-    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
-    stack.push(new AcceptFillCommand(&session, 0, fillAt(10)));
-    stack.push(new AcceptFillCommand(&session, 0, fillAt(30)));
-    stack.push(new RemoveFillCommand(&session, 0, 0));
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
-    QCOMPARE(session.variation(0).variation.fills[0].begin, 30);
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    stack.push(new GenerateVariationCommand(&document, makeOne("v")));
+    stack.push(new AcceptFillCommand(&document, 0, fillAt(10)));
+    stack.push(new AcceptFillCommand(&document, 0, fillAt(30)));
+    stack.push(new RemoveFillCommand(&document, 0, 0));
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(document.variation(0).variation.fills[0].begin, 30);
     stack.undo();
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{2});
-    QCOMPARE(session.variation(0).variation.fills[0].begin, 10);
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{2});
+    QCOMPARE(document.variation(0).variation.fills[0].begin, 10);
     stack.redo();
-    QCOMPARE(session.variation(0).variation.fills[0].begin, 30);
+    QCOMPARE(document.variation(0).variation.fills[0].begin, 30);
   }
 
   void selectJarringSkipsFilledTransitions() {
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
     // A low jarring threshold, so that this short clip has several jarring seams.
     VariationParameters p;
     p.perturbation = Eigen::Vector3d(1.5, 0, 0);
     p.jarringThreshold = 0.01;
-    stack.push(new GenerateVariationCommand(&session, generateVariation(*danceClip(), 0, p, "v")));
-    const auto& transitions = session.variation(0).variation.transitions;
+    stack.push(new GenerateVariationCommand(&document, generateVariation(*danceClip(), 0, p, "v")));
+    const auto& transitions = document.variation(0).variation.transitions;
     std::vector<int> jarring;
     for (const auto& t : transitions) {
       if (t.jarring) jarring.push_back(t.index);
     }
     QVERIFY2(jarring.size() >= 2, "the test variation needs two jarring transitions");
-    session.selectJarring();
-    QCOMPARE(session.selectedTransitions(), jarring);
+    document.selectJarring();
+    QCOMPARE(document.selectedTransitions(), jarring);
     ProjectFill f = fillAt(jarring[0] - 1);
-    stack.push(new AcceptFillCommand(&session, 0, f));
-    session.selectJarring();
-    QVERIFY(std::find(session.selectedTransitions().begin(), session.selectedTransitions().end(),
-                      jarring[0]) == session.selectedTransitions().end());
+    stack.push(new AcceptFillCommand(&document, 0, f));
+    document.selectJarring();
+    QVERIFY(std::find(document.selectedTransitions().begin(), document.selectedTransitions().end(),
+                      jarring[0]) == document.selectedTransitions().end());
   }
 
   void trackClickAndShiftClickSelect() {
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
-    stack.push(new GenerateVariationCommand(&session, makeOne("v")));
-    VariationTrack track(&session);
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    stack.push(new GenerateVariationCommand(&document, makeOne("v")));
+    VariationTrack track(&document);
     track.resize(1200, 64);
-    const auto& transitions = session.variation(0).variation.transitions;
+    const auto& transitions = document.variation(0).variation.transitions;
     QVERIFY(transitions.size() >= 2);
     const int a = transitions.front().index;
     const int b = transitions.back().index;
@@ -167,48 +171,47 @@ class WorkflowCommandsTest : public QObject {
       return QPoint(static_cast<int>(std::lround(track.xOfFrame(frame))), 30);
     };
     QTest::mouseClick(&track, Qt::LeftButton, Qt::NoModifier, xOf(a));
-    QCOMPARE(session.selectedTransitions(), std::vector<int>{a});
+    QCOMPARE(document.selectedTransitions(), std::vector<int>{a});
     QTest::mouseClick(&track, Qt::LeftButton, Qt::ShiftModifier, xOf(b));
-    QCOMPARE(session.selectedTransitions(), (std::vector<int>{a, b}));
+    QCOMPARE(document.selectedTransitions(), (std::vector<int>{a, b}));
     QTest::mouseClick(&track, Qt::LeftButton, Qt::ShiftModifier, xOf(a));
-    QCOMPARE(session.selectedTransitions(), std::vector<int>{b});
+    QCOMPARE(document.selectedTransitions(), std::vector<int>{b});
   }
 
   void projectSaveLoadRoundTrip() {
     const fs::path folder =
         fs::temp_directory_path() / ("chaoreo-wf-" + std::to_string(::getpid()));
     fs::create_directories(folder);
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
-    stack.push(new GenerateVariationCommand(&session, makeOne("first", 0.5)));
-    stack.push(new GenerateVariationCommand(&session, makeOne("second", 1.5)));
-    stack.push(new AcceptFillCommand(&session, 1, fillAt(20)));
-    session.setSelectedTransitions({session.variation(1).variation.transitions.front().index});
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    stack.push(new GenerateVariationCommand(&document, makeOne("first", 0.5)));
+    stack.push(new GenerateVariationCommand(&document, makeOne("second", 1.5)));
+    stack.push(new AcceptFillCommand(&document, 1, fillAt(20)));
+    document.setSelectedTransitions({document.variation(1).variation.transitions.front().index});
 
     Project project;
     project.clips.push_back(
         {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount()});
-    project.variations = session.projectVariations();
-    project.view.activeVariation = session.activeVariation();
-    project.view.selectedTransitions = session.selectedTransitions();
+    project.variations = document.projectVariations();
+    project.view.activeVariation = document.activeVariation();
+    project.view.selectedTransitions = document.selectedTransitions();
     saveProject(folder / "p.chaoreo", project);
 
     const Project loaded = loadProject(folder / "p.chaoreo");
-    QUndoStack stack2;
-    WorkflowSession restored(&stack2);
-    restored.setSourceClip(0, danceClip());
-    restored.restore(loaded.variations, loaded.view.activeVariation,
-                     loaded.view.selectedTransitions);
+    Document restored;
+    restored.addClip(danceLoaded());
+    restored.restoreVariations(replayVariations(loaded.variations, {danceLoaded()}),
+                               loaded.view.activeVariation, loaded.view.selectedTransitions);
     QCOMPARE(restored.variationCount(), 2);
     QCOMPARE(restored.activeVariation(), 1);
-    QCOMPARE(restored.selectedTransitions(), session.selectedTransitions());
+    QCOMPARE(restored.selectedTransitions(), document.selectedTransitions());
     for (int v = 0; v < 2; ++v) {
-      QCOMPARE(restored.variation(v).variation.order, session.variation(v).variation.order);
-      QCOMPARE(restored.variation(v).trajectory.size(), session.variation(v).trajectory.size());
-      QCOMPARE(restored.variation(v).trajectory.back(), session.variation(v).trajectory.back());
+      QCOMPARE(restored.variation(v).variation.order, document.variation(v).variation.order);
+      QCOMPARE(restored.variation(v).trajectory.size(), document.variation(v).trajectory.size());
+      QCOMPARE(restored.variation(v).trajectory.back(), document.variation(v).trajectory.back());
       const Clip& a = *restored.playedVariation(v);
-      const Clip& b = *session.playedVariation(v);
+      const Clip& b = *document.playedVariation(v);
       QCOMPARE(a.motion.frameCount(), b.motion.frameCount());
       for (int f = 0; f < a.motion.frameCount(); f += 7) QVERIFY(sameRotation(a, f, b, f, 5));
     }
@@ -229,13 +232,13 @@ class WorkflowCommandsTest : public QObject {
     // The "editor": generates, smooths, autosaves, then keeps autosaving until SIGKILL.
     const pid_t child = ::fork();
     if (child == 0) {
-      QUndoStack stack;
-      WorkflowSession session(&stack);
-      session.setSourceClip(0, danceClip());
-      stack.push(new GenerateVariationCommand(&session, makeOne("unsaved")));
-      stack.push(new AcceptFillCommand(&session, 0, fillAt(20)));
+      Document document;
+      document.addClip(danceLoaded());
+      QUndoStack& stack = *document.undoStack();
+      stack.push(new GenerateVariationCommand(&document, makeOne("unsaved")));
+      stack.push(new AcceptFillCommand(&document, 0, fillAt(20)));
       Project p = saved;
-      p.variations = session.projectVariations();
+      p.variations = document.projectVariations();
       p.view.activeVariation = 0;
       for (;;) writeAutosave(p, projectPath);
     }
@@ -249,13 +252,13 @@ class WorkflowCommandsTest : public QObject {
     const auto recovery = findRecovery(projectPath);
     QVERIFY(recovery.has_value());
     QCOMPARE(recovery->project.variations.size(), std::size_t{1});
-    QUndoStack stack;
-    WorkflowSession session(&stack);
-    session.setSourceClip(0, danceClip());
-    session.restore(recovery->project.variations, recovery->project.view.activeVariation, {});
-    QCOMPARE(session.variation(0).variation.name, std::string("unsaved"));
-    QCOMPARE(session.variation(0).variation.fills.size(), std::size_t{1});
-    QCOMPARE(session.variation(0).variation.order, makeOne("x").variation.order);
+    Document document;
+    document.addClip(danceLoaded());
+    document.restoreVariations(replayVariations(recovery->project.variations, {danceLoaded()}),
+                               recovery->project.view.activeVariation, {});
+    QCOMPARE(document.variation(0).variation.name, std::string("unsaved"));
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(document.variation(0).variation.order, makeOne("x").variation.order);
     fs::remove_all(folder);
   }
 };

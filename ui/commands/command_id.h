@@ -1,0 +1,13 @@
+#pragma once
+// The ids of the editor's mergeable undo commands (QUndoCommand::id()): consecutive commands
+// with the same id are offered to mergeWith(). One list, so no two kinds share an id. Commands
+// that never merge keep Qt's default -1.
+
+namespace chaoreo {
+
+enum class CommandId : int {
+  ChangePlayRange = 1,          // a play-range handle being dragged
+  EditVariationParameters = 2,  // one Variation-panel field being spun
+};
+
+}  // namespace chaoreo

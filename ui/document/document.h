@@ -1,0 +1,207 @@
+#pragma once
+// The editor's one document (Tiled's model): everything the user edits and saves — the open
+// clips with their per-clip edits (training-corpus mark, markers, play range), the grammar
+// model and where it is stored, the training and variation parameters, the variations made
+// from clips with their accepted fills — plus the undo stack, the project's file name and the
+// modified flag (the undo stack's clean state). Views and controllers read it and listen to
+// its signals; every user edit is a QUndoCommand from ui/commands/ that calls the mutators
+// below. What is not an edit — opening clips, moving the playhead, which clip or variation is
+// shown, the selected transitions, fills being previewed — is navigation: set directly, never
+// on the undo stack. ProjectSession loads and saves it; WorkflowController runs the long jobs
+// and applies their results as commands on it.
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QUndoStack>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/grammar/grammar_model.h"
+#include "core/grammar/training_job.h"
+#include "core/project/project.h"
+#include "core/project/variation_generation.h"
+#include "ui/document/loaded_clip.h"
+#include "ui/document/timeline_marker.h"
+
+namespace chaoreo {
+
+// A variation as the document holds it: what was generated (with its trajectories for the
+// attractor view) and the clip it plays as (order plus accepted fills).
+struct DocumentVariation {
+  GeneratedVariation data;
+  std::shared_ptr<const Clip> played;
+};
+
+// Regenerates the trajectories of saved variations (they are not stored; the same parameters
+// give the same ones bit for bit) and replays them on `clips` (by project clip index).
+// Throws std::out_of_range if a variation's source clip is missing, or what generation throws.
+std::vector<DocumentVariation> replayVariations(const std::vector<ProjectVariation>& variations,
+                                                const std::vector<LoadedClip>& clips);
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Document(QObject* parent = nullptr);
+
+  QUndoStack* undoStack() { return &undoStack_; }
+
+  // --- file ---
+  // The project file ("" while untitled) and the name the title shows.
+  QString fileName() const { return fileName_; }
+  void setFileName(const QString& fileName);
+  QString displayName() const;
+  // Edits since the last save or open: the undo stack is not at its clean state.
+  bool isModified() const { return !undoStack_.isClean(); }
+
+  // Closes everything (a new or opened project): clips, model, variations; the undo stack is
+  // cleared too. The parameters the next Train and Generate use stay as they were.
+  void clear();
+
+  // --- clips ---
+  int clipCount() const { return static_cast<int>(entries_.size()); }
+  // Requires 0 <= index < clipCount().
+  const LoadedClip& clip(int index) const { return entries_.at(index).loaded; }
+  // Appends; the first clip added becomes the active one. Returns its index.
+  int addClip(LoadedClip clip);
+  bool isTraining(int index) const { return entries_.at(index).training; }
+  void setTraining(int index, bool training);
+  // Appends a clip the editor made (the shown variation), not a capture file: never in the
+  // training corpus and not saved as a project clip. Returns its index.
+  int addDerivedClip(LoadedClip clip);
+  bool isDerived(int index) const { return entries_.at(index).derived; }
+  // Swaps the motion of clip `index` (a variation whose fills changed), keeping its edits.
+  void replaceClip(int index, LoadedClip clip);
+  // A capture clip variations can be made from (not derived), or null.
+  std::shared_ptr<const Clip> sourceClip(int index) const;
+
+  // The clip the viewer and timeline show; -1 while nothing is open.
+  int activeClipIndex() const { return active_; }
+  const LoadedClip* activeClip() const;
+  // Out-of-range indices are ignored. Keeps the frame's time when switching clips.
+  void setActiveClip(int index);
+  // A second character drawn beside the active one (original and variation); -1 for none.
+  int compareClipIndex() const { return compare_; }
+  void setCompareClip(int index);
+
+  // --- time, all of the active clip ---
+  int frameCount() const;    // 0 while nothing is open
+  double frameTime() const;  // seconds per frame (1/30 while nothing is open)
+  int currentFrame() const { return frame_; }
+  // Clamped into [0, frameCount()).
+  void setCurrentFrame(int frame);
+  FrameRange playRange() const;
+  // Clamped into the clip; in <= out.
+  void setPlayRange(FrameRange range);
+  const std::vector<TimelineMarker>& markers() const;
+  // Markers stay sorted by frame; returns the position the marker was inserted at.
+  int insertMarker(TimelineMarker marker);
+  void removeMarker(int position);
+
+  // --- grammar model and training ---
+  const GrammarModel* model() const { return model_.get(); }
+  std::shared_ptr<const GrammarModel> sharedModel() const { return model_; }
+  void setModel(std::shared_ptr<const GrammarModel> model);
+  // Where the model is stored ("" for a model trained and not saved yet).
+  QString modelPath() const { return modelPath_; }
+  void setModelPath(const QString& path) { modelPath_ = path; }
+  // What the next Train uses.
+  const TrainingOptions& trainingOptions() const { return trainingOptions_; }
+  void setTrainingOptions(const TrainingOptions& options) { trainingOptions_ = options; }
+
+  // --- variation parameters: what the next Generate uses (the Variation panel edits them) ---
+  const VariationParameters& variationParameters() const { return parameters_; }
+  void setVariationParameters(const VariationParameters& parameters);
+  // "variation N of <clip>", N counting every variation made in this editor.
+  std::string nextVariationName(const std::string& clipName);
+
+  // --- variations ---
+  int variationCount() const { return static_cast<int>(variations_.size()); }
+  const GeneratedVariation& variation(int index) const { return variations_.at(index).data; }
+  // The variation as it plays (order plus accepted fills), rebuilt when fills change.
+  std::shared_ptr<const Clip> playedVariation(int index) const;
+  // Inserts at `index` (0..count) and makes it active.
+  void insertVariation(int index, GeneratedVariation variation);
+  void removeVariation(int index);
+  int activeVariation() const { return activeVariation_; }
+  void setActiveVariation(int index);  // -1 for none; out of range is ignored
+  // Replaces every variation (a loaded project's, from replayVariations).
+  void restoreVariations(std::vector<DocumentVariation> variations, int active,
+                         std::vector<int> selection);
+  std::vector<ProjectVariation> projectVariations() const;
+  // The derived clip that shows the active variation, -1 before the first one is shown.
+  int shownVariationClip() const;
+
+  // --- fills of one variation (positions into its sorted fill list) ---
+  int insertFill(int variation, ProjectFill fill);  // returns the position
+  ProjectFill removeFill(int variation, int position);
+
+  // --- selection of transitions of the active variation (output frames) ---
+  const std::vector<int>& selectedTransitions() const { return selection_; }
+  void setSelectedTransitions(std::vector<int> frames);
+  // Selects every jarring transition of the active variation not already filled.
+  void selectJarring();
+
+  // --- previews: fills found by Smooth, not yet accepted (drawn hatched on the track) ---
+  const std::vector<ProjectFill>& previews() const { return previews_; }
+  void setPreviews(std::vector<ProjectFill> fills);
+  // The last smoothing's transitions that found no fill, with why.
+  const QStringList& smoothingFailures() const { return smoothingFailures_; }
+  void setSmoothingFailures(QStringList failures) { smoothingFailures_ = std::move(failures); }
+
+ signals:
+  void fileNameChanged();
+  void modifiedChanged(bool modified);
+  void clipAdded(int index);
+  void clipChanged(int index);  // its training flag or its motion (replaceClip) changed
+  void aboutToClear();          // clear() is about to close every clip
+  void cleared();               // every clip closed
+  void activeClipChanged(int index);
+  void compareClipChanged(int index);
+  void currentFrameChanged(int frame);
+  void playRangeChanged(chaoreo::FrameRange range);
+  void markersChanged();
+  void modelChanged();
+  void variationParametersChanged();
+  void variationsChanged();          // inserted or removed
+  void variationChanged(int index);  // its fills changed
+  void activeVariationChanged(int index);
+  void selectionChanged();
+  void previewChanged();
+
+ private:
+  struct Entry {
+    LoadedClip loaded;
+    bool training = true;  // clips opened into the corpus train the grammar unless unmarked
+    bool derived = false;
+    FrameRange range;
+    std::vector<TimelineMarker> markers;
+  };
+  Entry* activeEntry();
+  const Entry* activeEntry() const;
+  void replay(DocumentVariation& variation) const;
+
+  QUndoStack undoStack_;
+  QString fileName_;
+  // Clips.
+  std::vector<Entry> entries_;
+  int active_ = -1;
+  int compare_ = -1;
+  int frame_ = 0;
+  // Grammar and parameters.
+  std::shared_ptr<const GrammarModel> model_;
+  QString modelPath_;
+  TrainingOptions trainingOptions_;
+  VariationParameters parameters_;
+  int variationsMade_ = 0;
+  // Variations.
+  std::vector<DocumentVariation> variations_;
+  int activeVariation_ = -1;
+  std::vector<int> selection_;
+  std::vector<ProjectFill> previews_;
+  QStringList smoothingFailures_;
+};
+
+}  // namespace chaoreo
