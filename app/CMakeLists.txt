@@ -5,7 +5,12 @@ target_link_libraries(chaoreo-cli PRIVATE chaoreo_core CLI11::CLI11 chaoreo_warn
 install(TARGETS chaoreo-cli RUNTIME DESTINATION bin)
 
 if(CHAOREO_BUILD_GUI)
-  add_executable(chaoreo gui/main.cpp)
+  # The scripted runs (--smoke-test, --screenshot, --bench-render, --workflow) drive a real
+  # main window. They belong to the executable, not to the editor library (chaoreo_ui) that
+  # the GUI tests link.
+  file(GLOB chaoreo_scripted_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/scripted/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/gui/scripted/*.h)
+  add_executable(chaoreo gui/main.cpp ${chaoreo_scripted_sources})
   target_link_libraries(chaoreo PRIVATE chaoreo_ui chaoreo_warnings)
   install(TARGETS chaoreo RUNTIME DESTINATION bin)
 endif()

@@ -12,7 +12,6 @@ namespace chaoreo {
 namespace {
 
 // Colours of the set: a neutral grey stage so that the characters' colours carry meaning.
-constexpr glm::vec3 kHighlight(1.0f, 0.86f, 0.3f);
 constexpr glm::vec3 kShadowLightDirection(0.25f, 1.0f, 0.18f);  // towards the light
 constexpr float kShadowAlpha = 0.42f;
 
@@ -35,12 +34,6 @@ enum CapsuleAttribute : GLuint {
   kCapsuleColor = 4
 };
 
-// The onion-skin bone outline: thick below the parent joint, thinner at the child, as the
-// solid spindle (makeBoneSpindle) looks from the side.
-constexpr float kGhostRadiusAtParent = 0.8f;
-constexpr float kGhostRadiusAtChild = 0.55f;
-constexpr float kGhostMinimumBone = 0.05f;  // of the body height
-
 QString shaderSource(const QString& name) {
   QFile file(QStringLiteral(":/shaders/") + name);
   if (!file.open(QIODevice::ReadOnly)) {
@@ -60,53 +53,7 @@ std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QString& vertex, const 
   return program;
 }
 
-SceneRenderer::Instance makeInstance(const glm::vec3& at, const glm::quat& rotation,
-                                     const glm::vec3& scale, const glm::vec4& color) {
-  return {{at.x, at.y, at.z},
-          {rotation.x, rotation.y, rotation.z, rotation.w},
-          {scale.x, scale.y, scale.z},
-          {color.r, color.g, color.b, color.a}};
-}
-
-// A solid along the segment: mesh +Y maps to from→to, radius `radius`.
-SceneRenderer::Instance segmentInstance(const glm::vec3& from, const glm::vec3& to, float radius,
-                                        const glm::vec4& color) {
-  const glm::vec3 d = to - from;
-  const float length = glm::length(d);
-  const glm::quat rotation = glm::rotation(glm::vec3(0.0f, 1.0f, 0.0f), d / length);
-  return makeInstance(from, rotation, glm::vec3(radius, length, radius), color);
-}
-
-SceneRenderer::Instance sphereInstance(const glm::vec3& at, float radius, const glm::vec4& color) {
-  return makeInstance(at, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), glm::vec3(radius), color);
-}
-
-SceneRenderer::CapsuleInstance capsuleInstance(const glm::vec3& from, const glm::vec3& to,
-                                               float radiusFrom, float radiusTo, bool roundEnds,
-                                               const glm::vec4& color) {
-  return {{from.x, from.y, from.z},
-          {to.x, to.y, to.z},
-          {radiusFrom, radiusTo, roundEnds ? 1.0f : 0.0f},
-          {color.r, color.g, color.b, color.a}};
-}
-
-float boneRadius(const BoneSegment& bone, float bodyHeight) {
-  return std::min(BodyProportions::boneRadius * bodyHeight,
-                  BodyProportions::boneRadiusPerLength * glm::length(bone.to - bone.from));
-}
-
 }  // namespace
-
-// Index ranges into instances_ (meshes) and capsules_ for one frame; each range is one
-// instanced draw.
-struct SceneRenderer::Batches {
-  struct Range {
-    int first = 0;
-    int count = 0;
-  };
-  Range bones, joints;                               // in instances_
-  Range shadows, trailPast, trailAhead, ghostBones;  // in capsules_
-};
 
 SceneRenderer::SceneRenderer() = default;
 
@@ -197,15 +144,15 @@ void SceneRenderer::drawInstances(Mesh& mesh, int first, int count) {
   mesh.vao.bind();
   instanceBuffer_.bind();
   // GL 3.3 has no base-instance draw, so point the per-instance attributes at the range.
-  const std::size_t base = static_cast<std::size_t>(first) * sizeof(Instance);
+  const std::size_t base = static_cast<std::size_t>(first) * sizeof(SolidInstance);
   auto pointer = [&](GLuint attribute, int size, std::size_t offset) {
-    glVertexAttribPointer(attribute, size, GL_FLOAT, GL_FALSE, sizeof(Instance),
+    glVertexAttribPointer(attribute, size, GL_FLOAT, GL_FALSE, sizeof(SolidInstance),
                           reinterpret_cast<const void*>(base + offset));
   };
-  pointer(kTranslation, 3, offsetof(Instance, translation));
-  pointer(kRotation, 4, offsetof(Instance, rotation));
-  pointer(kScale, 3, offsetof(Instance, scale));
-  pointer(kColor, 4, offsetof(Instance, color));
+  pointer(kTranslation, 3, offsetof(SolidInstance, translation));
+  pointer(kRotation, 4, offsetof(SolidInstance, rotation));
+  pointer(kScale, 3, offsetof(SolidInstance, scale));
+  pointer(kColor, 4, offsetof(SolidInstance, color));
   glDrawElementsInstanced(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
   mesh.vao.release();
   ++stats_.drawCalls;
@@ -266,86 +213,9 @@ void SceneRenderer::drawGround(const RenderScene& scene, const glm::mat4& viewPr
 void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
                            const glm::ivec2& viewport) {
   stats_ = {};
-  const float h = scene.bodyHeight;
-  instances_.clear();
-  capsules_.clear();
-  Batches batches;
-  auto begin = [&](Batches::Range& range, const auto& list) {
-    range.first = static_cast<int>(list.size());
-  };
-  auto end = [&](Batches::Range& range, const auto& list) {
-    range.count = static_cast<int>(list.size()) - range.first;
-  };
-
-  begin(batches.bones, instances_);
-  for (const auto& character : scene.characters) {
-    const glm::vec4 color(character.color, 1.0f);
-    for (const auto& bone : character.pose.bones) {
-      instances_.push_back(segmentInstance(bone.from, bone.to, boneRadius(bone, h), color));
-    }
-  }
-  end(batches.bones, instances_);
-  begin(batches.joints, instances_);
-  for (const auto& character : scene.characters) {
-    const glm::vec4 jointColor(glm::mix(character.color, glm::vec3(0.95f), 0.55f), 1.0f);
-    for (std::size_t j = 0; j < character.pose.joints.size(); ++j) {
-      const bool highlighted = static_cast<int>(j) == character.highlightedJoint;
-      const float scale =
-          j < character.pose.jointScale.size() ? character.pose.jointScale[j] : 1.0f;
-      instances_.push_back(sphereInstance(
-          character.pose.joints[j], h * BodyProportions::jointRadius * (highlighted ? 1.9f : scale),
-          highlighted ? glm::vec4(kHighlight, 1.0f) : jointColor));
-    }
-  }
-  end(batches.joints, instances_);
-
-  // Shadows of the live bodies: one flattened capsule per bone; its round ends cover the
-  // joints, so the spheres need no shadow of their own.
-  begin(batches.shadows, capsules_);
-  if (scene.showShadows) {
-    for (const auto& character : scene.characters) {
-      for (const auto& bone : character.pose.bones) {
-        const float radius = boneRadius(bone, h);
-        capsules_.push_back(capsuleInstance(bone.from, bone.to, radius, radius, true, {}));
-      }
-    }
-  }
-  end(batches.shadows, capsules_);
-  // The path already danced is solid and drawn first; the path ahead fades out over it.
-  for (const bool past : {true, false}) {
-    Batches::Range& range = past ? batches.trailPast : batches.trailAhead;
-    begin(range, capsules_);
-    for (const auto& character : scene.characters) {
-      const auto& trail = character.trail;
-      const glm::vec4 color(glm::mix(character.color, glm::vec3(1.0f), past ? 0.25f : 0.6f),
-                            past ? 0.95f : 0.35f);
-      const float radius = h * BodyProportions::trailRadius;
-      for (std::size_t i = 1; i < trail.size(); ++i) {
-        if (glm::length(trail[i] - trail[i - 1]) < 1e-6f) continue;
-        if ((static_cast<int>(i) <= character.trailCurrent) != past) continue;
-        // Square ends: translucent segments must not overlap where they meet.
-        capsules_.push_back(capsuleInstance(trail[i - 1], trail[i], radius, radius, false, color));
-      }
-    }
-    end(range, capsules_);
-  }
-  begin(batches.ghostBones, capsules_);
-  for (const auto& character : scene.characters) {
-    for (const auto& ghost : character.ghosts) {
-      for (const auto& bone : ghost.pose.bones) {
-        // Fingers, toes and eyes are left out of onion skins: at ghost opacity they are
-        // clutter, and they are half of a hand-tracked skeleton's bones.
-        if (glm::length(bone.to - bone.from) < kGhostMinimumBone * h) continue;
-        const float radius = boneRadius(bone, h);
-        capsules_.push_back(capsuleInstance(bone.from, bone.to, radius * kGhostRadiusAtParent,
-                                            radius * kGhostRadiusAtChild, true, ghost.color));
-      }
-    }
-  }
-  end(batches.ghostBones, capsules_);
-  // Ghosts are bones only: their joint spheres would double the work and add nothing a
-  // translucent silhouette needs.
-  stats_.instances = static_cast<int>(instances_.size() + capsules_.size());
+  buildBatches(scene, batches_);
+  const RenderBatches& batches = batches_;
+  stats_.instances = batches.instanceCount();
 
   // Qt's paint engine may draw text into the same frame: start from a known state.
   glViewport(0, 0, viewport.x, viewport.y);
@@ -372,11 +242,11 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   if (scene.showGrid) drawGround(scene, viewProjection);
 
   instanceBuffer_.bind();
-  instanceBuffer_.allocate(instances_.data(),
-                           static_cast<int>(instances_.size() * sizeof(Instance)));
+  instanceBuffer_.allocate(batches.solids.data(),
+                           static_cast<int>(batches.solids.size() * sizeof(SolidInstance)));
   capsuleBuffer_.bind();
-  capsuleBuffer_.allocate(capsules_.data(),
-                          static_cast<int>(capsules_.size() * sizeof(CapsuleInstance)));
+  capsuleBuffer_.allocate(batches.capsules.data(),
+                          static_cast<int>(batches.capsules.size() * sizeof(CapsuleInstance)));
 
   capsule_->bind();
   glUniformMatrix4fv(capsule_->uniformLocation("uViewProjection"), 1, GL_FALSE,

@@ -1,10 +1,12 @@
 #pragma once
 // Draws a RenderScene with OpenGL 3.3 core: gradient background, a ground grid that fades
 // out, flattened shadows as a contact cue, bones as shaded spindles, joints as spheres,
-// translucent onion skins and the root's trail. All bodies are instanced, so the cost is a
-// handful of draw calls however many characters and ghosts are shown. Onion skins, trails
-// and shadows are capsule quads cut out by the fragment shader (two triangles each): Mesa's
-// llvmpipe pays per triangle, and those are most of the instances.
+// translucent onion skins and the root's trail. What is drawn is built on the CPU by
+// buildBatches (render_batches.h); this class uploads it and runs the GL passes. All bodies
+// are instanced, so the cost is a handful of draw calls however many characters and ghosts
+// are shown. Onion skins, trails and shadows are capsule quads cut out by the fragment shader
+// (two triangles each): Mesa's llvmpipe pays per triangle, and those are most of the
+// instances.
 
 #include <QOpenGLBuffer>
 #include <QOpenGLExtraFunctions>
@@ -16,6 +18,7 @@
 
 #include "render/orbit_camera.h"
 #include "render/primitive_mesh.h"
+#include "render/render_batches.h"
 #include "render/render_scene.h"
 
 namespace chaoreo {
@@ -42,22 +45,6 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
   };
   Stats lastStats() const { return stats_; }
 
-  // One instanced solid: translation, rotation (quaternion x, y, z, w), scale, colour.
-  struct Instance {
-    float translation[3];
-    float rotation[4];
-    float scale[3];
-    float color[4];
-  };
-
-  // One capsule quad: a segment, its radius at each end, whether the ends are rounded.
-  struct CapsuleInstance {
-    float from[3];
-    float to[3];
-    float shape[3];  // radius at `from`, radius at `to`, 1 = round ends (0: cut square)
-    float color[4];
-  };
-
  private:
   struct Mesh {
     QOpenGLVertexArrayObject vao;
@@ -65,7 +52,6 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
     QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
     int indexCount = 0;
   };
-  struct Batches;  // instances of one frame, grouped by mesh and pass
 
   void uploadMesh(Mesh& mesh, const PrimitiveMesh& data);
   void drawInstances(Mesh& mesh, int first, int count);
@@ -80,11 +66,10 @@ class SceneRenderer : protected QOpenGLExtraFunctions {
   QOpenGLVertexArrayObject capsuleVao_;
   QOpenGLBuffer capsuleCorners_{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer capsuleBuffer_{QOpenGLBuffer::VertexBuffer};
-  std::vector<CapsuleInstance> capsules_;
   QOpenGLVertexArrayObject groundVao_;
   QOpenGLBuffer groundCorners_{QOpenGLBuffer::VertexBuffer};
   QOpenGLBuffer instanceBuffer_{QOpenGLBuffer::VertexBuffer};
-  std::vector<Instance> instances_;
+  RenderBatches batches_;  // this frame's instances (buildBatches), their memory reused
 };
 
 }  // namespace chaoreo

@@ -34,6 +34,15 @@ if(CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release)$")
   set_tests_properties(golden.cli PROPERTIES LABELS "cli;golden" TIMEOUT 120)
 endif()
 
+# render/ without OpenGL: what the renderer submits for a scene (tests/render mirrors render/).
+if(CHAOREO_BUILD_GUI)
+  file(GLOB_RECURSE render_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp)
+  add_executable(chaoreo_render_tests ${render_test_sources})
+  target_link_libraries(chaoreo_render_tests PRIVATE chaoreo_render GTest::gtest_main
+                        chaoreo_warnings)
+  gtest_discover_tests(chaoreo_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+endif()
+
 if(CHAOREO_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()

@@ -1,34 +1,29 @@
 #pragma once
-// The editor's main window: the 3D viewer in the middle, one dock per tool around it (corpus
-// browser, inspector, timeline; later: attractor, transition graph), menus, a toolbar with
-// the standard shortcuts, a status bar, drag and drop of BVH files, and QSettings for the
-// layout, recent files and display options.
+// The editor's main window: it owns the Document, the playback controller, the clip loader
+// and the workflow controller, and assembles the rest — the 3D viewer in the middle, the docks
+// (editor_docks.h), menus and toolbars (editor_menus.h), a status bar, drag and drop of motion
+// files, and QSettings (window_settings.h). The flows it starts live beside it: project
+// files (ProjectSession), export (export_flow.h), recent files (ui/app/recent_files.h).
 
 #include <QMainWindow>
 #include <QStringList>
+#include <memory>
 
 #include "ui/app/editor_actions.h"
-#include "ui/document/clip_loader.h"
+#include "ui/document/async_clip_loader.h"
 #include "ui/document/document.h"
+#include "ui/editor_docks.h"
+#include "ui/export/export_flow.h"
 #include "ui/playback/playback_controller.h"
 
 class QLabel;
-class QMenu;
 class QProgressDialog;
 
 namespace chaoreo {
 
-class AttractorDock;
-class CorpusBrowserDock;
-class GrammarDock;
-class InspectorDock;
 class ProjectSession;
-class TimelineDock;
-class TransitionGraphDock;
-class VariationInspectorDock;
-class VariationTrackDock;
+class RecentFiles;
 class ViewerWidget;
-class VocabularyDock;
 class WorkflowController;
 
 class MainWindow : public QMainWindow {
@@ -49,21 +44,23 @@ class MainWindow : public QMainWindow {
 
   Document* document() { return &document_; }
   PlaybackController* playback() { return &playback_; }
-  ClipLoader* loader() { return &loader_; }
+  AsyncClipLoader* loader() { return &loader_; }
   ViewerWidget* viewer() { return viewer_; }
-  TimelineDock* timeline() { return timeline_; }
-  CorpusBrowserDock* corpusBrowser() { return corpus_; }
-  InspectorDock* inspector() { return inspector_; }
+  TimelineDock* timeline() { return docks_.timeline; }
+  CorpusBrowserDock* corpusBrowser() { return docks_.corpus; }
+  InspectorDock* inspector() { return docks_.inspector; }
   const EditorActions& actions() const { return actions_; }
   WorkflowController* workflow() { return workflow_; }
   ProjectSession* project() { return project_; }
-  GrammarDock* grammarDock() { return grammarDock_; }
-  VariationInspectorDock* variationInspector() { return variationInspector_; }
-  AttractorDock* attractorDock() { return attractorDock_; }
-  VariationTrackDock* variationTrackDock() { return variationTrack_; }
-  TransitionGraphDock* graphDock() { return graphDock_; }
-  VocabularyDock* vocabularyDock() { return vocabularyDock_; }
-  QStringList recentFiles() const { return recentFiles_; }
+  GrammarDock* grammarDock() { return docks_.grammar; }
+  VariationInspectorDock* variationInspector() { return docks_.variationInspector; }
+  AttractorDock* attractorDock() { return docks_.attractor; }
+  VariationTrackDock* variationTrackDock() { return docks_.variationTrack; }
+  TransitionGraphDock* graphDock() { return docks_.graph; }
+  VocabularyDock* vocabularyDock() { return docks_.vocabulary; }
+  // File → Open Recent, newest first.
+  QStringList recentFiles() const;
+  void setRecentFiles(const QStringList& paths);
 
  public slots:
   // Loads in the background; errors are shown in one dialog when the batch ends.
@@ -81,19 +78,11 @@ class MainWindow : public QMainWindow {
   void dropEvent(QDropEvent* event) override;
 
  private:
-  void createActions();
-  void createMenus();
-  void createToolBar();
-  void createDocks();
+  void connectActions();
   void createStatusBar();
-  void restoreSettings();
   void resetLayout();
-  void addRecentFile(const QString& path);
-  void rebuildRecentMenu();
   void showOpenDialog();
-  void saveClipAs();
-  // File -> Export: the shown clip, or the active variation as it plays.
-  void showExportDialog(bool variation);
+  StatusReporter statusReporter();
   void openProjectDialog();
   bool saveProjectDialog(bool askForPath);
   void updateTitle();
@@ -105,26 +94,16 @@ class MainWindow : public QMainWindow {
   Options options_;
   Document document_;
   PlaybackController playback_;
-  ClipLoader loader_;
+  AsyncClipLoader loader_;
   EditorActions actions_;
   ViewerWidget* viewer_ = nullptr;
-  CorpusBrowserDock* corpus_ = nullptr;
-  InspectorDock* inspector_ = nullptr;
-  TimelineDock* timeline_ = nullptr;
   WorkflowController* workflow_ = nullptr;
   ProjectSession* project_ = nullptr;
-  GrammarDock* grammarDock_ = nullptr;
-  VariationInspectorDock* variationInspector_ = nullptr;
-  AttractorDock* attractorDock_ = nullptr;
-  VariationTrackDock* variationTrack_ = nullptr;
-  TransitionGraphDock* graphDock_ = nullptr;
-  VocabularyDock* vocabularyDock_ = nullptr;
-  QMenu* recentMenu_ = nullptr;
-  QMenu* viewMenu_ = nullptr;
+  EditorDocks docks_;
+  std::unique_ptr<RecentFiles> recentFiles_;
   QLabel* frameStatus_ = nullptr;
   QLabel* clipStatus_ = nullptr;
   QProgressDialog* progress_ = nullptr;
-  QStringList recentFiles_;
   QStringList batchErrors_;
   QByteArray defaultState_;
 };

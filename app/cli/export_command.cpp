@@ -41,7 +41,7 @@ int parseFrame(std::string_view text, std::string_view range) {
 }
 
 // "A:B" means frames A..B, both included; "A:" runs to the end, ":B" starts at 0.
-ExportFrameRange parseRange(const std::string& text, int frames) {
+FrameSpan parseRange(const std::string& text, int frames) {
   const auto colon = text.find(':');
   if (colon == std::string::npos) {
     throw std::invalid_argument(

@@ -3,8 +3,8 @@
 #include <QCommandLineParser>
 #include <QTextStream>
 
+#include "app/gui/scripted/scripted_run.h"
 #include "ui/app/dark_theme.h"
-#include "ui/app/scripted_run.h"
 #include "ui/app/software_rendering.h"
 #include "ui/app/surface_format.h"
 #include "ui/document/project_session.h"
@@ -15,7 +15,8 @@ namespace {
 QSize parseSize(const QString& text, bool* ok) {
   const QStringList parts = text.toLower().split('x');
   bool okW = false, okH = false;
-  const QSize size = parts.size() == 2 ? QSize(parts[0].toInt(&okW), parts[1].toInt(&okH)) : QSize();
+  const QSize size =
+      parts.size() == 2 ? QSize(parts[0].toInt(&okW), parts[1].toInt(&okH)) : QSize();
   *ok = okW && okH && size.width() >= 64 && size.height() >= 64 && size.width() <= 8192 &&
         size.height() <= 8192;
   return size;
@@ -37,26 +38,33 @@ int main(int argc, char* argv[]) {
   parser.addHelpOption();
   parser.addVersionOption();
   const QCommandLineOption demo("demo", "Open the bundled demo motion.");
-  const QCommandLineOption smoke("smoke-test", "Open, load, play and draw, then exit (0: all went well).");
-  const QCommandLineOption screenshot("screenshot", "Save a picture of the main window and exit.", "OUT.png");
+  const QCommandLineOption smoke("smoke-test",
+                                 "Open, load, play and draw, then exit (0: all went well).");
+  const QCommandLineOption screenshot("screenshot", "Save a picture of the main window and exit.",
+                                      "OUT.png");
   const QCommandLineOption bench("bench-render", "Time the renderer offscreen and exit.");
   const QCommandLineOption frame("frame", "Frame to show in the screenshot.", "N", "0");
-  const QCommandLineOption size("size", "Window (screenshot) or framebuffer (benchmark) size.", "WxH");
+  const QCommandLineOption size("size", "Window (screenshot) or framebuffer (benchmark) size.",
+                                "WxH");
   const QCommandLineOption onion("onion", "Onion skins on each side (0: off).", "N", "0");
   const QCommandLineOption onionStep("onion-step", "Frames between onion skins.", "N", "0");
   const QCommandLineOption noTrail("no-trail", "Hide the root's floor trail.");
   const QCommandLineOption compare("compare", "Show the second file beside the first.");
-  const QCommandLineOption sameSpace("same-space", "The compared clip shares the first one's space.");
+  const QCommandLineOption sameSpace("same-space",
+                                     "The compared clip shares the first one's space.");
   const QCommandLineOption selectHead("select-head", "Screenshot: pick the head joint.");
-  const QCommandLineOption frames("frames", "Frames to play (smoke test) or time (benchmark).", "N", "0");
+  const QCommandLineOption frames("frames", "Frames to play (smoke test) or time (benchmark).", "N",
+                                  "0");
   const QCommandLineOption project("project", "Open a Chaoreo project.", "FILE.chaoreo");
   const QCommandLineOption workflow(
-      "workflow", "Screenshot: train, generate a variation, select its jarring transitions and "
-                  "smooth N of them first.", "N");
-  const QCommandLineOption panel("panel", "Screenshot: bring this dock forward (attractor, variation, grammar).",
-                                 "NAME");
-  parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail, compare,
-                     sameSpace, selectHead, frames, project, workflow, panel});
+      "workflow",
+      "Screenshot: train, generate a variation, select its jarring transitions and "
+      "smooth N of them first.",
+      "N");
+  const QCommandLineOption panel(
+      "panel", "Screenshot: bring this dock forward (attractor, variation, grammar).", "NAME");
+  parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail,
+                     compare, sameSpace, selectHead, frames, project, workflow, panel});
   parser.addPositionalArgument("files", "BVH files to open.", "[FILE...]");
   parser.process(app);
 
@@ -90,7 +98,8 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(screenshot)) return chaoreo::runScreenshot(options);
   if (parser.isSet(smoke)) return chaoreo::runSmokeTest(options);
 
-  chaoreo::MainWindow window(chaoreo::MainWindow::Options{.useSettings = true, .confirmClose = true});
+  chaoreo::MainWindow window(
+      chaoreo::MainWindow::Options{.useSettings = true, .confirmClose = true});
   window.show();
   if (!options.project.isEmpty()) {
     window.project()->open(options.project);

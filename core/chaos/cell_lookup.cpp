@@ -5,25 +5,23 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/util/enum_names.h"
+
 namespace chaoreo {
 
+namespace {
+constexpr EnumName<CellMapping> kCellMappingNames[] = {{CellMapping::Nearest3d, "nearest3d"},
+                                                       {CellMapping::Nearest2d, "nearest2d"},
+                                                       {CellMapping::Dabby, "dabby"}};
+}  // namespace
+
+// Falls back to "nearest3d", the default mapping, so a name written is one that reads back.
 std::string_view cellMappingName(CellMapping m) {
-  switch (m) {
-    case CellMapping::Nearest3d:
-      return "nearest3d";
-    case CellMapping::Nearest2d:
-      return "nearest2d";
-    case CellMapping::Dabby:
-      return "dabby";
-  }
-  return "nearest3d";
+  return enumName(kCellMappingNames, m, "nearest3d");
 }
 
 std::optional<CellMapping> cellMappingFromName(std::string_view name) {
-  if (name == "nearest3d") return CellMapping::Nearest3d;
-  if (name == "nearest2d") return CellMapping::Nearest2d;
-  if (name == "dabby") return CellMapping::Dabby;
-  return std::nullopt;
+  return enumFromName(kCellMappingNames, name);
 }
 
 namespace {

@@ -1,15 +1,21 @@
 #include "core/chaos/chaotic_system.h"
 
+#include "core/util/enum_names.h"
+
 namespace chaoreo {
 
+namespace {
+constexpr EnumName<ChaoticSystemKind> kSystemNames[] = {{ChaoticSystemKind::Rossler, "rossler"},
+                                                        {ChaoticSystemKind::Lorenz, "lorenz"}};
+}  // namespace
+
+// Falls back to "lorenz", as the two-way choice it replaced did for anything not Rössler.
 std::string_view chaoticSystemName(ChaoticSystemKind kind) {
-  return kind == ChaoticSystemKind::Rossler ? "rossler" : "lorenz";
+  return enumName(kSystemNames, kind, "lorenz");
 }
 
 std::optional<ChaoticSystemKind> chaoticSystemFromName(std::string_view name) {
-  if (name == "rossler") return ChaoticSystemKind::Rossler;
-  if (name == "lorenz") return ChaoticSystemKind::Lorenz;
-  return std::nullopt;
+  return enumFromName(kSystemNames, name);
 }
 
 Eigen::Vector3d ChaoticSystem::derivative(const Eigen::Vector3d& s) const {

@@ -1,24 +1,21 @@
 #include "core/chaos/projection.h"
 
+#include "core/util/enum_names.h"
+
 namespace chaoreo {
 
+namespace {
+constexpr EnumName<Projection> kProjectionNames[] = {
+    {Projection::XY, "xy"}, {Projection::XZ, "xz"}, {Projection::YZ, "yz"}};
+}  // namespace
+
+// Falls back to "xy", the default plane, so a name written is always one that reads back.
 std::string_view projectionName(Projection p) {
-  switch (p) {
-    case Projection::XY:
-      return "xy";
-    case Projection::XZ:
-      return "xz";
-    case Projection::YZ:
-      return "yz";
-  }
-  return "xy";
+  return enumName(kProjectionNames, p, "xy");
 }
 
 std::optional<Projection> projectionFromName(std::string_view name) {
-  if (name == "xy") return Projection::XY;
-  if (name == "xz") return Projection::XZ;
-  if (name == "yz") return Projection::YZ;
-  return std::nullopt;
+  return enumFromName(kProjectionNames, name);
 }
 
 Eigen::Vector2d project(const Eigen::Vector3d& point, Projection p) {

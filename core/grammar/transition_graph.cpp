@@ -9,26 +9,24 @@
 #include <queue>
 #include <stdexcept>
 
+#include "core/util/enum_names.h"
+
 namespace chaoreo {
 
+namespace {
+constexpr EnumName<SelfLoopPolicy> kSelfLoopPolicyNames[] = {
+    {SelfLoopPolicy::Counted, "counted"},
+    {SelfLoopPolicy::Collapsed, "collapsed"},
+    {SelfLoopPolicy::Excluded, "excluded"}};
+}  // namespace
+
+// Falls back to "counted", the default policy, so a model file always names one it reads.
 std::string_view selfLoopPolicyName(SelfLoopPolicy policy) {
-  switch (policy) {
-    case SelfLoopPolicy::Counted:
-      return "counted";
-    case SelfLoopPolicy::Collapsed:
-      return "collapsed";
-    case SelfLoopPolicy::Excluded:
-      return "excluded";
-  }
-  return "counted";
+  return enumName(kSelfLoopPolicyNames, policy, "counted");
 }
 
 std::optional<SelfLoopPolicy> parseSelfLoopPolicy(std::string_view name) {
-  for (SelfLoopPolicy p :
-       {SelfLoopPolicy::Counted, SelfLoopPolicy::Collapsed, SelfLoopPolicy::Excluded}) {
-    if (selfLoopPolicyName(p) == name) return p;
-  }
-  return std::nullopt;
+  return enumFromName(kSelfLoopPolicyNames, name);
 }
 
 namespace {

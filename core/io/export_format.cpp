@@ -4,6 +4,8 @@
 #include <cctype>
 #include <string>
 
+#include "core/util/enum_names.h"
+
 namespace chaoreo {
 
 std::optional<ExportFormat> exportFormatForPath(const std::filesystem::path& path) {
@@ -16,16 +18,14 @@ std::optional<ExportFormat> exportFormatForPath(const std::filesystem::path& pat
   return std::nullopt;
 }
 
+namespace {
+constexpr EnumName<ExportFormat> kFormatNames[] = {
+    {ExportFormat::Bvh, "BVH"}, {ExportFormat::Gltf, "glTF"}, {ExportFormat::Glb, "glTF binary"}};
+}  // namespace
+
+// Falls back to "?": the name is only shown, never read back.
 std::string_view exportFormatName(ExportFormat format) {
-  switch (format) {
-    case ExportFormat::Bvh:
-      return "BVH";
-    case ExportFormat::Gltf:
-      return "glTF";
-    case ExportFormat::Glb:
-      return "glTF binary";
-  }
-  return "?";
+  return enumName(kFormatNames, format, "?");
 }
 
 std::string_view exportFormatExtension(ExportFormat format) {

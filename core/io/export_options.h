@@ -5,20 +5,16 @@
 #include <optional>
 #include <string>
 
+#include "core/util/frame_span.h"
+
 namespace chaoreo {
 
 // Which world axis points up in the clip being exported. Exports are always Y-up (glTF
 // requires it, BVH assumes it), so a Z-up clip is turned -90° about X on the way out.
 enum class UpAxis { Y, Z };
 
-// Frames [begin, end) of the clip, 0-based.
-struct ExportFrameRange {
-  int begin = 0;
-  int end = 0;
-};
-
 struct ExportOptions {
-  std::optional<ExportFrameRange> range;     // nullopt: every frame
+  std::optional<FrameSpan> range;            // frames [begin, end); nullopt: every frame
   std::optional<double> framesPerSecond;     // nullopt: the clip's own rate; else resampled (slerp)
   double scale = 1.0;                        // multiplies every length, e.g. 0.01 for cm -> m
   UpAxis sourceUp = UpAxis::Y;               // the clip's up axis; the file is Y-up

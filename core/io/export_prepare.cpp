@@ -38,7 +38,7 @@ void validateExportOptions(const Clip& clip, const ExportOptions& options) {
   const int frames = clip.motion.frameCount();
   if (frames == 0) throw std::invalid_argument("the clip has no frames to export");
   if (options.range) {
-    const ExportFrameRange& r = *options.range;
+    const FrameSpan& r = *options.range;
     if (r.begin < 0 || r.end > frames || r.begin >= r.end) {
       throw std::invalid_argument(
           fmt::format("frame range [{}, {}) is empty or outside the clip (frames 0..{})", r.begin,

@@ -1,46 +1,37 @@
 #include "core/search/search_result.h"
 #include "core/search/search_settings.h"
+#include "core/util/enum_names.h"
 
 namespace chaoreo {
+namespace {
 
+constexpr EnumName<SearchStrategy> kStrategyNames[] = {{SearchStrategy::Greedy, "greedy"},
+                                                       {SearchStrategy::AStar, "astar"},
+                                                       {SearchStrategy::WeightedAStar, "wastar"}};
+
+constexpr EnumName<SearchStop> kStopNames[] = {
+    {SearchStop::ReachedGoal, "reached_goal"},
+    {SearchStop::Unreachable, "unreachable"},
+    {SearchStop::FrontierExhausted, "frontier_exhausted"},
+    {SearchStop::NodeBound, "node_bound"},
+    {SearchStop::ExpansionBudget, "expansion_budget"},
+    {SearchStop::TimeBudget, "time_budget"},
+    {SearchStop::Cancelled, "cancelled"}};
+
+}  // namespace
+
+// Both fall back to "?": the names are only reported, never read back but for the strategy,
+// whose "?" no flag accepts.
 std::string_view searchStrategyName(SearchStrategy strategy) {
-  switch (strategy) {
-    case SearchStrategy::Greedy:
-      return "greedy";
-    case SearchStrategy::AStar:
-      return "astar";
-    case SearchStrategy::WeightedAStar:
-      return "wastar";
-  }
-  return "?";
+  return enumName(kStrategyNames, strategy, "?");
 }
 
 std::optional<SearchStrategy> parseSearchStrategy(std::string_view name) {
-  for (SearchStrategy s :
-       {SearchStrategy::Greedy, SearchStrategy::AStar, SearchStrategy::WeightedAStar}) {
-    if (name == searchStrategyName(s)) return s;
-  }
-  return std::nullopt;
+  return enumFromName(kStrategyNames, name);
 }
 
 std::string_view searchStopName(SearchStop stop) {
-  switch (stop) {
-    case SearchStop::ReachedGoal:
-      return "reached_goal";
-    case SearchStop::Unreachable:
-      return "unreachable";
-    case SearchStop::FrontierExhausted:
-      return "frontier_exhausted";
-    case SearchStop::NodeBound:
-      return "node_bound";
-    case SearchStop::ExpansionBudget:
-      return "expansion_budget";
-    case SearchStop::TimeBudget:
-      return "time_budget";
-    case SearchStop::Cancelled:
-      return "cancelled";
-  }
-  return "?";
+  return enumName(kStopNames, stop, "?");
 }
 
 }  // namespace chaoreo

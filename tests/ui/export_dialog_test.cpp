@@ -2,6 +2,8 @@
 // what a format cannot use, and the export runs off the GUI thread and writes a file that
 // reads back with the clip's motion.
 
+#include "ui/export/export_dialog.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -18,7 +20,6 @@
 #include "core/motion/forward_kinematics.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
-#include "ui/export/export_dialog.h"
 #include "ui/export/export_task.h"
 #include "ui/workflow/background_task.h"
 
@@ -83,7 +84,7 @@ class ExportDialogTest : public QObject {
     const auto clip = std::make_shared<const Clip>(
         loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh")));
     ExportOptions options;
-    options.range = ExportFrameRange{100, 160};
+    options.range = FrameSpan{100, 160};
     for (const QString& name : {QString("out.bvh"), QString("out.glb")}) {
       ExportOutcome outcome;
       bool done = false;
@@ -131,11 +132,11 @@ class ExportDialogTest : public QObject {
     const auto clip = std::make_shared<const Clip>(std::move(longClip));
     ExportOutcome outcome;
     bool done = false;
-    QPointer<BackgroundTask> task = startExport(nullptr, clip, dir.filePath("out.bvh"), {},
-                                                [&](const ExportOutcome& o) {
-                                                  outcome = o;
-                                                  done = true;
-                                                });
+    QPointer<BackgroundTask> task =
+        startExport(nullptr, clip, dir.filePath("out.bvh"), {}, [&](const ExportOutcome& o) {
+          outcome = o;
+          done = true;
+        });
     task->cancel();
     QTRY_VERIFY_WITH_TIMEOUT(done, 20000);
     QVERIFY(outcome.cancelled);

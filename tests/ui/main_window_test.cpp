@@ -1,4 +1,6 @@
 // The editor as a user meets it: open a file, scrub, drop files, settings, bad files.
+#include "ui/main_window.h"
+
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QMessageBox>
@@ -16,7 +18,6 @@
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
 #include "ui/inspector/inspector_dock.h"
-#include "ui/main_window.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/scene_builder.h"
 #include "ui/viewer/viewer_widget.h"
@@ -26,7 +27,8 @@ using namespace chaoreo;
 namespace {
 
 QString salsaPath() {
-  return QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh").string());
+  return QString::fromStdString(
+      testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh").string());
 }
 
 // Opens files the way the user does and waits until the loader is done.
@@ -77,14 +79,16 @@ class MainWindowTest : public QObject {
     for (int f : {100, 300, 500, 700}) {
       QTest::mouseMove(ruler, QPoint(static_cast<int>(ruler->xForFrame(f)), y));
     }
-    QTest::mouseRelease(ruler, Qt::LeftButton, {}, QPoint(static_cast<int>(ruler->xForFrame(700)), y));
+    QTest::mouseRelease(ruler, Qt::LeftButton, {},
+                        QPoint(static_cast<int>(ruler->xForFrame(700)), y));
     const int frame = window.document()->currentFrame();
     QVERIFY2(std::abs(frame - 700) <= 1, qPrintable(QString("scrubbed to %1").arg(frame)));
 
     QVERIFY(viewerPainted(window));
     const RenderScene& drawn = window.viewer()->lastDrawnScene();
     QCOMPARE(drawn.characters.size(), std::size_t{1});
-    const WorldPose model = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, frame));
+    const WorldPose model =
+        forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, frame));
     const WorldPose first = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 0));
     float movedFromFirst = 0.0f;
     for (std::size_t j = 0; j < model.jointPositions.size(); ++j) {
@@ -92,7 +96,9 @@ class MainWindowTest : public QObject {
                                model.jointPositions[j].cast<float>().y(),
                                model.jointPositions[j].cast<float>().z());
       QVERIFY(glm::length(drawn.characters[0].pose.joints[j] - expected) < 1e-5f);
-      movedFromFirst = std::max(movedFromFirst, static_cast<float>((model.jointPositions[j] - first.jointPositions[j]).norm()));
+      movedFromFirst =
+          std::max(movedFromFirst,
+                   static_cast<float>((model.jointPositions[j] - first.jointPositions[j]).norm()));
     }
     QVERIFY(movedFromFirst > 0.05f);  // frame 700 really is another posture than frame 0
 
@@ -152,7 +158,8 @@ class MainWindowTest : public QObject {
     QDropEvent drop(QPointF(centre), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(&window, &drop);
     QTRY_COMPARE_WITH_TIMEOUT(window.document()->clipCount(), 1, 20000);
-    QCOMPARE(QString::fromStdString(window.document()->activeClip()->clip->name), QString("60_10_scaled"));
+    QCOMPARE(QString::fromStdString(window.document()->activeClip()->clip->name),
+             QString("60_10_scaled"));
 
     QMimeData text;
     text.setText("not a file");
@@ -207,10 +214,12 @@ class MainWindowTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     window.openFiles({bad});
     QMessageBox* box = nullptr;
-    QVERIFY(QTest::qWaitFor([&] { return (box = window.findChild<QMessageBox*>("OpenErrorDialog")); }, 20000));
+    QVERIFY(QTest::qWaitFor(
+        [&] { return (box = window.findChild<QMessageBox*>("OpenErrorDialog")); }, 20000));
     QVERIFY(box->isVisible());
     QVERIFY2(box->informativeText().contains("broken.bvh"), qPrintable(box->informativeText()));
-    QVERIFY2(box->informativeText().contains(":4"), qPrintable(box->informativeText()));  // the line
+    QVERIFY2(box->informativeText().contains(":4"),
+             qPrintable(box->informativeText()));  // the line
     QCOMPARE(window.document()->clipCount(), 0);
     box->accept();
 
@@ -227,7 +236,7 @@ class MainWindowTest : public QObject {
     QTemporaryDir dir;
     const Clip source = loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh"));
     ExportOptions options;
-    options.range = ExportFrameRange{0, 120};
+    options.range = FrameSpan{0, 120};
     const QString glb = dir.filePath("take.glb");
     exportClip(source, glb.toStdString(), options);
 
@@ -238,7 +247,8 @@ class MainWindowTest : public QObject {
     QCOMPARE(opened.motion.frameCount(), 120);
     const WorldPose expected =
         forwardKinematics(source.skeleton, source.motion.posture(source.skeleton, 60));
-    const WorldPose actual = forwardKinematics(opened.skeleton, opened.motion.posture(opened.skeleton, 60));
+    const WorldPose actual =
+        forwardKinematics(opened.skeleton, opened.motion.posture(opened.skeleton, 60));
     const auto head = opened.skeleton.findJoint("head");
     QVERIFY(head.has_value());
     const auto sourceHead = source.skeleton.findJoint("head");

@@ -1,8 +1,11 @@
 #pragma once
 // The editor's commands as QActions, made once by the main window and shared by its menus,
-// toolbar and docks, so every button and shortcut does exactly the same thing.
+// toolbar and docks, so every button and shortcut does exactly the same thing. The
+// workflow's own steps are WorkflowActions (ui/workflow/workflow_actions.h).
 
 #include <QAction>
+
+class QUndoStack;
 
 namespace chaoreo {
 
@@ -44,5 +47,8 @@ struct EditorActions {
   // Help
   QAction* about = nullptr;
 };
+
+// Texts, icons, shortcuts and tips (undo and redo follow `undoStack`); not connected yet.
+EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack);
 
 }  // namespace chaoreo

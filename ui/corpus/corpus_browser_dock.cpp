@@ -10,6 +10,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "ui/app/dock_body.h"
 #include "ui/commands/change_training_set_command.h"
 #include "ui/corpus/clip_table_model.h"
 
@@ -17,11 +18,9 @@ namespace chaoreo {
 
 CorpusBrowserDock::CorpusBrowserDock(Document* document, QAction* openAction, QWidget* parent)
     : QDockWidget(tr("Corpus"), parent), document_(document) {
-  setObjectName("CorpusBrowserDock");
   setMinimumWidth(300);
-  auto* body = new QWidget(this);
-  auto* column = new QVBoxLayout(body);
-  column->setContentsMargins(6, 4, 6, 6);
+  QVBoxLayout* column = makeDockBody(this, "CorpusBrowserDock", QMargins(6, 4, 6, 6));
+  QWidget* body = column->parentWidget();
   column->setSpacing(4);
 
   auto* row = new QHBoxLayout;
@@ -70,7 +69,6 @@ CorpusBrowserDock::CorpusBrowserDock(Document* document, QAction* openAction, QW
   auto* hint = new QLabel(tr("Double-click to view · right-click to compare"), body);
   hint->setObjectName("HintLabel");
   column->addWidget(hint);
-  setWidget(body);
 
   connect(filter_, &QLineEdit::textChanged, proxy_, &QSortFilterProxyModel::setFilterFixedString);
   connect(view_, &QTableView::doubleClicked, this,

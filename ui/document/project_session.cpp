@@ -7,7 +7,7 @@
 #include <map>
 
 #include "core/grammar/model_file.h"
-#include "core/io/bvh_import.h"
+#include "core/io/clip_loader.h"
 #include "core/io/file_error.h"
 #include "core/project/project_file.h"
 #include "ui/document/document.h"
@@ -31,8 +31,9 @@ ProjectSession::ProjectSession(Document* document, QWidget* window)
     QMessageBox::information(window_, tr("Clip Moved"),
                              tr("The project's clip %1 is not at\n%2\nShow where it is now.")
                                  .arg(name, QString::fromStdString(missing.path.string())));
-    return QFileDialog::getOpenFileName(window_, tr("Where is %1?").arg(name), {},
-                                        tr("BVH motion capture (*.bvh);;All files (*)"));
+    return QFileDialog::getOpenFileName(
+        window_, tr("Where is %1?").arg(name), {},
+        tr("Motion (*.bvh *.gltf *.glb *.fbx *.dae);;All files (*)"));
   };
   prompts_.offerRecovery = [this](const RecoveryCandidate& candidate) {
     const QString project = candidate.projectPath.empty()
@@ -120,7 +121,7 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   // Everything is read before anything is replaced, so a failure changes nothing.
   std::vector<LoadedClip> clips;
   for (const ProjectClip& clip : project.clips) {
-    Clip loaded = loadBvh(clip.path);
+    Clip loaded = loadClip(clip.path);  // BVH, or glTF/FBX/DAE through Assimp
     if (auto mismatch = relocatedClipMismatch(clip, loaded)) {
       throw FileError(clip.path.string(), 0, *mismatch);
     }

@@ -15,6 +15,8 @@
 #include <QRadioButton>
 #include <QVBoxLayout>
 
+#include "ui/document/play_range.h"
+
 namespace chaoreo {
 namespace {
 
@@ -31,7 +33,8 @@ const char* const kRotationOrders[] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX"}
 
 }  // namespace
 
-ExportDialog::ExportDialog(const ClipFacts& facts, QWidget* parent) : QDialog(parent), facts_(facts) {
+ExportDialog::ExportDialog(const ClipFacts& facts, QWidget* parent)
+    : QDialog(parent), facts_(facts) {
   setWindowTitle(tr("Export %1").arg(facts.name));
   setObjectName("ExportDialog");
 
@@ -47,8 +50,7 @@ ExportDialog::ExportDialog(const ClipFacts& facts, QWidget* parent) : QDialog(pa
   playRange_ = new QRadioButton(
       tr("In/out range (frames %1–%2)").arg(facts.playRange.in).arg(facts.playRange.out), this);
   playRange_->setObjectName("exportPlayRange");
-  const bool hasRange =
-      facts.playRange.in > 0 || facts.playRange.out < facts.frameCount - 1;
+  const bool hasRange = facts.playRange.in > 0 || facts.playRange.out < facts.frameCount - 1;
   (hasRange ? playRange_ : wholeClip_)->setChecked(true);
   playRange_->setEnabled(hasRange);
   auto* rangeBox = new QVBoxLayout;
@@ -67,7 +69,8 @@ ExportDialog::ExportDialog(const ClipFacts& facts, QWidget* parent) : QDialog(pa
   auto* rateRow = new QHBoxLayout;
   rateRow->addWidget(resample_);
   rateRow->addWidget(framesPerSecond_);
-  rateRow->addWidget(new QLabel(tr("(source: %1 fps)").arg(facts.framesPerSecond, 0, 'f', 2), this));
+  rateRow->addWidget(
+      new QLabel(tr("(source: %1 fps)").arg(facts.framesPerSecond, 0, 'f', 2), this));
   rateRow->addStretch();
 
   scale_ = new QDoubleSpinBox(this);
@@ -123,7 +126,9 @@ ExportDialog::ExportDialog(const ClipFacts& facts, QWidget* parent) : QDialog(pa
   setPath(QDir(folder).filePath(facts.name + ".glb"));
 }
 
-QString ExportDialog::path() const { return path_->text().trimmed(); }
+QString ExportDialog::path() const {
+  return path_->text().trimmed();
+}
 
 void ExportDialog::setPath(const QString& path) {
   path_->setText(path);
@@ -133,8 +138,7 @@ void ExportDialog::setPath(const QString& path) {
 ExportOptions ExportDialog::options() const {
   ExportOptions options;
   if (playRange_->isChecked()) {
-    // The timeline's range is inclusive; the export's is [begin, end).
-    options.range = ExportFrameRange{facts_.playRange.in, facts_.playRange.out + 1};
+    options.range = playedSpan(facts_.playRange);
   }
   if (resample_->isChecked()) options.framesPerSecond = framesPerSecond_->value();
   options.scale = scale_->value();

@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 
 #include "core/grammar/grammar_model.h"
+#include "ui/app/dock_body.h"
 #include "ui/document/document.h"
 #include "ui/graph/transition_graph_view.h"
 
@@ -18,10 +19,8 @@ constexpr int kMostShownStates = 300;    // the force layout is quadratic in the
 
 TransitionGraphDock::TransitionGraphDock(Document* document, QWidget* parent)
     : QDockWidget(tr("Transition Graph"), parent), document_(document) {
-  setObjectName("TransitionGraphDock");
-  auto* body = new QWidget(this);
-  auto* layout = new QVBoxLayout(body);
-  layout->setContentsMargins(4, 4, 4, 4);
+  QVBoxLayout* layout = makeDockBody(this, "TransitionGraphDock");
+  QWidget* body = layout->parentWidget();
   auto* bar = new QHBoxLayout;
   bar->addWidget(new QLabel(tr("Joint"), body));
   joint_ = new QComboBox(body);
@@ -39,7 +38,6 @@ TransitionGraphDock::TransitionGraphDock(Document* document, QWidget* parent)
   view_ = new TransitionGraphView(body);
   view_->setObjectName("TransitionGraphView");
   layout->addWidget(view_, 1);
-  setWidget(body);
   connect(document_, &Document::modelChanged, this, &TransitionGraphDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &TransitionGraphDock::showGraph);
   connect(shownStates_, &QSpinBox::valueChanged, this, &TransitionGraphDock::showGraph);

@@ -10,6 +10,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "ui/app/dock_body.h"
+
 namespace chaoreo {
 namespace {
 
@@ -26,10 +28,8 @@ QToolButton* buttonFor(QAction* action, QWidget* parent) {
 TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
                            const EditorActions& actions, QWidget* parent)
     : QDockWidget(tr("Timeline"), parent), document_(document), playback_(playback) {
-  setObjectName("TimelineDock");
-  auto* body = new QWidget(this);
-  auto* column = new QVBoxLayout(body);
-  column->setContentsMargins(6, 4, 6, 6);
+  QVBoxLayout* column = makeDockBody(this, "TimelineDock", QMargins(6, 4, 6, 6));
+  QWidget* body = column->parentWidget();
   column->setSpacing(4);
 
   auto* bar = new QHBoxLayout;
@@ -80,7 +80,6 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   ruler_ = new TimelineRuler(document_, body);
   ruler_->setFixedHeight(ruler_->minimumSizeHint().height());
   column->addWidget(ruler_);
-  setWidget(body);
 
   connect(frame_, &QSpinBox::valueChanged, document_, &Document::setCurrentFrame);
   connect(document_, &Document::currentFrameChanged, this, &TimelineDock::showFrame);

@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "core/grammar/grammar_model.h"
+#include "ui/app/dock_body.h"
 #include "ui/document/document.h"
 #include "ui/vocabulary/posture_thumbnail.h"
 #include "ui/workflow/workflow_controller.h"
@@ -23,10 +24,8 @@ enum Column { Preview, State, Label, Visits, ColumnCount };
 
 VocabularyDock::VocabularyDock(Document* document, WorkflowController* controller, QWidget* parent)
     : QDockWidget(tr("Vocabulary"), parent), document_(document), controller_(controller) {
-  setObjectName("VocabularyDock");
-  auto* body = new QWidget(this);
-  auto* layout = new QVBoxLayout(body);
-  layout->setContentsMargins(4, 4, 4, 4);
+  QVBoxLayout* layout = makeDockBody(this, "VocabularyDock");
+  QWidget* body = layout->parentWidget();
   auto* bar = new QHBoxLayout;
   bar->addWidget(new QLabel(tr("Joint"), body));
   joint_ = new QComboBox(body);
@@ -51,7 +50,6 @@ VocabularyDock::VocabularyDock(Document* document, WorkflowController* controlle
   merge->setToolTip(tr("Merge the selected states into the first of them"));
   for (QPushButton* b : {remove, merge, import, exportButton}) buttons->addWidget(b);
   layout->addLayout(buttons);
-  setWidget(body);
 
   connect(document_, &Document::modelChanged, this, &VocabularyDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &VocabularyDock::showJoint);

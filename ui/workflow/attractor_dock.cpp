@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include "ui/app/dock_body.h"
 #include "ui/document/document.h"
 #include "ui/workflow/attractor_view.h"
 #include "ui/workflow/workflow_controller.h"
@@ -14,10 +15,8 @@ namespace chaoreo {
 
 AttractorDock::AttractorDock(Document* document, WorkflowController* controller, QWidget* parent)
     : QDockWidget(tr("Attractor"), parent) {
-  setObjectName("AttractorDock");
-  auto* body = new QWidget(this);
-  auto* layout = new QVBoxLayout(body);
-  layout->setContentsMargins(4, 4, 4, 4);
+  QVBoxLayout* layout = makeDockBody(this, "AttractorDock");
+  QWidget* body = layout->parentWidget();
   auto* bar = new QHBoxLayout;
   bar->addWidget(new QLabel(tr("Plane"), body));
   plane_ = new QComboBox(body);
@@ -33,7 +32,6 @@ AttractorDock::AttractorDock(Document* document, WorkflowController* controller,
   view_ = new AttractorView(document, body);
   view_->setObjectName("AttractorView");
   layout->addWidget(view_, 1);
-  setWidget(body);
 
   connect(plane_, &QComboBox::currentIndexChanged, this,
           [this] { view_->setProjection(static_cast<Projection>(plane_->currentData().toInt())); });

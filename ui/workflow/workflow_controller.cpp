@@ -4,41 +4,20 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <algorithm>
-#include <cmath>
+#include <optional>
 
 #include "core/grammar/corpus.h"
 #include "core/grammar/model_file.h"
 #include "core/io/file_error.h"
 #include "core/project/transition_smoothing.h"
-#include "ui/app/app_icon.h"
 #include "ui/commands/accept_fill_command.h"
 #include "ui/commands/generate_variation_command.h"
 #include "ui/commands/set_model_command.h"
+#include "ui/document/training_clips.h"
 #include "ui/workflow/background_task.h"
+#include "ui/workflow/shown_variation.h"
 
 namespace chaoreo {
-namespace {
-
-bool sameSkeleton(const Skeleton& a, const Skeleton& b) {
-  if (a.jointCount() != b.jointCount()) return false;
-  for (int j = 0; j < a.jointCount(); ++j) {
-    const auto& ja = a.joints[static_cast<std::size_t>(j)];
-    const auto& jb = b.joints[static_cast<std::size_t>(j)];
-    if (ja.name != jb.name || ja.parent != jb.parent) return false;
-  }
-  return true;
-}
-
-QAction* makeAction(QObject* parent, const QString& text, const QString& icon, const QString& tip,
-                    const QKeySequence& shortcut = {}) {
-  auto* action = new QAction(icon.isEmpty() ? QIcon() : editorIcon(icon), text, parent);
-  if (!shortcut.isEmpty()) action->setShortcut(shortcut);
-  action->setToolTip(tip);
-  action->setStatusTip(tip);
-  return action;
-}
-
-}  // namespace
 
 WorkflowController::WorkflowController(Document* document, QWidget* window)
     : QObject(window), document_(document), window_(window) {
@@ -49,15 +28,15 @@ WorkflowController::WorkflowController(Document* document, QWidget* window)
   connect(document_, &Document::activeClipChanged, this, [this] { updateActions(); });
   connect(document_, &Document::modelChanged, this, [this] { updateActions(); });
   connect(document_, &Document::activeVariationChanged, this, [this] {
-    showVariation();
+    showActiveVariation(*document_);
     updateActions();
   });
   connect(document_, &Document::variationChanged, this, [this](int index) {
-    if (index == document_->activeVariation()) showVariation();
+    if (index == document_->activeVariation()) showActiveVariation(*document_);
     updateActions();
   });
   connect(document_, &Document::previewChanged, this, [this] {
-    showVariation();
+    showActiveVariation(*document_);
     updateActions();
   });
   connect(document_, &Document::selectionChanged, this, [this] { updateActions(); });
@@ -67,25 +46,8 @@ WorkflowController::WorkflowController(Document* document, QWidget* window)
 WorkflowController::~WorkflowController() = default;
 
 void WorkflowController::createActions() {
-  WorkflowActions& a = actions_;
-  a.trainGrammar = makeAction(this, tr("&Train Grammar…"), "",
-                              tr("Learn the grammar from the clips marked as training corpus"),
-                              Qt::CTRL | Qt::Key_T);
-  a.loadModel = makeAction(this, tr("&Load Grammar Model…"), "", tr("Open a trained model file"));
-  a.saveModel = makeAction(this, tr("Sa&ve Grammar Model…"), "", tr("Save the trained model"));
-  a.generateVariation =
-      makeAction(this, tr("&Generate Variation"), "",
-                 tr("Make a chaotic variation of the shown clip"), Qt::CTRL | Qt::Key_G);
-  a.selectJarring =
-      makeAction(this, tr("Select &Jarring Transitions"), "",
-                 tr("Select every jarring transition not yet smoothed"), Qt::CTRL | Qt::Key_J);
-  a.smooth = makeAction(this, tr("&Smooth Selected"), "",
-                        tr("Search the grammar for in-between motion at the selected transitions"),
-                        Qt::CTRL | Qt::Key_M);
-  a.acceptFills = makeAction(this, tr("&Accept Smoothing"), "", tr("Keep the previewed fills"),
-                             Qt::CTRL | Qt::Key_Return);
-  a.rejectFills = makeAction(this, tr("&Reject Smoothing"), "",
-                             tr("Throw the previewed fills away"), Qt::CTRL | Qt::Key_Backspace);
+  actions_ = createWorkflowActions(this);
+  const WorkflowActions& a = actions_;
   connect(a.trainGrammar, &QAction::triggered, this, [this] { startTraining(); });
   connect(a.loadModel, &QAction::triggered, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
@@ -117,7 +79,7 @@ void WorkflowController::createActions() {
 void WorkflowController::updateActions() {
   const bool busy = task_ && task_->isRunning();
   const bool hasVariation = document_->activeVariation() >= 0;
-  actions_.trainGrammar->setEnabled(!busy && !trainingClips().empty());
+  actions_.trainGrammar->setEnabled(!busy && !trainingClips(*document_).empty());
   actions_.saveModel->setEnabled(!busy && document_->model() != nullptr);
   actions_.loadModel->setEnabled(!busy);
   actions_.generateVariation->setEnabled(!busy && variationSourceClip() >= 0);
@@ -139,39 +101,6 @@ void WorkflowController::report(const QString& title, const QString& message) {
 
 // --- training ---------------------------------------------------------------------------
 
-std::vector<int> WorkflowController::trainingClips(QStringList* skipped) const {
-  std::vector<int> marked;
-  for (int i = 0; i < document_->clipCount(); ++i) {
-    if (document_->isTraining(i) && !document_->isDerived(i)) marked.push_back(i);
-  }
-  if (marked.empty()) return {};
-  // A corpus shares one skeleton: the one most marked clips have (the active clip's on a tie).
-  const int active = document_->activeClipIndex();
-  int reference = -1;
-  std::size_t largest = 0;
-  for (int candidate : marked) {
-    const Skeleton& s = document_->clip(candidate).clip->skeleton;
-    const auto size =
-        static_cast<std::size_t>(std::count_if(marked.begin(), marked.end(), [&](int i) {
-          return sameSkeleton(document_->clip(i).clip->skeleton, s);
-        }));
-    if (size > largest || (size == largest && candidate == active)) {
-      largest = size;
-      reference = candidate;
-    }
-  }
-  const Skeleton& skeleton = document_->clip(reference).clip->skeleton;
-  std::vector<int> chosen;
-  for (int i : marked) {
-    if (sameSkeleton(document_->clip(i).clip->skeleton, skeleton)) {
-      chosen.push_back(i);
-    } else if (skipped) {
-      *skipped << QString::fromStdString(document_->clip(i).clip->name);
-    }
-  }
-  return chosen;
-}
-
 bool WorkflowController::startTraining() {
   return runTraining(document_->trainingOptions(), tr("Train grammar"));
 }
@@ -185,7 +114,7 @@ bool WorkflowController::startRetraining(VocabularySet vocabularies, const QStri
 bool WorkflowController::runTraining(TrainingOptions options, const QString& commandText) {
   if (task_ && task_->isRunning()) return false;
   QStringList skipped;
-  const std::vector<int> clips = trainingClips(&skipped);
+  const std::vector<int> clips = trainingClips(*document_, &skipped);
   if (clips.empty()) {
     report(tr("Nothing to Train On"),
            tr("Mark the clips of one dance genre as training corpus in the corpus browser."));
@@ -251,55 +180,36 @@ int WorkflowController::variationSourceClip() const {
 }
 
 bool WorkflowController::generateVariation() {
+  if (task_ && task_->isRunning()) return false;
   const int source = variationSourceClip();
   if (source < 0) return false;
-  try {
-    const Clip& clip = *document_->clip(source).clip;
-    GeneratedVariation result = chaoreo::generateVariation(
-        clip, source, document_->variationParameters(), document_->nextVariationName(clip.name));
-    document_->undoStack()->push(new GenerateVariationCommand(document_, std::move(result)));
-    return true;
-  } catch (const std::exception& error) {
-    report(tr("Could Not Make the Variation"), QString::fromStdString(error.what()));
-    return false;
-  }
-}
-
-// The active variation, with the previews spliced in, is the document's derived clip; the
-// timeline follows it and the original stands beside it.
-void WorkflowController::showVariation() {
-  const int active = document_->activeVariation();
-  int shownClip = document_->shownVariationClip();
-  if (active < 0) {
-    if (shownClip >= 0 && document_->activeClipIndex() == shownClip) {
-      const int source = document_->compareClipIndex();
-      document_->setActiveClip(source >= 0 ? source : 0);
-    }
-    return;
-  }
-  const GeneratedVariation& g = document_->variation(active);
-  std::shared_ptr<const Clip> played = document_->playedVariation(active);
-  if (!document_->previews().empty()) {
-    ProjectVariation withPreview = g.variation;
-    for (const ProjectFill& fill : document_->previews()) {
-      if (!overlapsFill(withPreview, fill.begin, fill.end)) insertFill(withPreview, fill);
-    }
-    played = std::make_shared<const Clip>(
-        playVariation(*document_->sourceClip(g.variation.sourceClip), withPreview));
-  }
-  Clip shown = *played;
-  shown.name = g.variation.name;
-  LoadedClip loaded = makeLoadedClip(std::move(shown));
-  const int frame = document_->currentFrame();
-  if (shownClip < 0) {
-    shownClip = document_->addDerivedClip(std::move(loaded));
-  } else {
-    document_->replaceClip(shownClip, std::move(loaded));
-  }
-  const bool switching = document_->activeClipIndex() != shownClip;
-  document_->setActiveClip(shownClip);
-  document_->setCompareClip(g.variation.sourceClip);
-  if (!switching) document_->setCurrentFrame(frame);
+  const std::shared_ptr<const Clip> clip = document_->clip(source).clip;
+  const VariationParameters parameters = document_->variationParameters();
+  const std::string name = document_->nextVariationName(clip->name);
+  auto result = std::make_shared<std::optional<GeneratedVariation>>();
+  task_ = std::make_unique<BackgroundTask>(
+      window_, tr("Generating %1").arg(QString::fromStdString(name)),
+      [clip, source, parameters, name, result](const Progress& progress) {
+        progress.check();
+        *result = chaoreo::generateVariation(*clip, source, parameters, name);
+      });
+  connect(
+      task_.get(), &BackgroundTask::finished, this,
+      [this, result](bool cancelled, const QString& error) {
+        updateActions();
+        if (cancelled) {
+          emit statusMessage(tr("Generate cancelled"));
+          return;
+        }
+        if (!error.isEmpty() || !*result) {
+          report(tr("Could Not Make the Variation"), error);
+          return;
+        }
+        document_->undoStack()->push(new GenerateVariationCommand(document_, std::move(**result)));
+      });
+  task_->start();
+  updateActions();
+  return true;
 }
 
 // --- smoothing --------------------------------------------------------------------------
@@ -410,14 +320,7 @@ void WorkflowController::waitForTask() {
 }
 
 void WorkflowController::showSourcePosture(int sourceFrame) {
-  const int active = document_->activeVariation();
-  if (active < 0) return;
-  const std::vector<int>& order = document_->variation(active).variation.order;
-  int best = -1;
-  for (int f = 0; f < static_cast<int>(order.size()); ++f) {
-    if (best < 0 || std::abs(order[f] - sourceFrame) < std::abs(order[best] - sourceFrame))
-      best = f;
-  }
+  const int best = nearestOutputFrame(*document_, sourceFrame);
   if (best < 0) return;
   const int shownClip = document_->shownVariationClip();
   if (document_->activeClipIndex() != shownClip) document_->setActiveClip(shownClip);

@@ -16,23 +16,13 @@
 #include "core/grammar/training_job.h"
 #include "core/project/project.h"
 #include "ui/document/document.h"
+#include "ui/workflow/workflow_actions.h"
 
 class QWidget;
 
 namespace chaoreo {
 
 class BackgroundTask;
-
-struct WorkflowActions {
-  QAction* trainGrammar = nullptr;
-  QAction* loadModel = nullptr;
-  QAction* saveModel = nullptr;
-  QAction* generateVariation = nullptr;
-  QAction* selectJarring = nullptr;
-  QAction* smooth = nullptr;
-  QAction* acceptFills = nullptr;
-  QAction* rejectFills = nullptr;
-};
 
 class WorkflowController : public QObject {
   Q_OBJECT
@@ -46,9 +36,6 @@ class WorkflowController : public QObject {
   const WorkflowActions& actions() const { return actions_; }
 
   // --- training ---
-  // The clips training would use: marked, not derived, sharing the first marked clip's
-  // skeleton (the active clip's when it is marked). `skipped` gets the names left out.
-  std::vector<int> trainingClips(QStringList* skipped = nullptr) const;
   // Starts training in the background; false (after telling the user why) if it cannot start.
   bool startTraining();
   // Retrains on the training clips keeping `vocabularies` (an edited vocabulary, or one
@@ -63,9 +50,9 @@ class WorkflowController : public QObject {
   // --- variations ---
   // The clip a new variation is made from: the active one, or the shown variation's source.
   int variationSourceClip() const;
-  // Computes the variation of the source clip with the document's variation parameters and
-  // pushes the command.
-  // False (after showing the error) when the parameters are bad.
+  // Computes the variation of the source clip with the document's variation parameters in
+  // the background and pushes the command when it is done; false if it cannot start. Bad
+  // parameters are reported when the job ends.
   bool generateVariation();
 
   // --- smoothing ---
@@ -92,7 +79,6 @@ class WorkflowController : public QObject {
   bool runTraining(TrainingOptions options, const QString& commandText);
   void createActions();
   void updateActions();
-  void showVariation();
   void report(const QString& title, const QString& message);
 
   Document* document_;

@@ -50,7 +50,7 @@ TEST_F(ExportClipTest, BvhRoundTripReproducesWorldPositionsOfEveryDanceClip) {
 TEST_F(ExportClipTest, BvhWithRangeScaleAndRotationOrderMatchesThePreparedClip) {
   const Clip clip = modern();
   const ExportOptions options = exportOptions([&](ExportOptions& o) {
-    o.range = ExportFrameRange{10, 110};
+    o.range = FrameSpan{10, 110};
     o.scale = 0.01;
     o.rotationOrder = "XYZ";
   });
@@ -109,8 +109,8 @@ TEST_F(ExportClipTest, ZUpClipIsTurnedToYUp) {
 
 TEST_F(ExportClipTest, BadOptionsAndFileTypesAreRefusedWithoutWriting) {
   const Clip clip = sliceClip(salsa(), 0, 10);
-  const auto emptyRange = exportOptions([](ExportOptions& o) { o.range = ExportFrameRange{5, 5}; });
-  const auto pastTheEnd = exportOptions([](ExportOptions& o) { o.range = ExportFrameRange{0, 11}; });
+  const auto emptyRange = exportOptions([](ExportOptions& o) { o.range = FrameSpan{5, 5}; });
+  const auto pastTheEnd = exportOptions([](ExportOptions& o) { o.range = FrameSpan{0, 11}; });
   const auto noRate = exportOptions([](ExportOptions& o) { o.framesPerSecond = 0.0; });
   const auto negativeScale = exportOptions([](ExportOptions& o) { o.scale = -1.0; });
   const auto mesh = exportOptions([](ExportOptions& o) { o.mesh = true; });

@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST_F(GltfExportTest, RoundTripWithRangeRateScaleAndUpAxisMatchesThePreparedClip) {
   const Clip clip = salsa(400);
   const ExportOptions options = exportOptions([](ExportOptions& o) {
-    o.range = ExportFrameRange{100, 340};
+    o.range = FrameSpan{100, 340};
     o.framesPerSecond = 30.0;
     o.scale = 0.01;
     o.sourceUp = UpAxis::Z;

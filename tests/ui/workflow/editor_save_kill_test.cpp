@@ -45,6 +45,7 @@ int runEditorChild(const QString& projectPath) {
   window.loader()->waitUntilDone();
   QCoreApplication::processEvents();
   window.workflow()->generateVariation();
+  window.workflow()->waitForTask();
   for (int round = 0;; ++round) {
     window.document()->undoStack()->push(
         new AddRemoveMarkerCommand(window.document(), {round % 1000, QString("m%1").arg(round)}));

@@ -132,6 +132,7 @@ class EditorWorkflowTest : public QObject {
       parameters.perturbation = Eigen::Vector3d(0.05, 0, 0);
       window.document()->setVariationParameters(parameters);
       window.workflow()->actions().generateVariation->trigger();
+      window.workflow()->waitForTask();  // generating runs off the GUI thread
       Document* session = window.document();
       QCOMPARE(session->variationCount(), 1);
       const int shown = window.document()->shownVariationClip();
@@ -258,7 +259,8 @@ class EditorWorkflowTest : public QObject {
     QCOMPARE(session->model(), trained);
 
     // Generate: push, undo (the original is shown again), redo.
-    window.workflow()->generateVariation();
+    QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
     QCOMPARE(session->variationCount(), 1);
     QCOMPARE(window.document()->activeClipIndex(), window.document()->shownVariationClip());
     stack->undo();
@@ -431,7 +433,8 @@ class EditorWorkflowTest : public QObject {
     ScriptedPrompts prompts;
     prompts.install(window.project());
     openAndWait(window, {salsaClips().front()});
-    window.workflow()->generateVariation();
+    QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
     const QString good = file("good.chaoreo");
     QVERIFY(window.project()->save(good));
     const std::string text = readWholeFile(good.toStdString());
@@ -465,7 +468,8 @@ class EditorWorkflowTest : public QObject {
     {
       MainWindow window(MainWindow::Options{.useSettings = false});
       openAndWait(window, {before});
-      window.workflow()->generateVariation();
+      QVERIFY(window.workflow()->generateVariation());
+      window.workflow()->waitForTask();
       QVERIFY(window.project()->save(project));
     }
     QVERIFY(QFile::rename(before, folder + "/after/take.bvh"));
@@ -493,7 +497,8 @@ class EditorWorkflowTest : public QObject {
       QVERIFY(window.project()->save(project));
       fs::last_write_time(project.toStdString(),
                           fs::last_write_time(project.toStdString()) - std::chrono::seconds(5));
-      window.workflow()->generateVariation();  // an edit after the save...
+      QVERIFY(window.workflow()->generateVariation());  // an edit after the save...
+      window.workflow()->waitForTask();
       QVERIFY(!window.project()->autosaveNow().isEmpty());
       // ...and no clean close: the window goes without closeEvent, as in a crash.
       QVERIFY(QFile::exists(

@@ -4,8 +4,8 @@
 #include <QTextStream>
 #include <QThread>
 
-#include "ui/app/scripted_run.h"
-#include "ui/app/window_script.h"
+#include "app/gui/scripted/scripted_run.h"
+#include "app/gui/scripted/window_script.h"
 #include "ui/viewer/viewer_widget.h"
 
 namespace chaoreo {

@@ -3,16 +3,16 @@
 #include <QPixmap>
 #include <QTextStream>
 
+#include "app/gui/scripted/scripted_run.h"
+#include "app/gui/scripted/window_script.h"
 #include "core/motion/skeleton.h"
-#include "ui/app/scripted_run.h"
-#include "ui/app/window_script.h"
 #include "ui/graph/transition_graph_dock.h"
+#include "ui/viewer/viewer_widget.h"
 #include "ui/vocabulary/vocabulary_dock.h"
 #include "ui/workflow/attractor_dock.h"
 #include "ui/workflow/grammar_dock.h"
 #include "ui/workflow/variation_inspector_dock.h"
 #include "ui/workflow/variation_track_dock.h"
-#include "ui/viewer/viewer_widget.h"
 
 namespace chaoreo {
 
@@ -23,7 +23,8 @@ int runScreenshot(const ScriptedRunOptions& options) {
   window.resize(options.size);
   window.show();
   if (!openForScript(window, options)) return 1;
-  if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth)) return 1;
+  if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth))
+    return 1;
   window.document()->setCurrentFrame(options.frame);
   waitForPaint(window);
   window.viewer()->frameCharacters();  // the dancer may have travelled since frame 0
@@ -41,15 +42,17 @@ int runScreenshot(const ScriptedRunOptions& options) {
   QWidget* shown = &window;
   if (!options.panel.isEmpty()) {
     const QString name = options.panel.toLower();
-    QDockWidget* dock = name == "attractor"   ? static_cast<QDockWidget*>(window.attractorDock())
-                        : name == "variation" ? static_cast<QDockWidget*>(window.variationInspector())
-                        : name == "grammar"   ? static_cast<QDockWidget*>(window.grammarDock())
-                        : name == "track"     ? static_cast<QDockWidget*>(window.variationTrackDock())
-                        : name == "graph"     ? static_cast<QDockWidget*>(window.graphDock())
+    QDockWidget* dock = name == "attractor" ? static_cast<QDockWidget*>(window.attractorDock())
+                        : name == "variation"
+                            ? static_cast<QDockWidget*>(window.variationInspector())
+                        : name == "grammar" ? static_cast<QDockWidget*>(window.grammarDock())
+                        : name == "track"   ? static_cast<QDockWidget*>(window.variationTrackDock())
+                        : name == "graph"   ? static_cast<QDockWidget*>(window.graphDock())
                         : name == "vocabulary" ? static_cast<QDockWidget*>(window.vocabularyDock())
-                                              : nullptr;
+                                               : nullptr;
     if (!dock) {
-      err << "screenshot: --panel wants attractor, variation, grammar, graph, vocabulary or track\n";
+      err << "screenshot: --panel wants attractor, variation, grammar, graph, vocabulary or "
+             "track\n";
       return 1;
     }
     // Floated and enlarged, so the panel's picture is readable on its own.

@@ -14,12 +14,12 @@
 
 namespace chaoreo {
 
-class ClipLoader : public QObject {
+class AsyncClipLoader : public QObject {
   Q_OBJECT
 
  public:
-  explicit ClipLoader(QObject* parent = nullptr);
-  ~ClipLoader() override;  // waits for the worker
+  explicit AsyncClipLoader(QObject* parent = nullptr);
+  ~AsyncClipLoader() override;  // waits for the worker
 
   bool isBusy() const { return busy_; }
   // Starts loading; returns false (and does nothing) while a batch is running.

@@ -17,9 +17,9 @@
 #include <utility>
 #include <vector>
 
+#include "app/gui/scripted/scripted_run.h"
+#include "app/gui/scripted/window_script.h"
 #include "render/scene_renderer.h"
-#include "ui/app/scripted_run.h"
-#include "ui/app/window_script.h"
 #include "ui/viewer/scene_builder.h"
 #include "ui/viewer/viewer_widget.h"
 

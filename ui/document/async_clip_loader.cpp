@@ -1,4 +1,4 @@
-#include "ui/document/clip_loader.h"
+#include "ui/document/async_clip_loader.h"
 
 #include <QEventLoop>
 #include <QFileInfo>
@@ -10,20 +10,20 @@
 
 namespace chaoreo {
 
-ClipLoader::ClipLoader(QObject* parent) : QObject(parent) {
+AsyncClipLoader::AsyncClipLoader(QObject* parent) : QObject(parent) {
   qRegisterMetaType<chaoreo::LoadedClip>("chaoreo::LoadedClip");
 }
 
-ClipLoader::~ClipLoader() {
+AsyncClipLoader::~AsyncClipLoader() {
   cancel();
   worker_.waitForFinished();
 }
 
-void ClipLoader::cancel() {
+void AsyncClipLoader::cancel() {
   if (cancel_) cancel_->store(true);
 }
 
-bool ClipLoader::load(const QStringList& paths) {
+bool AsyncClipLoader::load(const QStringList& paths) {
   if (busy_ || paths.isEmpty()) return false;
   busy_ = true;
   cancel_ = std::make_shared<std::atomic<bool>>(false);
@@ -33,8 +33,8 @@ bool ClipLoader::load(const QStringList& paths) {
     const int total = static_cast<int>(paths.size());
     for (int i = 0; i < total && !cancelled->load(); ++i) {
       const QString path = paths[i];
-      QMetaObject::invokeMethod(this, [this, i, total, path] { emit progress(i, total, path); },
-                                Qt::QueuedConnection);
+      QMetaObject::invokeMethod(
+          this, [this, i, total, path] { emit progress(i, total, path); }, Qt::QueuedConnection);
       QString error;
       LoadedClip loaded;
       try {
@@ -67,10 +67,10 @@ bool ClipLoader::load(const QStringList& paths) {
   return true;
 }
 
-void ClipLoader::waitUntilDone() {
+void AsyncClipLoader::waitUntilDone() {
   if (!busy_) return;
   QEventLoop loop;
-  connect(this, &ClipLoader::finished, &loop, &QEventLoop::quit);
+  connect(this, &AsyncClipLoader::finished, &loop, &QEventLoop::quit);
   loop.exec();
 }
 

@@ -3,7 +3,7 @@
 
 #include <QStringList>
 
-#include "ui/app/scripted_run.h"
+#include "app/gui/scripted/scripted_run.h"
 #include "ui/main_window.h"
 
 namespace chaoreo {

@@ -1,4 +1,4 @@
-#include "ui/app/window_script.h"
+#include "app/gui/scripted/window_script.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -65,6 +65,11 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
     return false;
   }
   if (!workflow->generateVariation()) {
+    err << "chaoreo: " << problem << "\n";
+    return false;
+  }
+  workflow->waitForTask();
+  if (window.document()->activeVariation() < 0) {
     err << "chaoreo: " << problem << "\n";
     return false;
   }
