@@ -15,7 +15,8 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-# dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, ...) from the binaries.
+# dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, libsndfile1, libaubio5, ...)
+# from the binaries.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The OpenGL driver and the demo's BVH captures are not linked libraries.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins")

@@ -9,6 +9,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libgl-dev
   libeigen3-dev libglm-dev libnanoflann-dev nlohmann-json3-dev libboost-dev
   libcli11-dev libfmt-dev libfast-float-dev libassimp-dev libtinygltf-dev
+  libsndfile1-dev libaubio-dev  # core/audio: decoding (WAV/FLAC/Ogg/MP3), beat tracking
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri assimp-testmodels clang
   dpkg-dev file  # cpack -G DEB (dpkg-shlibdeps) in scripts/check-package.sh

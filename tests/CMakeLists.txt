@@ -3,10 +3,10 @@ include(GoogleTest)
 
 # Finds ../shared/corpus (or $CHAOREO_CORPUS) for tests and benchmarks alike.
 add_library(chaoreo_test_support STATIC support/corpus.cpp support/genre_corpus.cpp
-            support/run_command.cpp)
+            support/run_command.cpp support/synthetic_music.cpp)
 target_include_directories(chaoreo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(chaoreo_test_support PRIVATE CHAOREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core PRIVATE chaoreo_warnings)
+target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core ${CHAOREO_SNDFILE_LIBRARY} PRIVATE chaoreo_warnings)
 
 # Core unit tests mirror core/: tests/core/<module>/<file>_test.cpp.
 file(GLOB_RECURSE core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
