@@ -2,9 +2,11 @@
 // Each chaoreo-cli subcommand lives in its own file and registers itself here.
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
+#include "core/audio/decoded_audio.h"
 #include "core/motion/skeleton.h"
 
 namespace chaoreo::cli {
@@ -18,6 +20,12 @@ void addInterpolateCommand(CLI::App& app);
 void addEvalInbetweenCommand(CLI::App& app);
 void addVaryCommand(CLI::App& app);
 void addSmoothCommand(CLI::App& app);
+void addBeatsCommand(CLI::App& app);
+
+// The audio file part of `info` (beats_command.cpp): format, rate, channels, duration.
+nlohmann::json describeAudioFile(const AudioFileInfo& info);
+// By extension: .wav .flac .ogg .mp3 ... (info describes these as sound, not BVH).
+bool looksLikeAudioFile(const std::string& path);
 
 // The --positions option shared by every command that reads BVH: auto|additive|replace.
 struct PositionOption {

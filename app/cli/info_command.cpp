@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "core/audio/audio_decoder.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_reader.h"
 #include "core/io/file_error.h"
@@ -28,11 +29,12 @@ nlohmann::json describe(const std::string& path, const BvhDocument& doc,
   for (const Joint& j : s.joints) {
     nlohmann::json channels = nlohmann::json::array();
     for (Channel c : j.channels) channels.push_back(channelName(c));
-    joints.push_back({{"name", j.name},
-                      {"parent", j.parent < 0 ? nlohmann::json() : nlohmann::json(s.joints[j.parent].name)},
-                      {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}},
-                      {"channels", channels},
-                      {"rotation_order", rotationOrderName(j.channels)}});
+    joints.push_back(
+        {{"name", j.name},
+         {"parent", j.parent < 0 ? nlohmann::json() : nlohmann::json(s.joints[j.parent].name)},
+         {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}},
+         {"channels", channels},
+         {"rotation_order", rotationOrderName(j.channels)}});
   }
   return {{"path", path},
           {"joints", s.jointCount()},
@@ -77,13 +79,26 @@ int run(const InfoArgs& args) {
   int failures = 0;
   for (const std::string& path : args.files) {
     try {
+      if (looksLikeAudioFile(path)) {
+        const nlohmann::json info = describeAudioFile(probeAudioFile(path));
+        if (args.json)
+          all.push_back(info);
+        else
+          fmt::print("{}\n  sound: {}, {}, {} Hz, {} channel(s), duration {:.3f} s\n", path,
+                     info["format"].get<std::string>(), info["encoding"].get<std::string>(),
+                     info["sample_rate"].get<int>(), info["channels"].get<int>(),
+                     info["duration"].get<double>());
+        continue;
+      }
       const BvhDocument doc = readBvhDocument(path);
       const PositionConventionGuess guess = detectPositionConvention(doc);
       const PositionConvention used = args.positions.convention().value_or(guess.convention);
       nlohmann::json info = describe(path, doc, guess, used);
       for (const auto& w : doc.warnings) std::cerr << "warning: " << w << "\n";
-      if (args.json) all.push_back(std::move(info));
-      else printHuman(info);
+      if (args.json)
+        all.push_back(std::move(info));
+      else
+        printHuman(info);
     } catch (const FileError& e) {
       std::cerr << "chaoreo-cli info: " << e.what() << "\n";
       ++failures;
@@ -97,8 +112,10 @@ int run(const InfoArgs& args) {
 
 void addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Joints, frames, frame time, channels and warnings of BVH files");
-  cmd->add_option("files", args->files, "BVH files")->required()->check(CLI::ExistingFile);
+  CLI::App* cmd = app.add_subcommand("info",
+                                     "Joints, frames, frame time, channels and warnings of BVH "
+                                     "files; format, rate, channels and duration of sound files");
+  cmd->add_option("files", args->files, "BVH or sound files")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);
   cmd->callback([args] {

@@ -14,6 +14,10 @@
 #include <stdexcept>
 
 #include "app/cli/commands.h"
+#include "core/audio/audio_decoder.h"
+#include "core/audio/beat_grid.h"
+#include "core/audio/beat_tracking.h"
+#include "core/chaos/beat_aligned_order.h"
 #include "core/chaos/variation.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
@@ -40,6 +44,11 @@ struct VaryArgs {
   double rotationWeight = PostureDistanceSettings{}.rotationWeight;
   bool json = false;
   PositionOption positions;
+  // Music (docs/music.md): cut only on its beats.
+  std::string audio;
+  std::string cutOn = "beat";
+  double offset = 0.0;
+  int minRunCounts = 0;
 };
 
 // "x,y,z" with three finite numbers, or a clear error naming the option.
@@ -93,12 +102,55 @@ VariationSettings settingsFrom(const VaryArgs& args) {
   return s;
 }
 
+// vary --audio: the attractor's cuts moved onto the music's beats (beat_aligned_order.h).
+nlohmann::json alignToMusic(const VaryArgs& args, const Clip& clip, Variation& variation,
+                            const TransitionScoring& scoring) {
+  const auto cutOn = CutOn::parse(args.cutOn);
+  if (!cutOn)
+    throw std::runtime_error(
+        fmt::format("--cut-on '{}': expected beat, count1 or counts:N (N 1..64)", args.cutOn));
+  const DecodedAudio audio = decodeAudioFile(args.audio);
+  const BeatAnalysis beats = trackBeats(audio.samples, audio.sampleRate);
+  BeatGrid grid{.beatTimes = beats.beatTimes, .offsetSeconds = args.offset, .oneBeat = 0};
+  const double frameTime = clip.motion.frameTime();
+  const int length = static_cast<int>(variation.order.size());
+  const std::vector<BeatFrame> all = beatFrames(grid, frameTime, length);
+  if (all.empty())
+    throw std::runtime_error(fmt::format(
+        "{}: no beat of the music falls within the variation's {:.2f} s (offset {} s; {} beats "
+        "found)",
+        args.audio, length * frameTime, args.offset, beats.beatTimes.size()));
+  grid.oneBeat = all.front().beat;  // count 1 is the first beat the dance hears
+  BeatAlignment alignment;
+  alignment.minRunBeats = args.minRunCounts;
+  alignment.openingBeat = all.front().beat;
+  for (const BeatFrame& b : cutFrames(grid, *cutOn, frameTime, length))
+    if (b.frame > 0) alignment.cuts.push_back({b.frame, b.beat});
+  variation.order = alignCutsToBeats(variation.order, clip.motion.frameCount(), alignment);
+  variation.transitions = findAbruptTransitions(clip, variation.order, scoring);
+
+  nlohmann::json beatFrameList = nlohmann::json::array();
+  for (const BeatFrame& b : all) beatFrameList.push_back(b.frame);
+  nlohmann::json cutFrameList = nlohmann::json::array();
+  for (const CutPoint& c : alignment.cuts) cutFrameList.push_back(c.frame);
+  return {{"audio", std::filesystem::absolute(args.audio).lexically_normal().string()},
+          {"cut_on", cutOn->name()},
+          {"offset", args.offset},
+          {"min_run_counts", args.minRunCounts},
+          {"tempo_bpm", beats.tempoBpm},
+          {"confidence", beats.confidence},
+          {"beat_frames", beatFrameList},
+          {"cut_frames", cutFrameList}};
+}
+
 void run(const VaryArgs& args) {
   const VariationSettings settings = settingsFrom(args);
   const Clip clip = loadBvh(args.file, {.positionConvention = args.positions.convention()});
   if (clip.motion.frameCount() < 1)
     throw std::runtime_error(args.file + ": the clip has no frames");
-  const Variation variation = makeVariation(clip, settings);
+  Variation variation = makeVariation(clip, settings);
+  nlohmann::json music;
+  if (!args.audio.empty()) music = alignToMusic(args, clip, variation, settings.scoring);
 
   VariationRecord record;
   record.sourcePath = std::filesystem::absolute(args.file).lexically_normal().string();
@@ -108,6 +160,7 @@ void run(const VaryArgs& args) {
   record.settings.length = static_cast<int>(variation.order.size());
   record.order = variation.order;
   record.transitions = variation.transitions;
+  record.music = music;
 
   saveBvh(args.output, playOrder(clip, variation.order));
   const std::filesystem::path sidecar = variationSidecarPath(args.output);
@@ -171,6 +224,17 @@ void addVaryCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--rotation-weight", args->rotationWeight,
                   "Weight of the joint-rotation term in the score (per radian)")
+      ->capture_default_str();
+  cmd->add_option("--audio", args->audio,
+                  "Music to cut on: transitions only on its beats (docs/music.md)");
+  cmd->add_option("--cut-on", args->cutOn, "With --audio: beat, count1 or counts:N")
+      ->capture_default_str();
+  cmd->add_option("--offset", args->offset,
+                  "With --audio: the time in the music (s) that plays at frame 0")
+      ->capture_default_str();
+  cmd->add_option("--min-run-counts", args->minRunCounts,
+                  "With --audio: at least this many counts between cuts")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (the sidecar document plus output paths)");
   args->positions.addTo(*cmd);

@@ -78,7 +78,7 @@ json variationToJson(const VariationRecord& r) {
   }
   const auto jarring = std::count_if(r.transitions.begin(), r.transitions.end(),
                                      [](const AbruptTransition& t) { return t.jarring; });
-  return json{
+  json out{
       {"format", kVariationFormat},
       {"version", kVariationFormatVersion},
       {"source", {{"path", r.sourcePath}, {"frames", r.sourceFrames}, {"frame_time", r.frameTime}}},
@@ -102,6 +102,8 @@ json variationToJson(const VariationRecord& r) {
       {"transition_count", r.transitions.size()},
       {"jarring_count", jarring},
       {"transitions", transitions}};
+  if (!r.music.is_null()) out["music"] = r.music;
+  return out;
 }
 
 VariationRecord variationFromJson(const json& j) {
@@ -189,6 +191,10 @@ VariationRecord variationFromJson(const json& j) {
                                   "and order[index], and not consecutive)");
     }
     r.transitions.push_back(t);
+  }
+  if (const auto music = j.find("music"); music != j.end()) {
+    if (!music->is_object()) throw std::invalid_argument("music must be an object");
+    r.music = *music;
   }
   return r;
 }

@@ -21,6 +21,8 @@ struct VariationRecord {
   VariationSettings settings;
   std::vector<int> order;
   std::vector<AbruptTransition> transitions;
+  // null, or the music the cuts were aligned to (vary --audio; docs/music.md), kept verbatim.
+  nlohmann::json music;
 };
 
 inline constexpr const char* kVariationFormat = "chaoreo-variation";
