@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 namespace chaoreo {
 namespace {
 
@@ -59,6 +61,29 @@ std::optional<std::string> validateVariation(const ProjectVariation& variation, 
 
 }  // namespace
 
+namespace {
+
+std::optional<std::string> validateSoundTrack(const ProjectSoundTrack& t) {
+  if (t.path.empty()) return "soundTrack: no file";
+  if (!std::isfinite(t.offsetSeconds)) return "soundTrack.offsetSeconds is not finite";
+  for (std::size_t i = 0; i < t.beats.size(); ++i) {
+    if (!std::isfinite(t.beats[i]) || (i > 0 && t.beats[i] <= t.beats[i - 1]))
+      return fmt::format("soundTrack.beats[{}] = {} does not increase", i, t.beats[i]);
+  }
+  if (!t.beats.empty() && (t.oneBeat < 0 || t.oneBeat >= static_cast<int>(t.beats.size())))
+    return fmt::format("soundTrack.oneBeat {} is not one of its {} beats", t.oneBeat,
+                       t.beats.size());
+  if (!(t.tempoBpm >= 0.0 && t.tempoBpm <= 1000.0))
+    return fmt::format("soundTrack.tempoBpm {} is not in 0..1000", t.tempoBpm);
+  if (t.beatSource != "detected" && t.beatSource != "tapped" && t.beatSource != "typed")
+    return fmt::format("soundTrack.beatSource \"{}\" is not detected, tapped or typed",
+                       t.beatSource);
+  if (!(t.durationSeconds >= 0.0)) return "soundTrack.durationSeconds is negative";
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::optional<std::string> Project::validate() const {
   const int clipCount = static_cast<int>(clips.size());
   for (int i = 0; i < static_cast<int>(variations.size()); ++i) {
@@ -82,6 +107,7 @@ std::optional<std::string> Project::validate() const {
     return fmt::format("view: active variation {} does not exist", view.activeVariation);
   }
   if (!view.editor.is_object()) return "view: editor state is not a JSON object";
+  if (soundTrack) return validateSoundTrack(*soundTrack);
   return std::nullopt;
 }
 

@@ -123,8 +123,24 @@ struct ViewState {
   nlohmann::json editor = nlohmann::json::object();
 };
 
+// The music the dance is made to (docs/music.md): referenced like a clip, never embedded. The
+// beats are stored too, so nothing is lost when the sound file goes missing: the project opens,
+// the counts stay, and the editor asks where the file went.
+struct ProjectSoundTrack {
+  std::filesystem::path path;  // absolute once loaded (resolved like clips)
+  double offsetSeconds = 0.0;  // the time in the sound that plays at frame 0
+  int oneBeat = 0;             // index of the beat that is count 1
+  std::vector<double> beats;   // sound time of each beat, increasing (found, or from a tempo)
+  double tempoBpm = 0.0;       // as found, tapped or typed; 0 unknown
+  std::string beatSource = "detected";  // "detected" | "tapped" | "typed"
+  double durationSeconds = 0.0;         // when added: lets the editor check a relocated file
+
+  bool operator==(const ProjectSoundTrack&) const = default;
+};
+
 struct Project {
   std::vector<ProjectClip> clips;
+  std::optional<ProjectSoundTrack> soundTrack;  // none: a silent project
   ProjectModel model;
   TrainingParameters training;
   std::vector<ProjectVariation> variations;

@@ -353,6 +353,34 @@ int lineOfByte(std::string_view text, std::size_t byte) {
   return line;
 }
 
+// The sound track (docs/project-format.md), optional in the file: projects from before it
+// load silent.
+json soundTrackToJson(const ProjectSoundTrack& t, const fs::path& baseDir) {
+  return {{"path", pathToJson(t.path, baseDir)},
+          {"offsetSeconds", t.offsetSeconds},
+          {"oneBeat", t.oneBeat},
+          {"beats", t.beats},
+          {"tempoBpm", t.tempoBpm},
+          {"beatSource", t.beatSource},
+          {"durationSeconds", t.durationSeconds}};
+}
+
+ProjectSoundTrack soundTrackFromJson(const json& o, const fs::path& baseDir) {
+  const std::string at = "soundTrack";
+  ProjectSoundTrack t;
+  t.path = pathMember(o, "path", at, baseDir);
+  t.offsetSeconds = doubleMember(o, "offsetSeconds", at);
+  t.oneBeat = intMember(o, "oneBeat", at);
+  const json& beats = arrayMemberAtMost(o, "beats", at, kMaxSoundTrackBeats);
+  t.beats.reserve(beats.size());
+  for (std::size_t i = 0; i < beats.size(); ++i)
+    t.beats.push_back(asDouble(beats[i], element(child(at, "beats"), i)));
+  t.tempoBpm = doubleMember(o, "tempoBpm", at);
+  t.beatSource = stringMember(o, "beatSource", at);
+  t.durationSeconds = doubleMember(o, "durationSeconds", at);
+  return t;
+}
+
 }  // namespace
 
 json projectToJson(const Project& project, const fs::path& baseDir) {
@@ -376,10 +404,12 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                      {"label", e.label}});
   }
   const ViewState& view = project.view;
+  json soundTrack = project.soundTrack ? soundTrackToJson(*project.soundTrack, baseDir) : json();
   return {{"format", kProjectFormatName},
           {"version", kProjectFormatVersion},
           {"writtenBy", "Chaoreo " CHAOREO_VERSION},
           {"clips", std::move(clips)},
+          {"soundTrack", std::move(soundTrack)},
           {"model",
            {{"path", pathToJson(project.model.path, baseDir)},
             {"ownedByProject", project.model.ownedByProject}}},
@@ -457,6 +487,8 @@ Project projectFromJson(const json& document, const fs::path& baseDir,
       project.vocabularyEdits.push_back(editFromJson(edits[i], element("vocabularyEdits", i)));
     }
     project.view = viewFromJson(member(document, "view", ""), "view");
+    if (auto track = document.find("soundTrack"); track != document.end() && !track->is_null())
+      project.soundTrack = soundTrackFromJson(*track, baseDir);
     if (auto problem = project.validate()) throw FormatProblem(*problem);
     return project;
   } catch (const FormatProblem& problem) {

@@ -27,6 +27,8 @@ inline constexpr std::size_t kMaxProjectVariations = 10'000;
 inline constexpr std::size_t kMaxProjectEdits = 1'000'000;
 inline constexpr std::size_t kMaxVariationFrames = 10'000'000;  // order entries, as kMaxBvhFrames
 inline constexpr std::size_t kMaxFillJoints = 10'000;           // as kMaxBvhJoints
+// One hour of music at 1000 bpm.
+inline constexpr std::size_t kMaxSoundTrackBeats = 60'000;
 
 // The document, paths made relative to `baseDir` where possible (absolute copies kept too).
 // Throws std::invalid_argument when project.validate() fails.
