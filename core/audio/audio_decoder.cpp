@@ -33,7 +33,9 @@ std::string formatName(int format) {
 
 // libsndfile says "Format not recognised" both for a text file and for an M4A; the user needs
 // to know which. Reads the first bytes and names audio containers libsndfile cannot decode.
-std::optional<std::string> undecodableAudioFormat(const std::filesystem::path& path) {
+// `malformed`: libsndfile knew the format but could not parse the file.
+std::optional<std::string> undecodableAudioFormat(const std::filesystem::path& path,
+                                                  bool malformed) {
   std::array<unsigned char, 4096> head{};
   std::ifstream in(path, std::ios::binary);
   in.read(reinterpret_cast<char*>(head.data()), static_cast<std::streamsize>(head.size()));
@@ -50,7 +52,7 @@ std::optional<std::string> undecodableAudioFormat(const std::filesystem::path& p
   if (at(0, "#!AMR")) return "an AMR file";
   if (at(0, ".ra\xfd")) return "a RealAudio file";
   if (at(0, "MThd")) return "a MIDI file (notes, not recorded sound)";
-  if (at(0, "OggS")) return "an Ogg file whose codec is not Vorbis, Opus or FLAC";
+  if (at(0, "OggS") && !malformed) return "an Ogg file whose codec is not Vorbis, Opus or FLAC";
   if (n >= 2 && head[0] == 0xFF && (head[1] & 0xF6) == 0xF0) return "an AAC (ADTS) stream";
   if (at(0, "RIFF") && at(8, "WAVE")) {
     // The fmt chunk's format tag says which codec: 0x0001 PCM, 0x0055 MP3, 0x0045 G.726, ...
@@ -59,12 +61,17 @@ std::optional<std::string> undecodableAudioFormat(const std::filesystem::path& p
       std::memcpy(&size, head.data() + p + 4, 4);
       if (std::memcmp(head.data() + p, "fmt ", 4) == 0) {
         const unsigned tag = head[p + 8] | (head[p + 9] << 8);
+        // PCM, ADPCM, float, A-law, mu-law, IMA ADPCM, GSM 6.10, G.721, MP3, extensible:
+        // libsndfile decodes these, so a failure is damage, not a missing codec.
+        for (unsigned known : {0x0001u, 0x0002u, 0x0003u, 0x0006u, 0x0007u, 0x0011u, 0x0031u,
+                               0x0040u, 0x0055u, 0xFFFEu})
+          if (tag == known) return std::nullopt;
         return fmt::format(
             "a WAV file in an encoding libsndfile cannot decode (format tag 0x{:04x})", tag);
       }
       p += 8 + size + (size & 1);
     }
-    return "a WAV file in an encoding libsndfile cannot decode";
+    return std::nullopt;
   }
   return std::nullopt;
 }
@@ -85,12 +92,17 @@ OpenFile openAudio(const std::filesystem::path& path) {
   SndfilePtr file(sf_open(name.c_str(), SFM_READ, &sfInfo));
   if (!file) {
     const std::string why = sf_strerror(nullptr);
-    if (auto format = undecodableAudioFormat(path)) {
+    // sf_error(nullptr) gives internal codes; the message is what libsndfile documents.
+    const bool malformed = why.find("alformed") != std::string::npos;
+    if (auto format = undecodableAudioFormat(path, malformed)) {
       throw FileError(name, 0,
                       fmt::format("{}: no decoder for it on this system (libsndfile: {}); convert "
                                   "it to FLAC, WAV, Ogg or MP3, e.g. ffmpeg -i IN -vn OUT.flac",
                                   *format, why));
     }
+    if (malformed)
+      throw FileError(name, 0,
+                      fmt::format("damaged or truncated sound file (libsndfile: {})", why));
     throw FileError(name, 0,
                     fmt::format("not an audio file this system can read (libsndfile: {})", why));
   }
