@@ -100,7 +100,17 @@ void run(EvalArgs& args) {
                      {"npss", r.scores.npss},
                      {"windows", r.windows},
                      {"complete", r.complete},
-                     {"ms_per_window", r.windows > 0 ? r.milliseconds / r.windows : 0.0}});
+                     {"ms_per_window", r.windows > 0 ? r.milliseconds / r.windows : 0.0},
+                     {"foot_skate", r.dancer.footSkate},
+                     {"seam_velocity_jump", r.dancer.seamVelocityJump},
+                     {"jerk", r.dancer.jerk},
+                     {"nearest_training_deg", r.dancer.nearestTrainingDeg},
+                     {"truth",
+                      {{"foot_skate", r.truthDancer.footSkate},
+                       {"seam_velocity_jump", r.truthDancer.seamVelocityJump},
+                       {"jerk", r.truthDancer.jerk},
+                       {"nearest_training_deg", r.truthDancer.nearestTrainingDeg}}},
+                     {"planted_foot_frames", r.dancer.plantedFootFrames}});
     }
     std::cout << nlohmann::json{{"fps", args.fps},
                                 {"train", args.train},
@@ -117,13 +127,27 @@ void run(EvalArgs& args) {
   }
   fmt::print("LaFAN1 protocol at {} fps: {} test windows; grammar trained in {:.2f} s\n", args.fps,
              rows.empty() ? 0 : rows.front().windows, trained.seconds);
-  fmt::print("{:<14} {:>4} {:>8} {:>8} {:>8} {:>10} {:>12}\n", "method", "n", "L2Q", "L2P", "NPSS",
-             "complete", "ms/window");
-  for (const auto& r : rows) {
-    fmt::print("{:<14} {:>4} {:>8.3f} {:>8.3f} {:>8.4f} {:>5}/{:<4} {:>12.2f}\n", r.method, r.length,
-               r.scores.l2q, r.scores.l2p, r.scores.npss, r.complete, r.windows,
-               r.windows > 0 ? r.milliseconds / r.windows : 0.0);
+  fmt::print("{:<14} {:>4} {:>8} {:>8} {:>8} {:>10} {:>10} {:>7} {:>7} {:>8} {:>6}\n", "method",
+             "n", "L2Q", "L2P", "NPSS", "complete", "ms/window", "skate", "seam", "jerk", "NN°");
+  const auto dancerColumns = [](const DancerScores& d) {
+    return fmt::format("{:>7.3f} {:>7.3f} {:>8.1f} {:>6.2f}", d.footSkate, d.seamVelocityJump,
+                       d.jerk, d.nearestTrainingDeg);
+  };
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    fmt::print("{:<14} {:>4} {:>8.3f} {:>8.3f} {:>8.4f} {:>5}/{:<4} {:>10.2f} {}\n", r.method,
+               r.length, r.scores.l2q, r.scores.l2p, r.scores.npss, r.complete, r.windows,
+               r.windows > 0 ? r.milliseconds / r.windows : 0.0, dancerColumns(r.dancer));
+    // After each length's methods, the ground truth's own figures on the same frames.
+    if (i + 1 == rows.size() || rows[i + 1].length != r.length) {
+      fmt::print("{:<14} {:>4} {:>8} {:>8} {:>8} {:>10} {:>10} {}\n", "(ground truth)", r.length,
+                 "", "", "", "", "", dancerColumns(r.truthDancer));
+    }
   }
+  fmt::print(
+      "skate: ankle speed while planted in the truth, body heights/s; seam: velocity jump at the "
+      "two seams, heights/s; jerk: heights/s^3; NN°: RMS joint angle to the nearest training "
+      "posture (docs/search.md)\n");
 }
 
 }  // namespace

@@ -45,10 +45,11 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
   }
   const int context = settings.test.contextFrames;
   for (int n : settings.lengths) {
-    if (n < 1 || context + n + 1 > settings.test.length) {
+    // The target and one frame after it (the truth's step past the seam) must fit.
+    if (n < 1 || context < 2 || context + n + 2 > settings.test.length) {
       throw std::invalid_argument(fmt::format(
           "in-betweening evaluation: a transition of {} frames does not fit a {}-frame window "
-          "with {} context frames",
+          "with {} context frames (context, gap, target and one frame after it)",
           n, settings.test.length, context));
     }
   }
@@ -59,6 +60,8 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
     trainingGlobals.push_back(globalMotion(skeleton, w.motion, 0, w.motion.frameCount()));
   }
   const PositionStatistics statistics = positionStatistics(trainingGlobals);
+  const NearestPostureIndex nearest(*training);
+  const double fps = 1.0 / testWindows.front().motion.frameTime();
 
   std::vector<EvaluationRow> rows;
   const double total = static_cast<double>(settings.lengths.size() * methods.size());
@@ -66,8 +69,12 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
   for (int n : settings.lengths) {
     const Gap gap{.before = context - 1, .after = context + n};
     std::vector<GlobalMotion> truths;
+    std::vector<GlobalMotion> truthWindows;  // frames 0 .. target + 1, for the dancer metrics
     truths.reserve(testWindows.size());
-    for (const auto& w : testWindows) truths.push_back(globalMotion(skeleton, w.motion, context, context + n));
+    for (const auto& w : testWindows) {
+      truths.push_back(globalMotion(skeleton, w.motion, context, context + n));
+      truthWindows.push_back(globalMotion(skeleton, w.motion, 0, gap.after + 2));
+    }
     for (const InbetweenMethod& method : methods) {
       progress.check();
       progress.report(done++ / total, fmt::format("{} at {} frames", method.name, n));
@@ -75,6 +82,7 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
       row.method = method.name;
       row.length = n;
       InbetweenScoreAccumulator scores(statistics);
+      DancerMetricAccumulator dancer(skeleton, fps, &nearest, settings.dancer);
       for (std::size_t i = 0; i < testWindows.size(); ++i) {
         // Only the context and the target are shown to the method.
         Clip holder;
@@ -88,9 +96,13 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
                                 .count();
         if (complete) ++row.complete;
         scores.add(globalMotion(skeleton, visible, context, context + n), truths[i]);
+        dancer.add(globalMotion(skeleton, visible, 0, gap.after + 1), truthWindows[i], visible,
+                   testWindows[i].motion, gap);
         ++row.windows;
       }
       row.scores = scores.scores();
+      row.dancer = dancer.predicted();
+      row.truthDancer = dancer.truth();
       rows.push_back(std::move(row));
     }
   }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/inbetween/dancer_metrics.h"
 #include "core/inbetween/evaluation_window.h"
 #include "core/inbetween/gap.h"
 #include "core/inbetween/inbetween_metrics.h"
@@ -29,12 +30,15 @@ struct EvaluationSettings {
   WindowSettings test{.length = 65, .stride = 40, .contextFrames = 10};
   WindowSettings statistics{.length = 50, .stride = 20, .contextFrames = 10};
   std::vector<int> lengths{5, 15, 30, 45};
+  DancerMetricSettings dancer;
 };
 
 struct EvaluationRow {
   std::string method;
   int length = 0;
   InbetweenScores scores;
+  DancerScores dancer;       // what a dancer sees (dancer_metrics.h) in this method's fills
+  DancerScores truthDancer;  // the same figures of the ground truth over the same frames
   int windows = 0;
   int complete = 0;            // windows where the method's fill returned true
   double milliseconds = 0.0;   // time spent in the method's fill, summed over windows
@@ -43,7 +47,8 @@ struct EvaluationRow {
 // Clips must already be at the rate to evaluate at (resampleClip, 30 fps for LaFAN1) and share
 // one skeleton. Rows come length-major, then in method order. Throws std::invalid_argument for
 // no training or test windows, a length that does not fit a test window (contextFrames +
-// length + 1 > test.length) or clips with different joint counts; Cancelled via `progress`.
+// length + 2 > test.length: the truth needs one frame past the target for the seam metrics,
+// or contextFrames < 2) or clips with different joint counts; Cancelled via `progress`.
 struct InbetweenEvaluation {
   const std::vector<Clip>* training = nullptr;
   const std::vector<Clip>* test = nullptr;
