@@ -1,6 +1,8 @@
-// chaoreo-cli smooth VARIATION --model MODEL [--transitions all|jarring|i,j,...] [search options]
-// -o OUT.bvh [--json]: fills abrupt transitions of a variation (chaoreo-cli vary) with motion
-// searched from a trained grammar (docs/search.md), inserting the in-between frames at each seam.
+// chaoreo-cli smooth VARIATION --model MODEL [--transitions all|jarring|i[:LEN],...]
+// [--mode keep-length|insert] [--fill-frames N | --fill-seconds S] [search options] -o OUT.bvh
+// [--json]: fills abrupt transitions of a variation (chaoreo-cli vary) with motion searched from
+// a trained grammar, through the same core path as the editor's Smooth
+// (core/project/transition_smoothing.h, docs/chaos.md "Smoothing").
 
 #include <fmt/format.h>
 
@@ -12,17 +14,17 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <set>
+#include <optional>
+#include <string_view>
 
 #include "app/cli/commands.h"
 #include "app/cli/search_options.h"
 #include "core/chaos/variation.h"
 #include "core/grammar/model_file.h"
-#include "core/inbetween/baseline_fill.h"
-#include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
-#include "core/search/body_state_search.h"
+#include "core/project/transition_smoothing.h"
+#include "core/project/variation_generation.h"
 #include "core/variation/variation_record.h"
 
 namespace chaoreo::cli {
@@ -33,8 +35,9 @@ struct SmoothArgs {
   std::string variation;
   std::string model;
   std::string transitions = "jarring";
-  int frames = -1;
-  int fallbackFrames = -1;
+  std::string mode = "keep-length";
+  std::optional<double> fillSeconds;
+  std::optional<int> fillFrames;
   SearchOptions search;
   std::string output;
   bool json = false;
@@ -47,91 +50,83 @@ std::filesystem::path sidecarOf(const std::string& path) {
   return variationSidecarPath(path);
 }
 
-// Transitions to fill, by the `index` (output frame) each has in the variation.
-std::vector<AbruptTransition> chooseTransitions(const VariationRecord& record,
-                                                const std::string& which) {
-  if (which == "all") return record.transitions;
-  std::vector<AbruptTransition> chosen;
+struct Chosen {
+  std::vector<AbruptTransition> transitions;
+  std::vector<std::pair<int, FillLength>> lengths;  // per transition, where given (i:LEN)
+};
+
+// Transitions to fill, by the `index` (output frame) each has in the variation, each with an
+// optional length of its own: "i:24" (frames) or "i:0.5s" (seconds).
+Chosen chooseTransitions(const VariationRecord& record, const std::string& which) {
+  Chosen chosen;
+  if (which == "all") {
+    chosen.transitions = record.transitions;
+    return chosen;
+  }
   if (which == "jarring") {
     for (const auto& t : record.transitions) {
-      if (t.jarring) chosen.push_back(t);
+      if (t.jarring) chosen.transitions.push_back(t);
     }
     return chosen;
   }
   std::map<int, AbruptTransition> byIndex;
   for (const auto& t : record.transitions) byIndex[t.index] = t;
-  std::set<int> wanted;
-  const char* p = which.data();
-  const char* end = which.data() + which.size();
-  while (p < end) {
+  std::map<int, std::optional<FillLength>> wanted;
+  std::string_view rest = which;
+  const auto bad = [&] {
+    return std::runtime_error(fmt::format(
+        "--transitions '{}': expected all, jarring or output frame indices i,j,... each with an "
+        "optional length i:FRAMES or i:SECONDSs",
+        which));
+  };
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string_view item = rest.substr(0, comma);
+    rest = comma == std::string_view::npos ? std::string_view() : rest.substr(comma + 1);
+    const std::size_t colon = item.find(':');
+    const std::string_view indexText = item.substr(0, colon);
     int index = 0;
-    const auto [next, ec] = std::from_chars(p, end, index);
-    if (ec != std::errc() || (next != end && *next != ',')) {
-      throw std::runtime_error(fmt::format(
-          "--transitions '{}': expected all, jarring or output frame indices i,j,...", which));
+    const auto [next, ec] =
+        std::from_chars(indexText.data(), indexText.data() + indexText.size(), index);
+    if (ec != std::errc() || next != indexText.data() + indexText.size()) throw bad();
+    std::optional<FillLength> length;
+    if (colon != std::string_view::npos) {
+      length = parseFillLength(item.substr(colon + 1));
+      if (!length) {
+        throw std::runtime_error(
+            fmt::format("--transitions: '{}' is not a fill length (FRAMES, 1..{}, or SECONDSs)",
+                        item.substr(colon + 1), kMaxFillFrames));
+      }
     }
     if (!byIndex.contains(index)) {
       throw std::runtime_error(
           fmt::format("--transitions: the variation has no abrupt transition at frame {}", index));
     }
-    wanted.insert(index);
-    p = next + 1;
+    wanted[index] = length;
   }
-  for (int index : wanted) chosen.push_back(byIndex[index]);
+  for (const auto& [index, length] : wanted) {
+    chosen.transitions.push_back(byIndex[index]);
+    if (length) chosen.lengths.emplace_back(index, *length);
+  }
   return chosen;
 }
 
-struct Fill {
-  AbruptTransition transition;
-  SearchResult result;
-  std::vector<Posture> frames;  // the in-betweens, in order
-  bool interpolated = false;    // the search gave no path; filled by SLERP/LERP instead
-};
-
-// Searches from output frame index-1 to index of `varied` and fills the gap between them, with
-// the frames around them as context for the root's velocity.
-Fill fillTransition(const GrammarModel& model, const Clip& varied, const AbruptTransition& t,
-                    const SmoothArgs& args) {
-  const Skeleton& skeleton = varied.skeleton;
-  const int last = varied.motion.frameCount() - 1;
-  Fill fill{.transition = t, .result = {}, .frames = {}};
-  BodyStateSearch search{.model = &model,
-                         .start = model.snapPosture(varied.motion.posture(skeleton, t.index - 1)),
-                         .goal = model.snapPosture(varied.motion.posture(skeleton, t.index)),
-                         .settings = args.search.resolved()};
-  fill.result = search.run();
-  int frames = args.frames >= 0 ? args.frames : fill.result.naturalFrames();
-  // A joint whose graph cannot reach its goal leaves no path; the seam is then still filled,
-  // by interpolation, so that every chosen transition is smoothed (the JSON says which way).
-  fill.interpolated = fill.result.path.size() < 2 || (!fill.result.reachedGoal && frames == 0);
-  if (fill.interpolated && frames == 0) {
-    frames = args.fallbackFrames >= 0
-                 ? args.fallbackFrames
-                 : std::max(1, static_cast<int>(std::lround(0.25 / varied.motion.frameTime())));
+FillLength defaultLength(const SmoothArgs& args) {
+  if (args.fillFrames && args.fillSeconds) {
+    throw std::runtime_error("--fill-frames and --fill-seconds: give one of them");
   }
-  if (frames == 0) return fill;
-
-  const bool hasBefore = t.index - 2 >= 0;
-  const bool hasAfter = t.index + 1 <= last;
-  const int first = hasBefore ? 1 : 0;
-  Motion motion(skeleton, first + frames + 2 + (hasAfter ? 1 : 0), varied.motion.frameTime());
-  if (hasBefore) motion.setPosture(0, varied.motion.posture(skeleton, t.index - 2));
-  motion.setPosture(first, varied.motion.posture(skeleton, t.index - 1));
-  const Gap gap{.before = first, .after = first + frames + 1};
-  motion.setPosture(gap.after, varied.motion.posture(skeleton, t.index));
-  if (hasAfter) motion.setPosture(gap.after + 1, varied.motion.posture(skeleton, t.index + 1));
-  motion.makeSignContinuous();
-  if (fill.interpolated) {
-    fillInterpolation(motion, gap);
-  } else {
-    fillGapFromStatePath(model, fill.result.path, motion, gap);
-  }
-  for (int f = gap.before + 1; f < gap.after; ++f)
-    fill.frames.push_back(motion.posture(skeleton, f));
-  return fill;
+  FillLength length;
+  if (args.fillFrames) length = FillLength::frames(*args.fillFrames);
+  if (args.fillSeconds) length = FillLength::seconds(*args.fillSeconds);
+  if (auto problem = length.validate()) throw std::runtime_error("--fill-*: " + *problem);
+  return length;
 }
 
 void run(SmoothArgs& args) {
+  SmoothingOptions options;
+  options.mode = *smoothingModeFromName(args.mode);
+  options.length = defaultLength(args);
+  options.search = args.search.resolved();
   const std::filesystem::path sidecar = sidecarOf(args.variation);
   const VariationRecord record = loadVariationRecord(sidecar);
   const GrammarModel model = loadGrammarModel(args.model);
@@ -146,65 +141,80 @@ void run(SmoothArgs& args) {
     throw std::runtime_error(fmt::format("{}: the skeleton differs from the model's: {}",
                                          record.sourcePath, *difference));
   }
-  const std::vector<AbruptTransition> chosen = chooseTransitions(record, args.transitions);
-  const Clip varied = playOrder(source, record.order);
+  const Chosen chosen = chooseTransitions(record, args.transitions);
+  const Clip varied = playOrder(source, record.order, record.settings.placement);
+  options.carryFloor = record.settings.placement == Placement::Travel;
+  options.rootStepLimit = largestRootStep(source.motion);
 
-  std::vector<Fill> fills;
-  fills.reserve(chosen.size());
-  for (const auto& t : chosen) fills.push_back(fillTransition(model, varied, t, args));
-
-  // The variation's frames with each fill inserted before the frame that ends its seam.
-  std::size_t total = record.order.size();
-  for (const auto& f : fills) total += f.frames.size();
-  Clip out;
-  out.name = source.name + "-smoothed";
-  out.sourcePath = source.sourcePath;
-  out.skeleton = source.skeleton;
-  out.motion = Motion(source.skeleton, static_cast<int>(total), source.motion.frameTime());
-  std::vector<int> fillStarts(fills.size());
-  std::size_t nextFill = 0;
-  int written = 0;
-  for (int i = 0; i < varied.motion.frameCount(); ++i) {
-    if (nextFill < fills.size() && fills[nextFill].transition.index == i) {
-      fillStarts[nextFill] = written;
-      for (const auto& p : fills[nextFill].frames) out.motion.setPosture(written++, p);
-      ++nextFill;
-    }
-    out.motion.setPosture(written++, varied.motion.posture(varied.skeleton, i));
+  // The same path as the editor's Smooth (core/project/transition_smoothing.h).
+  std::vector<int> indices;
+  for (const auto& t : chosen.transitions) indices.push_back(t.index);
+  const std::vector<SmoothedTransition> smoothed =
+      smoothTransitions(model, varied, indices, options, chosen.lengths);
+  std::vector<ProjectFill> fills;
+  for (const auto& s : smoothed) {
+    if (s.result) fills.push_back(s.result->fill);
   }
-  out.motion.makeSignContinuous();
+  Clip out = spliceFills(varied, fills);
+  out.name = source.name + "-smoothed";
   saveBvh(args.output, out);
 
+  std::map<int, AbruptTransition> byIndex;
+  for (const auto& t : chosen.transitions) byIndex[t.index] = t;
   int reached = 0;
   int interpolated = 0;
+  int filled = 0;
+  int shiftFrames = 0;  // frames the fills so far added before the current one
   nlohmann::json perTransition = nlohmann::json::array();
-  for (std::size_t k = 0; k < fills.size(); ++k) {
-    const Fill& f = fills[k];
-    reached += f.result.reachedGoal ? 1 : 0;
-    interpolated += f.interpolated ? 1 : 0;
-    perTransition.push_back({{"index", f.transition.index},
-                             {"from", f.transition.from},
-                             {"to", f.transition.to},
-                             {"score", f.transition.difference.score},
-                             {"jarring", f.transition.jarring},
-                             {"output_frame", fillStarts[k]},
-                             {"frames", f.frames.size()},
-                             {"method", f.interpolated ? "interpolation" : "search"},
-                             {"natural_frames", f.result.naturalFrames()},
-                             {"reached_goal", f.result.reachedGoal},
-                             {"stop", searchStopName(f.result.stop)},
-                             {"reason", f.result.reason},
-                             {"cost", f.result.cost},
-                             {"expansions", f.result.expansions},
-                             {"peak_nodes", f.result.peakNodes},
-                             {"ms", f.result.milliseconds}});
+  for (const SmoothedTransition& s : smoothed) {
+    const AbruptTransition& t = byIndex.at(s.transitionIndex);
+    nlohmann::json entry{{"index", t.index},     {"from", t.from},
+                         {"to", t.to},           {"score", t.difference.score},
+                         {"jarring", t.jarring}, {"filled", s.result.has_value()}};
+    if (!s.result) {
+      entry["problem"] = s.problem;
+      perTransition.push_back(std::move(entry));
+      continue;
+    }
+    const TransitionSmoothingResult& r = *s.result;
+    const ProjectFill& f = r.fill;
+    ++filled;
+    reached += f.reachedGoal ? 1 : 0;
+    interpolated += f.method == "interpolation" ? 1 : 0;
+    entry.update({{"mode", f.inserts() ? "insert" : "keep-length"},
+                  {"output_frame", f.begin + shiftFrames},
+                  {"begin", f.begin},
+                  {"end", f.end},
+                  {"frames", f.frameCount()},
+                  {"seconds", f.frameCount() * source.motion.frameTime()},
+                  {"method", f.method},
+                  {"steps_observed", f.observedSteps},
+                  {"steps_bridged", f.bridgedSteps},
+                  {"shift", {f.shift.x(), f.shift.y(), f.shift.z()}},
+                  {"natural_frames", r.naturalFrames},
+                  {"reached_goal", f.reachedGoal},
+                  {"stop", searchStopName(r.search.stop)},
+                  {"reason", r.search.reason},
+                  {"cost", f.cost},
+                  {"expansions", f.expansions},
+                  {"peak_nodes", r.search.peakNodes},
+                  {"ms", f.milliseconds}});
+    shiftFrames += f.frameCount() - (f.end - f.begin);
+    perTransition.push_back(std::move(entry));
   }
+  const int total = out.motion.frameCount();
+  const int notFilled = static_cast<int>(smoothed.size()) - filled;
   if (args.json) {
     std::cout << nlohmann::json{{"variation", sidecar.string()},
                                 {"model", args.model},
                                 {"source", record.sourcePath},
                                 {"selection", args.transitions},
-                                {"filled", fills.size()},
+                                {"mode", smoothingModeName(options.mode)},
+                                {"fill_length", options.length.describe()},
+                                {"placement", placementName(record.settings.placement)},
+                                {"chosen", smoothed.size()},
+                                {"filled", filled},
+                                {"not_filled", notFilled},
                                 {"reached_goal", reached},
                                 {"interpolated", interpolated},
                                 {"frames", total},
@@ -216,17 +226,25 @@ void run(SmoothArgs& args) {
     return;
   }
   fmt::print(
-      "{}: {} frames ({} from the variation, {} in-betweens); filled {} transitions, {} "
-      "reached the goal by search, {} interpolated\n",
-      args.output, total, record.order.size(), total - record.order.size(), fills.size(), reached,
-      interpolated);
-  for (const auto& f : fills) {
-    fmt::print("  frame {:6}: {:6} -> {:6}  {} frames, {} ({}), {:.1f} ms\n", f.transition.index,
-               f.transition.from, f.transition.to, f.frames.size(),
-               f.interpolated         ? "interpolated"
-               : f.result.reachedGoal ? "search reached"
-                                      : "search, goal not reached",
-               searchStopName(f.result.stop), f.result.milliseconds);
+      "{}: {} frames ({} in the variation), {} mode, fill length {}; filled {} of {} "
+      "transitions, {} reached the goal by search, {} interpolated\n",
+      args.output, total, record.order.size(), smoothingModeName(options.mode),
+      options.length.describe(), filled, smoothed.size(), reached, interpolated);
+  for (const SmoothedTransition& s : smoothed) {
+    const AbruptTransition& t = byIndex.at(s.transitionIndex);
+    if (!s.result) {
+      fmt::print("  frame {:6}: {:6} -> {:6}  not filled: {}\n", t.index, t.from, t.to, s.problem);
+      continue;
+    }
+    const ProjectFill& f = s.result->fill;
+    fmt::print(
+        "  frame {:6}: {:6} -> {:6}  {} frames [{}, {}), {} ({}), {} observed / {} "
+        "bridged steps, {:.1f} ms\n",
+        t.index, t.from, t.to, f.frameCount(), f.begin, f.end,
+        f.method == "interpolation" ? "interpolated"
+        : f.reachedGoal             ? "search reached"
+                                    : "search, goal not reached",
+        searchStopName(s.result->search.stop), f.observedSteps, f.bridgedSteps, f.milliseconds);
   }
 }
 
@@ -245,15 +263,20 @@ void addSmoothCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option(
          "--transitions", args->transitions,
-         "all, jarring, or the output frame indices (the JSON 'index') of transitions: i,j,...")
+         "all, jarring, or the output frame indices (the JSON 'index') of transitions, each "
+         "with an optional fill length of its own: i,j:24,k:0.5s")
       ->capture_default_str();
-  cmd->add_option("--frames", args->frames,
-                  "In-between frames per transition (default: each path's natural length)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--fallback-frames", args->fallbackFrames,
-                  "Frames for a transition the search cannot connect, filled by interpolation "
-                  "(default: 0.25 s)")
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--mode", args->mode,
+                  "keep-length: replace a window of frames around each seam (the dance keeps "
+                  "its length and its music); insert: insert the fill at the seam")
+      ->check(CLI::IsMember({"keep-length", "insert"}))
+      ->capture_default_str();
+  cmd->add_option("--fill-frames,--frames", args->fillFrames,
+                  fmt::format("Frames per fill, 1..{} (default: the search's natural length, at "
+                              "least {:.2f} s)",
+                              kMaxFillFrames, kMinimumNaturalFillSeconds));
+  cmd->add_option("--fill-seconds", args->fillSeconds,
+                  "Seconds per fill (rounded to frames at the variation's rate)");
   args->search.addTo(*cmd, "per transition");
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");

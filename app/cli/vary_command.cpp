@@ -32,6 +32,7 @@ struct VaryArgs {
   std::string perturbation = "0.05,0,0";
   std::string mapping = "nearest3d";
   std::string projection = "xy";
+  std::string placement = "travel";
   std::optional<double> step;
   std::optional<int> transient;
   std::optional<int> stride;
@@ -87,6 +88,7 @@ VariationSettings settingsFrom(const VaryArgs& args) {
   s.mapping = *cellMappingFromName(args.mapping);
   s.projection = *projectionFromName(args.projection);
   s.length = args.length;
+  s.placement = *placementFromName(args.placement);
   s.scoring.jarringThreshold = args.jarringThreshold;
   s.scoring.distance.rotationWeight = args.rotationWeight;
   if (auto problem = s.validate()) throw std::runtime_error(*problem);
@@ -109,7 +111,7 @@ void run(const VaryArgs& args) {
   record.order = variation.order;
   record.transitions = variation.transitions;
 
-  saveBvh(args.output, playOrder(clip, variation.order));
+  saveBvh(args.output, playOrder(clip, variation.order, settings.placement));
   const std::filesystem::path sidecar = variationSidecarPath(args.output);
   saveVariationRecord(sidecar, record);
 
@@ -159,6 +161,11 @@ void addVaryCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--projection", args->projection, "Plane for nearest2d: xy, xz or yz")
       ->check(CLI::IsMember({"xy", "xz", "yz"}))
+      ->capture_default_str();
+  cmd->add_option("--placement", args->placement,
+                  "travel: each run continues on the floor from where the previous ended; "
+                  "absolute: every root as captured (docs/chaos.md)")
+      ->check(CLI::IsMember({"travel", "absolute"}))
       ->capture_default_str();
   cmd->add_option("--length", args->length, "Output frames (default: the source's)")
       ->check(CLI::PositiveNumber);

@@ -41,7 +41,7 @@ Variation makeVariation(const Clip& clip, const VariationSettings& settings) {
   return v;
 }
 
-Clip playOrder(const Clip& source, const std::vector<int>& order) {
+Clip playOrder(const Clip& source, const std::vector<int>& order, Placement placement) {
   const int frames = source.motion.frameCount();
   Clip out;
   out.name = source.name + "-variation";
@@ -63,6 +63,27 @@ Clip playOrder(const Clip& source, const std::vector<int>& order) {
     auto toT = out.motion.translations(j);
     for (std::size_t i = 0; i < order.size(); ++i)
       toT[i] = fromT[static_cast<std::size_t>(order[i])];
+  }
+  if (placement == Placement::Travel && out.skeleton.jointCount() > 0) {
+    // The root (joint 0) carries floor position and facing; without a translation track only
+    // the facing can be carried on (its position is the fixed OFFSET).
+    const int root = 0;
+    std::vector<Eigen::Vector3d> positions(static_cast<std::size_t>(frames),
+                                           out.skeleton.joints[root].offset);
+    if (source.motion.hasTranslation(root)) {
+      const auto t = source.motion.translations(root);
+      positions.assign(t.begin(), t.end());
+    }
+    const std::vector<FloorTransform> placed =
+        runPlacements(source.motion.rotations(root), positions, order, placement);
+    auto rotations = out.motion.rotations(root);
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      // The first run (identity) is copied bit for bit.
+      if (placed[i].yaw == 0.0 && placed[i].translation.isZero(0.0)) continue;
+      Eigen::Vector3d position = positions[static_cast<std::size_t>(order[i])];
+      placeRoot(placed[i], rotations[i], position);
+      if (source.motion.hasTranslation(root)) out.motion.translations(root)[i] = position;
+    }
   }
   out.motion.makeSignContinuous();
   return out;

@@ -18,6 +18,7 @@
 #include "core/chaos/abrupt_transition.h"
 #include "core/chaos/cell_lookup.h"
 #include "core/chaos/chaotic_system.h"
+#include "core/chaos/run_placement.h"
 #include "core/chaos/trajectory.h"
 #include "core/motion/motion.h"
 
@@ -32,6 +33,8 @@ struct VariationSettings {
   Projection projection = Projection::XY;  // for Nearest2d
   std::optional<int> length;               // output frames; nullopt: the source's frame count
   TransitionScoring scoring;
+  // Where each run is played on the floor (run_placement.h); does not change the order.
+  Placement placement = Placement::Travel;
 
   // A sentence naming the first bad field, or nullopt when usable.
   std::optional<std::string> validate() const;
@@ -52,8 +55,11 @@ Variation variationOrder(int postureCount, const VariationSettings& settings);
 Variation makeVariation(const Clip& clip, const VariationSettings& settings);
 
 // A clip that plays `order` of `source`'s frames; name gets a "-variation" suffix and
-// sourcePath is kept. Requires every entry to be a frame of `source` (std::out_of_range).
-Clip playOrder(const Clip& source, const std::vector<int>& order);
+// sourcePath is kept. With Placement::Travel each run's root continues on the floor from where
+// the previous run ended (runPlacements); with Absolute every root is copied as captured.
+// Requires every entry to be a frame of `source` (std::out_of_range).
+Clip playOrder(const Clip& source, const std::vector<int>& order,
+               Placement placement = Placement::Travel);
 
 // Output frames [begin, end) whose source frames run consecutively (order[i] = order[i-1] + 1
 // inside): the coherent subsequences between abrupt transitions.

@@ -58,6 +58,9 @@ struct VariationParameters {
   std::optional<int> length;          // nullopt: the source's frame count
   double rotationWeight = 0.1;
   double jarringThreshold = 0.1;  // as chaoreo-cli vary: several frame steps (docs/chaos.md)
+  // "travel" (each run continues from where the previous ended) | "absolute" (as captured).
+  // A project written before the field existed reads as "absolute", as it was played then.
+  std::string placement = "travel";
 
   bool operator==(const VariationParameters&) const = default;
 };
@@ -75,7 +78,8 @@ struct ProjectTransition {
 
 // An accepted smoothing: output frames [begin, end) of the variation are played as `frames`
 // instead (the count may differ from end - begin). Postures are stored in full so that the
-// project reopens exactly as it was even if the model is retrained.
+// project reopens exactly as it was even if the model is retrained. A keep-length fill
+// replaces as many frames as it has; an insert fill has begin == end (transition_smoothing.h).
 struct ProjectFill {
   int transitionIndex = 0;  // the transition (output frame) it smooths
   int begin = 0;
@@ -87,7 +91,15 @@ struct ProjectFill {
   double cost = 0.0;
   long long expansions = 0;
   double milliseconds = 0.0;
+  // How the frames were made: "search" (the grammar's path) or "interpolation" (no path).
+  std::string method = "search";
+  int observedSteps = 0;  // path steps where every joint's move was observed in the corpus
+  int bridgedSteps = 0;   // path steps where some joint took a kinematic bridge
+  // Added to the root translation of every later frame of the variation: an insert fill under
+  // travel placement moves what follows along the floor so the dancer keeps its pace.
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
 
+  bool inserts() const { return begin == end; }
   int frameCount() const { return static_cast<int>(rotations.size()); }
 };
 

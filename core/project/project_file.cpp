@@ -67,7 +67,8 @@ json parametersToJson(const VariationParameters& p) {
           {"projection", p.projection},
           {"length", p.length ? json(*p.length) : json(nullptr)},
           {"rotationWeight", p.rotationWeight},
-          {"jarringThreshold", p.jarringThreshold}};
+          {"jarringThreshold", p.jarringThreshold},
+          {"placement", p.placement}};
 }
 
 json fillToJson(const ProjectFill& fill) {
@@ -88,11 +89,16 @@ json fillToJson(const ProjectFill& fill) {
           {"end", fill.end},
           {"rotations", std::move(rotations)},
           {"translations", std::move(translations)},
+          {"mode", fill.inserts() ? "insert" : "keep-length"},
+          {"shift", vectorToJson(fill.shift)},
           {"search",
            {{"reachedGoal", fill.reachedGoal},
             {"cost", fill.cost},
             {"expansions", fill.expansions},
-            {"milliseconds", fill.milliseconds}}}};
+            {"milliseconds", fill.milliseconds},
+            {"method", fill.method},
+            {"observedSteps", fill.observedSteps},
+            {"bridgedSteps", fill.bridgedSteps}}}};
 }
 
 json variationToJson(const ProjectVariation& v) {
@@ -241,6 +247,8 @@ VariationParameters parametersFromJson(const json& o, const std::string& where) 
   if (!length.is_null()) p.length = asInt(length, child(where, "length"));
   p.rotationWeight = doubleMember(o, "rotationWeight", where);
   p.jarringThreshold = doubleMember(o, "jarringThreshold", where);
+  // Optional: projects written before travel placement existed played every root as captured.
+  p.placement = o.contains("placement") ? stringMember(o, "placement", where) : "absolute";
   return p;
 }
 
@@ -290,6 +298,26 @@ ProjectFill fillFromJson(const json& o, const std::string& where) {
   fill.expansions =
       asInteger(member(search, "expansions", searchAt), child(searchAt, "expansions"));
   fill.milliseconds = doubleMember(search, "milliseconds", searchAt);
+  // Optional (projects written before one smoothing path existed lack them): "mode" is implied
+  // by begin == end and only checked; the step counts read as 0, the method as "search".
+  if (search.contains("method")) {
+    fill.method = stringMember(search, "method", searchAt);
+    if (fill.method != "search" && fill.method != "interpolation") {
+      throw FormatProblem(child(searchAt, "method") + " is not \"search\" or \"interpolation\"");
+    }
+  }
+  if (search.contains("observedSteps"))
+    fill.observedSteps = intMember(search, "observedSteps", searchAt);
+  if (search.contains("bridgedSteps"))
+    fill.bridgedSteps = intMember(search, "bridgedSteps", searchAt);
+  if (o.contains("shift")) fill.shift = vectorMember(o, "shift", where);
+  if (o.contains("mode")) {
+    const std::string mode = stringMember(o, "mode", where);
+    if (mode != (fill.inserts() ? "insert" : "keep-length")) {
+      throw FormatProblem(fmt::format("{}: mode \"{}\" does not match frames [{}, {})",
+                                      child(where, "mode"), mode, fill.begin, fill.end));
+    }
+  }
   return fill;
 }
 

@@ -3,13 +3,56 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
 #include <stdexcept>
 
+#include "core/inbetween/baseline_fill.h"
 #include "core/inbetween/gap.h"
-#include "core/inbetween/state_path_fill.h"
 #include "core/search/body_state_search.h"
 
 namespace chaoreo {
+
+namespace {
+
+// The floor velocity of the root at a seam: the mean of the steps into it and out of it that
+// stay inside one run (t-2 -> t-1 and t -> t+1), per frame.
+Eigen::Vector3d seamFloorVelocity(const Motion& motion, int t) {
+  const auto root = motion.translations(0);
+  const int frames = motion.frameCount();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int count = 0;
+  if (t >= 2) {
+    sum += root[t - 1] - root[t - 2];
+    ++count;
+  }
+  if (t + 1 < frames) {
+    sum += root[t + 1] - root[t];
+    ++count;
+  }
+  if (count == 0) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d v = sum / count;
+  v.y() = 0.0;
+  return v;
+}
+
+}  // namespace
+
+BridgeUse countBridgeUse(const GrammarModel& model, std::span<const std::vector<int>> path) {
+  BridgeUse use;
+  for (std::size_t s = 1; s < path.size(); ++s) {
+    bool bridged = false;
+    for (int j = 0; j < model.jointCount() && j < static_cast<int>(path[s].size()); ++j) {
+      const int from = path[s - 1][j];
+      const int to = path[s][j];
+      if (from == to || from == kUnmodelledState || to == kUnmodelledState) continue;
+      if (model.graph(j).count(from, to) == 0) bridged = true;
+    }
+    ++(bridged ? use.bridgedSteps : use.observedSteps);
+  }
+  return use;
+}
 
 TransitionSmoothingResult TransitionSmoothingJob::run() const {
   if (!model || !played) throw std::invalid_argument("smoothing needs a model and a clip");
@@ -18,42 +61,221 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
     throw std::invalid_argument(fmt::format("the model has {} joints, the clip {}",
                                             model->jointCount(), skeleton.jointCount()));
   }
+  if (auto problem = options.length.validate()) throw std::invalid_argument(*problem);
   const int frames = played->motion.frameCount();
-  Gap gap;
-  gap.before = std::max(0, transitionIndex - halfWindow - 1);
-  gap.after = std::min(frames - 1, transitionIndex + halfWindow);
-  if (transitionIndex < 1 || transitionIndex >= frames || gap.length() < 1) {
+  const int t = transitionIndex;
+  if (t < 1 || t >= frames) {
     throw std::invalid_argument(
         fmt::format("transition at frame {} leaves no frames to fill", transitionIndex));
   }
-  progress.check();
-  BodyStateSearch bodySearch;
-  bodySearch.model = model;
-  bodySearch.start = model->snapPosture(played->motion.posture(skeleton, gap.before));
-  bodySearch.goal = model->snapPosture(played->motion.posture(skeleton, gap.after));
-  bodySearch.settings = search;
-  bodySearch.progress = progress;
-  SearchResult result = bodySearch.run();
-  progress.check();
-  if (result.path.empty())
-    throw std::runtime_error("the search returned no path: " + result.reason);
-
-  Motion motion = played->motion;
-  fillGapFromStatePath(*model, result.path, motion, gap);
-  ProjectFill fill;
-  fill.transitionIndex = transitionIndex;
-  fill.begin = gap.before + 1;
-  fill.end = gap.after;
-  for (int f = fill.begin; f < fill.end; ++f) {
-    Posture posture = motion.posture(skeleton, f);
-    fill.rotations.push_back(std::move(posture.rotations));
-    fill.translations.push_back(std::move(posture.translations));
+  if (options.mode == SmoothingMode::KeepLength &&
+      (t < std::max(1, earliestFrame) || t > latestFrame)) {
+    throw std::invalid_argument(
+        fmt::format("transition at frame {} lies inside an earlier fill", transitionIndex));
   }
-  fill.reachedGoal = result.reachedGoal;
-  fill.cost = result.cost;
-  fill.expansions = result.expansions;
-  fill.milliseconds = result.milliseconds;
-  return {std::move(fill), std::move(result)};
+  const auto search = [&](const Motion& motion, int before, int after, int exactSteps) {
+    progress.check();
+    BodyStateSearch bodySearch;
+    bodySearch.model = model;
+    bodySearch.start = model->snapPosture(motion.posture(skeleton, before));
+    bodySearch.goal = model->snapPosture(motion.posture(skeleton, after));
+    bodySearch.settings = options.search;
+    bodySearch.settings.exactSteps = exactSteps;
+    bodySearch.progress = progress;
+    SearchResult result = bodySearch.run();
+    progress.check();
+    return result;
+  };
+
+  TransitionSmoothingResult out;
+  if (options.length.unit == FillLength::Unit::Natural) {
+    out.naturalFrames = search(played->motion, t - 1, t, 0).naturalFrames();
+  }
+  int length = options.length.framesFor(played->motion.frameTime(), out.naturalFrames);
+  if (length > kMaxFillFrames) {
+    throw std::invalid_argument(
+        fmt::format("a fill of {} ({} frames) is over the limit of {} frames",
+                    options.length.describe(), length, kMaxFillFrames));
+  }
+
+  // One fill of `frames` frames: the window (or the insertion), the search, the motion.
+  // `worstStep` is the largest frame-to-frame root step from the known frame before the fill
+  // to the known frame after it.
+  const auto attempt = [&](int fillFrames, double& worstStep) {
+    TransitionSmoothingResult attemptOut;
+    attemptOut.naturalFrames = out.naturalFrames;
+    Motion motion;
+    Gap gap;
+    ProjectFill& fill = attemptOut.fill;
+    fill.transitionIndex = t;
+    if (options.mode == SmoothingMode::KeepLength) {
+      // One known frame stays on each side: the window lies in [lo, hi).
+      const int lo = std::max(1, earliestFrame);
+      const int hi = std::min(frames - 1, latestFrame);
+      if (hi - lo < 1) {
+        throw std::invalid_argument(
+            fmt::format("transition at frame {} leaves no frames to fill", transitionIndex));
+      }
+      int begin = std::max(lo, t - fillFrames / 2);
+      int end = begin + fillFrames;
+      if (end > hi) {
+        end = hi;
+        begin = std::max(lo, end - fillFrames);
+      }
+      motion = played->motion;
+      gap = {.before = begin - 1, .after = end};
+      fill.begin = begin;
+      fill.end = end;
+    } else {
+      // The fill goes between frames t-1 and t; what follows moves on by `fillFrames` steps.
+      motion = Motion(skeleton, frames + fillFrames, played->motion.frameTime());
+      const bool rootMoves = played->motion.hasTranslation(0);
+      if (options.carryFloor && rootMoves) {
+        fill.shift = seamFloorVelocity(played->motion, t) * static_cast<double>(fillFrames);
+      }
+      for (int f = 0; f < frames; ++f) {
+        Posture posture = played->motion.posture(skeleton, f);
+        if (f >= t && rootMoves) posture.translations[0] += fill.shift;
+        motion.setPosture(f < t ? f : f + fillFrames, posture);
+      }
+      gap = {.before = t - 1, .after = t + fillFrames};
+      fill.begin = t;
+      fill.end = t;
+    }
+
+    attemptOut.search = search(motion, gap.before, gap.after, gap.length() + 1);
+    if (attemptOut.naturalFrames == 0) attemptOut.naturalFrames = attemptOut.search.naturalFrames();
+    if (attemptOut.search.path.size() < 2) {
+      // No path at all (a joint whose graph cannot reach its goal, a model without bridges):
+      // the seam is still filled, by interpolation, and the fill says so.
+      fillInterpolation(motion, gap);
+      fill.method = "interpolation";
+    } else {
+      fillGapFromStatePath(*model, attemptOut.search.path, motion, gap, options.pathFill);
+      fill.method = "search";
+      const BridgeUse use = countBridgeUse(*model, attemptOut.search.path);
+      fill.observedSteps = use.observedSteps;
+      fill.bridgedSteps = use.bridgedSteps;
+    }
+    for (int f = gap.before + 1; f < gap.after; ++f) {
+      Posture posture = motion.posture(skeleton, f);
+      fill.rotations.push_back(std::move(posture.rotations));
+      fill.translations.push_back(std::move(posture.translations));
+    }
+    worstStep = 0.0;
+    if (motion.hasTranslation(0)) {
+      const auto root = motion.translations(0);
+      for (int f = gap.before + 1; f <= gap.after; ++f)
+        worstStep = std::max(worstStep, (root[f] - root[f - 1]).norm());
+    }
+    fill.reachedGoal = attemptOut.search.reachedGoal;
+    fill.cost = attemptOut.search.cost;
+    fill.expansions = attemptOut.search.expansions;
+    fill.milliseconds = attemptOut.search.milliseconds;
+    return attemptOut;
+  };
+
+  double worstStep = 0.0;
+  out = attempt(length, worstStep);
+  // A natural fill takes as long as the dancer needs: when its root would move faster than
+  // the dancer ever does (a cut from standing to crouching), it is lengthened in proportion
+  // and made again (at most twice).
+  const bool natural = options.length.unit == FillLength::Unit::Natural;
+  for (int tries = 0; natural && options.rootStepLimit > 0.0 && tries < 2; ++tries) {
+    if (worstStep <= options.rootStepLimit) break;
+    const int longer = std::min(
+        kMaxFillFrames,
+        std::max(length + 1, static_cast<int>(std::ceil(length * 1.1 * worstStep /
+                                                        options.rootStepLimit))));
+    if (longer == length) break;
+    length = longer;
+    out = attempt(length, worstStep);
+  }
+  return out;
+}
+
+double largestRootStep(const Motion& motion) {
+  if (motion.jointCount() == 0 || !motion.hasTranslation(0)) return 0.0;
+  const auto root = motion.translations(0);
+  double largest = 0.0;
+  for (std::size_t f = 1; f < root.size(); ++f)
+    largest = std::max(largest, (root[f] - root[f - 1]).norm());
+  return largest;
+}
+
+std::vector<SmoothedTransition> smoothTransitions(
+    const GrammarModel& model, const Clip& played, std::vector<int> transitions,
+    const SmoothingOptions& options, std::span<const std::pair<int, FillLength>> lengths,
+    const Progress& progress, std::span<const ProjectFill> accepted) {
+  std::sort(transitions.begin(), transitions.end());
+  transitions.erase(std::unique(transitions.begin(), transitions.end()), transitions.end());
+  const std::map<int, FillLength> lengthOf(lengths.begin(), lengths.end());
+  Clip working = played;
+  const bool rootMoves = working.motion.hasTranslation(0);
+  std::vector<SmoothedTransition> out;
+  int earliest = 0;       // the end of the last keep-length fill
+  int coveringFill = -1;  // its transition
+  for (std::size_t i = 0; i < transitions.size(); ++i) {
+    const int t = transitions[i];
+    progress.check();
+    progress.report(static_cast<double>(i) / static_cast<double>(transitions.size()),
+                    fmt::format("transition {}", t));
+    SmoothedTransition entry{.transitionIndex = t, .result = std::nullopt, .problem = {}};
+    if (options.mode == SmoothingMode::KeepLength && t < earliest) {
+      entry.problem = fmt::format("inside the fill of frame {}", coveringFill);
+      out.push_back(std::move(entry));
+      continue;
+    }
+    // Accepted fills around t bound the window.
+    int acceptedBefore = 0;
+    int acceptedAfter = std::numeric_limits<int>::max();
+    for (const ProjectFill& f : accepted) {
+      if (f.inserts()) continue;
+      if (f.end <= t) acceptedBefore = std::max(acceptedBefore, f.end);
+      if (f.begin >= t) acceptedAfter = std::min(acceptedAfter, f.begin);
+      if (f.begin < t && t < f.end) {
+        entry.problem = fmt::format("inside the accepted fill of frame {}", f.transitionIndex);
+      }
+    }
+    if (!entry.problem.empty()) {
+      out.push_back(std::move(entry));
+      continue;
+    }
+    TransitionSmoothingJob job;
+    job.model = &model;
+    job.played = &working;
+    job.transitionIndex = t;
+    job.options = options;
+    if (auto it = lengthOf.find(t); it != lengthOf.end()) job.options.length = it->second;
+    job.earliestFrame = std::max(earliest, acceptedBefore);
+    job.latestFrame = acceptedAfter;
+    job.progress = progress;
+    try {
+      TransitionSmoothingResult result = job.run();
+      const ProjectFill& fill = result.fill;
+      if (fill.inserts()) {
+        if (rootMoves) {
+          auto root = working.motion.translations(0);
+          for (int f = t; f < working.motion.frameCount(); ++f) root[f] += fill.shift;
+        }
+      } else {
+        for (int f = fill.begin; f < fill.end; ++f) {
+          working.motion.setPosture(
+              f, Posture{fill.rotations[f - fill.begin], fill.translations[f - fill.begin]});
+        }
+        earliest = fill.end;
+        coveringFill = t;
+      }
+      entry.result = std::move(result);
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& error) {
+      entry.problem = error.what();
+    }
+    out.push_back(std::move(entry));
+  }
+  progress.report(1.0, "done");
+  return out;
 }
 
 }  // namespace chaoreo

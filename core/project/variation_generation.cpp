@@ -33,6 +33,12 @@ VariationSettings toVariationSettings(const VariationParameters& p) {
   s.length = p.length;
   s.scoring.distance.rotationWeight = p.rotationWeight;
   s.scoring.jarringThreshold = p.jarringThreshold;
+  const auto placement = placementFromName(p.placement);
+  if (!placement) {
+    throw std::invalid_argument(
+        fmt::format("unknown placement \"{}\" (travel or absolute)", p.placement));
+  }
+  s.placement = *placement;
   if (auto problem = s.validate()) throw std::invalid_argument(*problem);
   return s;
 }
@@ -51,6 +57,7 @@ VariationParameters toVariationParameters(const VariationSettings& s) {
   p.length = s.length;
   p.rotationWeight = s.scoring.distance.rotationWeight;
   p.jarringThreshold = s.scoring.jarringThreshold;
+  p.placement = std::string(placementName(s.placement));
   return p;
 }
 
@@ -71,19 +78,30 @@ GeneratedVariation generateVariation(const Clip& source, int sourceClip,
 }
 
 Clip playVariation(const Clip& source, const ProjectVariation& variation) {
-  Clip ordered = playOrder(source, variation.order);
-  if (variation.fills.empty()) return ordered;
+  return spliceFills(
+      playOrder(source, variation.order, toVariationSettings(variation.parameters).placement),
+      variation.fills);
+}
+
+Clip spliceFills(const Clip& ordered, const std::vector<ProjectFill>& fills) {
+  if (fills.empty()) return ordered;
   const Skeleton& skeleton = ordered.skeleton;
-  int frames = static_cast<int>(variation.order.size());
-  for (const ProjectFill& fill : variation.fills)
-    frames += fill.frameCount() - (fill.end - fill.begin);
+  const int orderFrames = ordered.motion.frameCount();
+  int frames = orderFrames;
+  for (const ProjectFill& fill : fills) frames += fill.frameCount() - (fill.end - fill.begin);
   Clip played = ordered;
   played.motion = Motion(skeleton, frames, ordered.motion.frameTime());
+  const bool rootMoves = skeleton.jointCount() > 0 && ordered.motion.hasTranslation(0);
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // sum of the shifts of the fills so far
+  const auto copy = [&](int out, int frame) {
+    Posture posture = ordered.motion.posture(skeleton, frame);
+    if (rootMoves) posture.translations[0] += shift;
+    played.motion.setPosture(out, posture);
+  };
   int out = 0;
   int next = 0;  // next output frame of the unfilled order
-  for (const ProjectFill& fill : variation.fills) {
-    for (; next < fill.begin; ++next)
-      played.motion.setPosture(out++, ordered.motion.posture(skeleton, next));
+  for (const ProjectFill& fill : fills) {
+    for (; next < fill.begin; ++next) copy(out++, next);
     for (int f = 0; f < fill.frameCount(); ++f) {
       if (static_cast<int>(fill.rotations[f].size()) != skeleton.jointCount()) {
         throw std::invalid_argument(fmt::format("fill at frame {} has {} joints, the clip {}",
@@ -92,11 +110,10 @@ Clip playVariation(const Clip& source, const ProjectVariation& variation) {
       }
       played.motion.setPosture(out++, Posture{fill.rotations[f], fill.translations[f]});
     }
-    next = fill.end;
+    next = std::max(next, fill.end);
+    shift += fill.shift;
   }
-  for (; next < static_cast<int>(variation.order.size()); ++next) {
-    played.motion.setPosture(out++, ordered.motion.posture(skeleton, next));
-  }
+  for (; next < orderFrames; ++next) copy(out++, next);
   played.motion.makeSignContinuous();
   return played;
 }
@@ -112,8 +129,12 @@ int playedFrameOf(const ProjectVariation& variation, int frame) {
 }
 
 bool overlapsFill(const ProjectVariation& variation, int begin, int end) {
-  return std::any_of(variation.fills.begin(), variation.fills.end(),
-                     [&](const ProjectFill& f) { return begin < f.end && f.begin < end; });
+  // An insert fill (begin == end) occupies its seam's frame, and so does an empty query: a
+  // seam smoothed by insertion is smoothed.
+  end = std::max(end, begin + 1);
+  return std::any_of(variation.fills.begin(), variation.fills.end(), [&](const ProjectFill& f) {
+    return begin < std::max(f.end, f.begin + 1) && f.begin < end;
+  });
 }
 
 int insertFill(ProjectVariation& variation, ProjectFill fill) {

@@ -29,10 +29,17 @@ struct GeneratedVariation {
 GeneratedVariation generateVariation(const Clip& source, int sourceClip,
                                      const VariationParameters& parameters, std::string name);
 
-// The variation as it plays: source frames in `order`, then each fill's frames in place of
-// output frames [begin, end). Throws std::out_of_range if an order entry is not a frame of
-// `source`, std::invalid_argument if a fill's joint count differs from the skeleton's.
+// The variation as it plays: source frames in `order` (placed as parameters.placement says),
+// then each fill's frames in place of output frames [begin, end). Throws std::out_of_range if
+// an order entry is not a frame of `source`, std::invalid_argument if a fill's joint count
+// differs from the skeleton's or the placement is unknown.
 Clip playVariation(const Clip& source, const ProjectVariation& variation);
+
+// `ordered` (one frame per output frame of the unfilled order) with `fills` (sorted, disjoint)
+// spliced in: each fill's frames in place of [begin, end), and every frame after a fill with a
+// floor `shift` moved by it (the root translation of joint 0). playVariation and
+// chaoreo-cli smooth both build their result with it.
+Clip spliceFills(const Clip& ordered, const std::vector<ProjectFill>& fills);
 
 // Output frame `frame` of the unfilled order -> frame of playVariation's clip (fills may change
 // the length). Frames inside a fill map to the fill's first frame.

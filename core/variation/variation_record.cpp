@@ -95,6 +95,7 @@ json variationToJson(const VariationRecord& r) {
       {"mapping", cellMappingName(s.mapping)},
       {"projection", projectionName(s.projection)},
       {"length", static_cast<int>(r.order.size())},
+      {"placement", placementName(s.placement)},
       {"scoring",
        {{"rotation_weight", s.scoring.distance.rotationWeight},
         {"jarring_threshold", s.scoring.jarringThreshold}}},
@@ -145,6 +146,13 @@ VariationRecord variationFromJson(const json& j) {
   if (!projection) throw std::invalid_argument("projection must be xy, xz or yz");
   s.projection = *projection;
   s.length = integer(j, "length", top);
+  // Optional: sidecars written before travel placement existed were played as captured.
+  s.placement = Placement::Absolute;
+  if (j.contains("placement")) {
+    const auto placement = placementFromName(text(j, "placement", top));
+    if (!placement) throw std::invalid_argument("placement must be travel or absolute");
+    s.placement = *placement;
+  }
   const json& scoring = field(j, "scoring", top);
   s.scoring.distance.rotationWeight = number(scoring, "rotation_weight", "scoring");
   s.scoring.jarringThreshold = number(scoring, "jarring_threshold", "scoring");

@@ -174,8 +174,8 @@ void BM_CancelSmoothingModernDance(benchmark::State& state) {
     job.model = &model;
     job.played = &played;
     job.transitionIndex = 120;
-    job.halfWindow = 60;
-    job.search = unboundedSearch();
+    job.options.length = FillLength::frames(120);
+    job.options.search = unboundedSearch();
     job.progress = progress;
     benchmark::DoNotOptimize(job.run());
     return false;

@@ -2,12 +2,17 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/text_file.h"
+#include "core/project/transition_smoothing.h"
+#include "core/project/variation_generation.h"
 #include "core/variation/variation_record.h"
 #include "tests/support/corpus.h"
 #include "tests/support/run_command.h"
@@ -43,14 +48,23 @@ TEST(VaryCli, WritesBvhSidecarAndJson) {
   ASSERT_FALSE(json["transitions"].empty());
   EXPECT_EQ(json["system"]["name"], "rossler");
   EXPECT_EQ(json["system"]["parameters"][0], 0.398);
-  // Each written frame is the source posture named by `order` (BVH keeps 6 decimals).
+  EXPECT_EQ(json["placement"], "travel");
+  // Each written frame is the source posture named by `order` (BVH keeps 6 decimals); under
+  // travel placement its root is turned about the vertical and moved on the floor, its height
+  // and tilt kept.
   for (int frame : {0, 100, 400}) {
     const int from = json["order"][frame].get<int>();
-    for (int j = 0; j < original.skeleton.jointCount(); ++j) {
+    for (int j = 1; j < original.skeleton.jointCount(); ++j) {
       const double dot =
           std::abs(varied.motion.rotation(j, frame).dot(original.motion.rotation(j, from)));
       EXPECT_NEAR(dot, 1.0, 1e-8) << "frame " << frame << " joint " << j;
     }
+    const Eigen::Vector3d up = varied.motion.rotation(0, frame) * Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d capturedUp = original.motion.rotation(0, from) * Eigen::Vector3d::UnitY();
+    EXPECT_NEAR(up.y(), capturedUp.y(), 1e-6) << "frame " << frame;
+    EXPECT_NEAR(varied.motion.translations(0)[frame].y(), original.motion.translations(0)[from].y(),
+                1e-5)
+        << "frame " << frame;
   }
   // The sidecar holds the same document, readable by the library.
   const VariationRecord record = loadVariationRecord(variationSidecarPath(out));
@@ -118,47 +132,166 @@ TEST(VaryCli, BadArgumentsFailClearly) {
   EXPECT_THAT(r.err, HasSubstr(badBvh.string() + ":4:"));
 }
 
+// One model per test process (parallel ctest runs the tests of this file side by side).
+std::filesystem::path danceModel() {
+  static const std::filesystem::path model = [] {
+    const auto path = scratchDir() / ("dance-" + std::to_string(::getpid()) + ".model");
+    const auto dance = testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh");
+    const auto r = runCommand(cli() + " train " + shellQuote(dance.string()) + " -o " +
+                              shellQuote(path.string()));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    return path;
+  }();
+  return model;
+}
+
 TEST(SmoothCli, FillsEveryJarringTransition) {
   const auto dance = testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh");
-  const auto model = scratchDir() / "dance.model";
-  const auto varied = scratchDir() / "to-smooth.bvh";
-  const auto smoothed = scratchDir() / "smoothed.bvh";
-  auto r = runCommand(cli() + " train " + shellQuote(dance.string()) + " -o " +
-                      shellQuote(model.string()));
-  ASSERT_EQ(r.exitCode, 0) << r.err;
-  r = runCommand(cli() + " vary " + shellQuote(dance.string()) + " -o " +
-                 shellQuote(varied.string()) + " --json");
+  const auto model = danceModel();
+  const auto varied = scratchDir() / ("to-smooth-" + std::to_string(::getpid()) + ".bvh");
+  const auto smoothed = scratchDir() / ("smoothed-" + std::to_string(::getpid()) + ".bvh");
+  auto r = runCommand(cli() + " vary " + shellQuote(dance.string()) + " -o " +
+                      shellQuote(varied.string()) + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto variation = nlohmann::json::parse(r.out);
+  EXPECT_EQ(variation["placement"], "travel");
   const int jarring = variation["jarring_count"].get<int>();
   ASSERT_GT(jarring, 0);
+  // Insert mode: every jarring seam gets frames of its own, the clip grows by them.
   r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
-                 shellQuote(model.string()) + " --transitions jarring -o " +
+                 shellQuote(model.string()) + " --transitions jarring --mode insert -o " +
                  shellQuote(smoothed.string()) + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  const auto json = nlohmann::json::parse(r.out);
+  auto json = nlohmann::json::parse(r.out);
   ASSERT_EQ(json["filled"].get<int>(), jarring);
+  EXPECT_EQ(json["mode"], "insert");
   int inserted = 0;
   for (const auto& t : json["transitions"]) {
     EXPECT_TRUE(t["jarring"].get<bool>());
+    EXPECT_EQ(t["mode"], "insert");
     EXPECT_GT(t["frames"].get<int>(), 0) << t.dump();
+    // At least 1/3 s at the clip's 60 fps, unless the search's own length is longer.
+    EXPECT_GE(t["frames"].get<int>(), 20) << t.dump();
+    if (t["method"] == "search") {
+      EXPECT_EQ(t["steps_observed"].get<int>() + t["steps_bridged"].get<int>(),
+                t["frames"].get<int>() + 1)
+          << t.dump();
+    }
     inserted += t["frames"].get<int>();
   }
-  const Clip out = loadBvh(smoothed);
+  Clip out = loadBvh(smoothed);
   EXPECT_EQ(out.motion.frameCount(), static_cast<int>(variation["order"].size()) + inserted);
   EXPECT_EQ(json["frames"].get<int>(), out.motion.frameCount());
-  // Choosing one transition by its index fills just that one; an index that is none is refused.
+
+  // Keep-length (the default): the dance keeps its frame count; a seam inside an earlier
+  // fill's window is smoothed by that fill and says so.
+  r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
+                 shellQuote(model.string()) + " --transitions jarring --fill-seconds 0.5 -o " +
+                 shellQuote(smoothed.string()) + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["mode"], "keep-length");
+  EXPECT_EQ(json["filled"].get<int>() + json["not_filled"].get<int>(), jarring);
+  for (const auto& t : json["transitions"]) {
+    if (t["filled"].get<bool>()) {
+      EXPECT_EQ(t["frames"].get<int>(), 30) << t.dump();  // 0.5 s at 60 fps
+      EXPECT_EQ(t["end"].get<int>() - t["begin"].get<int>(), 30) << t.dump();
+    } else {
+      EXPECT_THAT(t["problem"].get<std::string>(), HasSubstr("inside the fill of frame"));
+    }
+  }
+  out = loadBvh(smoothed);
+  EXPECT_EQ(out.motion.frameCount(), static_cast<int>(variation["order"].size()));
+
+  // Choosing one transition by its index, with a length of its own, fills just that one; an
+  // index that is none, a bad length and a fill over the limit are refused.
   const int first = variation["transitions"][0]["index"].get<int>();
   r = runCommand(cli() + " smooth " + shellQuote(varied.string() + ".variation.json") +
                  " --model " + shellQuote(model.string()) + " --transitions " +
-                 std::to_string(first) + " -o " + shellQuote(smoothed.string()) + " --json");
+                 std::to_string(first) + ":7 -o " + shellQuote(smoothed.string()) + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_EQ(nlohmann::json::parse(r.out)["filled"], 1);
+  json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["filled"], 1);
+  EXPECT_EQ(json["transitions"][0]["frames"], 7);
   r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
                  shellQuote(model.string()) + " --transitions 0 -o " +
                  shellQuote(smoothed.string()));
   EXPECT_NE(r.exitCode, 0);
   EXPECT_THAT(r.err, HasSubstr("no abrupt transition at frame 0"));
+  r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
+                 shellQuote(model.string()) + " --transitions " + std::to_string(first) +
+                 ":-3 -o " + shellQuote(smoothed.string()));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_THAT(r.err, HasSubstr("is not a fill length"));
+  r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
+                 shellQuote(model.string()) + " --frames 100000 -o " +
+                 shellQuote(smoothed.string()));
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_THAT(r.err, HasSubstr("over the limit of 2400 frames"));
+}
+
+// The editor's Smooth and chaoreo-cli smooth are one path: for the same transition and mode the
+// CLI's BVH holds the frames the editor's project variation plays after accepting the fill.
+TEST(SmoothCli, GivesTheEditorsFramesForTheSameTransitionAndMode) {
+  const auto dance = testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh");
+  const auto model = danceModel();
+  const auto varied = scratchDir() / ("same-" + std::to_string(::getpid()) + ".bvh");
+  const auto smoothed = scratchDir() / ("same-smoothed-" + std::to_string(::getpid()) + ".bvh");
+  auto r = runCommand(cli() + " vary " + shellQuote(dance.string()) + " -o " +
+                      shellQuote(varied.string()));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const VariationRecord record = loadVariationRecord(variationSidecarPath(varied));
+  const auto jarring = std::find_if(record.transitions.begin(), record.transitions.end(),
+                                    [](const AbruptTransition& t) { return t.jarring; });
+  ASSERT_NE(jarring, record.transitions.end());
+  const int index = jarring->index;
+  const GrammarModel grammar = loadGrammarModel(model);
+  const Clip source = loadBvh(record.sourcePath);
+
+  for (const SmoothingMode mode : {SmoothingMode::KeepLength, SmoothingMode::Insert}) {
+    const std::string modeName(smoothingModeName(mode));
+    r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
+                   shellQuote(model.string()) + " --transitions " + std::to_string(index) +
+                   " --mode " + modeName + " --time-ms 0 --max-expansions 20000 -o " +
+                   shellQuote(smoothed.string()));
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const Clip fromCli = loadBvh(smoothed);
+
+    // What the editor does (ui/workflow/workflow_controller.cpp): the project variation played,
+    // smoothTransitions on it, the fill accepted with insertFill, the variation played again.
+    ProjectVariation v;
+    v.order = record.order;
+    v.parameters = toVariationParameters(record.settings);
+    const Clip played = playVariation(source, v);
+    SmoothingOptions options;
+    options.mode = mode;
+    options.carryFloor = v.parameters.placement == "travel";
+    options.rootStepLimit = largestRootStep(source.motion);
+    options.search.timeLimitMs = 0;
+    options.search.maxExpansions = 20000;
+    auto results = smoothTransitions(grammar, played, {index}, options, {}, {}, v.fills);
+    ASSERT_EQ(results.size(), 1u);
+    ASSERT_TRUE(results[0].result.has_value()) << results[0].problem;
+    insertFill(v, results[0].result->fill);
+    const Clip fromEditor = playVariation(source, v);
+
+    ASSERT_EQ(fromCli.motion.frameCount(), fromEditor.motion.frameCount()) << modeName;
+    double worstAngle = 0.0;
+    double worstTranslation = 0.0;
+    for (int f = 0; f < fromEditor.motion.frameCount(); ++f) {
+      for (int j = 0; j < source.skeleton.jointCount(); ++j) {
+        worstAngle = std::max(worstAngle, fromCli.motion.rotation(j, f).angularDistance(
+                                              fromEditor.motion.rotation(j, f)));
+      }
+      worstTranslation = std::max(worstTranslation, (fromCli.motion.translations(0)[f] -
+                                                     fromEditor.motion.translations(0)[f])
+                                                        .cwiseAbs()
+                                                        .maxCoeff());
+    }
+    // The BVH keeps 6 decimals: the same frames, up to that rounding.
+    EXPECT_LT(worstAngle, 1e-5) << modeName;
+    EXPECT_LT(worstTranslation, 1e-5) << modeName;
+  }
 }
 
 }  // namespace

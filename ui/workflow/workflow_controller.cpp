@@ -354,37 +354,26 @@ bool WorkflowController::startSmoothing() {
   auto outcome = std::make_shared<Outcome>();
   std::shared_ptr<const GrammarModel> model = session_.sharedModel();
   std::shared_ptr<const Clip> played = session_.playedVariation(active);
+  // The same core path as chaoreo-cli smooth, with its defaults (keep the length, the natural
+  // fill length but at least 1/3 s).
+  SmoothingOptions options;
+  options.carryFloor = variation.parameters.placement == "travel";
+  if (const auto source = session_.sourceClip(variation.sourceClip)) {
+    options.rootStepLimit = largestRootStep(source->motion);
+  }
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Smoothing %n transition(s)", nullptr, static_cast<int>(transitions.size())),
-      [model, played, transitions, outcome](const Progress& progress) {
-        for (std::size_t i = 0; i < transitions.size(); ++i) {
-          progress.check();
-          progress.report(static_cast<double>(i) / transitions.size(),
-                          "transition " + std::to_string(transitions[i]));
-          TransitionSmoothingJob job;
-          job.model = model.get();
-          job.played = played.get();
-          job.transitionIndex = transitions[i];
-          job.progress.cancelRequested = progress.cancelRequested;
-          try {
-            ProjectFill fill = job.run().fill;
-            // Neighbouring seams can share frames: the first fill keeps them.
-            const bool overlaps = std::any_of(
-                outcome->fills.begin(), outcome->fills.end(),
-                [&](const ProjectFill& f) { return fill.begin < f.end && f.begin < fill.end; });
-            if (overlaps) {
-              outcome->failures << tr("frame %1: overlaps the fill before it").arg(transitions[i]);
-            } else {
-              outcome->fills.push_back(std::move(fill));
-            }
-          } catch (const Cancelled&) {
-            throw;
-          } catch (const std::exception& error) {
+      [model, played, transitions, options, accepted = variation.fills,
+       outcome](const Progress& progress) {
+        for (SmoothedTransition& s :
+             smoothTransitions(*model, *played, transitions, options, {}, progress, accepted)) {
+          if (s.result) {
+            outcome->fills.push_back(std::move(s.result->fill));
+          } else {
             outcome->failures
-                << tr("frame %1: %2").arg(transitions[i]).arg(QString::fromUtf8(error.what()));
+                << tr("frame %1: %2").arg(s.transitionIndex).arg(QString::fromStdString(s.problem));
           }
         }
-        progress.report(1.0, "done");
       });
   connect(task_.get(), &BackgroundTask::finished, this,
           [this, outcome, active](bool cancelled, const QString& error) {

@@ -119,10 +119,10 @@ TEST(Variation, TransitionsSitExactlyWhereTheOrderJumps) {
   }
 }
 
-TEST(Variation, PlayOrderCopiesTheChosenFrames) {
+TEST(Variation, PlayOrderCopiesTheChosenFramesWithAbsolutePlacement) {
   const Clip clip = loadBvh(testing::corpusFile("cmu-modern-dance-iclone/005_11.bvh"));
   const std::vector<int> order = {5, 6, 7, 200, 201, 3};
-  const Clip out = playOrder(clip, order);
+  const Clip out = playOrder(clip, order, Placement::Absolute);
   ASSERT_EQ(out.motion.frameCount(), 6);
   EXPECT_EQ(out.motion.frameTime(), clip.motion.frameTime());
   for (int i = 0; i < 6; ++i) {

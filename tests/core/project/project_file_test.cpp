@@ -167,6 +167,41 @@ TEST_F(ProjectFileTest, MistypedOrMissingFieldsAreNamed) {
   }
 }
 
+TEST_F(ProjectFileTest, ProjectsWrittenBeforePlacementAndFillDetailsLoadAsBefore) {
+  Project p = sampleProject(folder_ / "clips");
+  p.variations[0].fills[0].method = "interpolation";
+  p.variations[0].fills[0].observedSteps = 5;
+  p.variations[0].fills[0].bridgedSteps = 2;
+  p.variations[0].fills[0].shift = Eigen::Vector3d(0.25, 0.0, -1.5);
+  saveProject(folder_ / "new.chaoreo", p);
+  const Project reread = loadProject(folder_ / "new.chaoreo");
+  EXPECT_EQ(reread.variations[0].parameters.placement, "travel");
+  EXPECT_EQ(reread.variations[0].fills[0].method, "interpolation");
+  EXPECT_EQ(reread.variations[0].fills[0].bridgedSteps, 2);
+  EXPECT_EQ(reread.variations[0].fills[0].shift, p.variations[0].fills[0].shift);
+
+  // The same document as an older version wrote it: no placement, mode, shift or step counts.
+  nlohmann::json doc = projectToJson(p, folder_);
+  doc["variations"][0]["parameters"].erase("placement");
+  nlohmann::json& fill = doc["variations"][0]["fills"][0];
+  fill.erase("mode");
+  fill.erase("shift");
+  for (const char* key : {"method", "observedSteps", "bridgedSteps"}) fill["search"].erase(key);
+  writeFileAtomically(folder_ / "old.chaoreo", doc.dump(1));
+  const Project old = loadProject(folder_ / "old.chaoreo");
+  // Its variations were played with every root as captured, and its fills were made so.
+  EXPECT_EQ(old.variations[0].parameters.placement, "absolute");
+  EXPECT_EQ(old.variations[0].fills[0].method, "search");
+  EXPECT_EQ(old.variations[0].fills[0].bridgedSteps, 0);
+  EXPECT_TRUE(old.variations[0].fills[0].shift.isZero());
+
+  // A mode that contradicts the frames is named.
+  fill["mode"] = "insert";
+  writeFileAtomically(folder_ / "bad.chaoreo", doc.dump(1));
+  EXPECT_THAT(problemOfLoading(folder_ / "bad.chaoreo"),
+              HasSubstr("does not match frames [18, 23)"));
+}
+
 TEST_F(ProjectFileTest, InvalidProjectIsNotSavedAndTheOldFileIsKept) {
   const fs::path file = folder_ / "keep.chaoreo";
   saveProject(file, sampleProject(folder_ / "clips", 1));

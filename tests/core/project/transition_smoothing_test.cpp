@@ -34,7 +34,8 @@ TEST(TransitionSmoothingTest, FillReplacesTheWindowAndEndsMatchTheNeighbours) {
   TransitionSmoothingJob job;
   job.model = &model;
   job.played = &played;
-  job.search.timeLimitMs = 300;  // keeps the test quick; a failure still returns a fill
+  job.options.search.timeLimitMs = 300;  // keeps the test quick; a failure still returns a fill
+  job.options.length = FillLength::frames(12);
   // The first seam away from both ends that the grammar can bridge.
   std::optional<TransitionSmoothingResult> found;
   ProjectTransition seam;
@@ -50,7 +51,7 @@ TEST(TransitionSmoothingTest, FillReplacesTheWindowAndEndsMatchTheNeighbours) {
       break;
     }
     EXPECT_FALSE(r.search.reason.empty());               // a failure always says why
-    EXPECT_EQ(r.fill.frameCount(), 2 * job.halfWindow);  // and still gives the best partial fill
+    EXPECT_EQ(r.fill.frameCount(), 12);                  // and still gives the best partial fill
   }
   ASSERT_TRUE(found.has_value()) << "none of " << tried << " seams was bridged";
   const TransitionSmoothingResult& result = *found;
@@ -60,7 +61,10 @@ TEST(TransitionSmoothingTest, FillReplacesTheWindowAndEndsMatchTheNeighbours) {
   EXPECT_LE(fill.begin, seam.index - 1);
   EXPECT_GE(fill.end, seam.index + 1);
   EXPECT_GT(fill.expansions, 0);
-  EXPECT_EQ(fill.end - fill.begin, 2 * job.halfWindow);
+  EXPECT_EQ(fill.end - fill.begin, 12);
+  EXPECT_EQ(fill.begin, seam.index - 6);  // half before the seam, half after
+  EXPECT_EQ(fill.method, "search");
+  EXPECT_EQ(fill.observedSteps + fill.bridgedSteps, 13);  // exactly the fill's frames + 1 steps
   // The fill changes the seam's frame: summed over joints, its rotations move.
   double moved = 0;
   const auto& seamFrame = fill.rotations[static_cast<std::size_t>(seam.index - fill.begin)];

@@ -29,7 +29,10 @@ TEST(VariationGenerationTest, ParametersConvertBothWays) {
   p.mapping = "dabby";
   p.projection = "yz";
   p.length = 77;
+  p.placement = "absolute";
   EXPECT_EQ(toVariationParameters(toVariationSettings(p)), p);
+  EXPECT_EQ(toVariationSettings(p).placement, Placement::Absolute);
+  EXPECT_EQ(toVariationSettings(VariationParameters{}).placement, Placement::Travel);
 }
 
 TEST(VariationGenerationTest, BadNamesAreRefused) {
@@ -38,6 +41,9 @@ TEST(VariationGenerationTest, BadNamesAreRefused) {
   EXPECT_THROW(toVariationSettings(p), std::invalid_argument);
   p = VariationParameters();
   p.mapping = "closest";
+  EXPECT_THROW(toVariationSettings(p), std::invalid_argument);
+  p = VariationParameters();
+  p.placement = "teleport";
   EXPECT_THROW(toVariationSettings(p), std::invalid_argument);
   p = VariationParameters();
   p.stride = 0;
@@ -85,6 +91,51 @@ TEST(VariationGenerationTest, FillsAreSplicedIntoThePlayedClip) {
   EXPECT_EQ(playedFrameOf(v, 12), 13);
   EXPECT_TRUE(overlapsFill(v, 11, 14));
   EXPECT_FALSE(overlapsFill(v, 12, 14));
+}
+
+TEST(VariationGenerationTest, InsertFillsGoBetweenTheSeamFramesAndShiftWhatFollows) {
+  ProjectVariation v = generateVariation(danceClip(), 0, someParameters(), "v").variation;
+  const Clip plain = playVariation(danceClip(), v);
+  ProjectFill fill;
+  fill.begin = 30;
+  fill.end = 30;  // inserts before frame 30
+  const Posture marker = danceClip().motion.posture(danceClip().skeleton, 100);
+  for (int f = 0; f < 4; ++f) {
+    fill.rotations.push_back(marker.rotations);
+    fill.translations.push_back(marker.translations);
+  }
+  fill.shift = Eigen::Vector3d(5.0, 0.0, -2.0);
+  insertFill(v, fill);
+  EXPECT_TRUE(overlapsFill(v, 30, 30));  // the seam is smoothed
+  EXPECT_TRUE(overlapsFill(v, 30, 31));
+  EXPECT_FALSE(overlapsFill(v, 31, 33));
+  const Clip filled = playVariation(danceClip(), v);
+  ASSERT_EQ(filled.motion.frameCount(), plain.motion.frameCount() + 4);
+  const auto before = plain.motion.translations(0);
+  const auto after = filled.motion.translations(0);
+  EXPECT_EQ(after[29], before[29]);
+  EXPECT_EQ(after[31], marker.translations[0]);
+  EXPECT_TRUE(after[34].isApprox(before[30] + fill.shift));  // every later frame moves on
+  EXPECT_TRUE(after[filled.motion.frameCount() - 1].isApprox(before[plain.motion.frameCount() - 1] +
+                                                             fill.shift));
+  EXPECT_EQ(playedFrameOf(v, 30), 34);
+}
+
+TEST(VariationGenerationTest, PlacementDecidesWhereRunsStand) {
+  VariationParameters p = someParameters();
+  const ProjectVariation travel = generateVariation(danceClip(), 0, p, "t").variation;
+  p.placement = "absolute";
+  const ProjectVariation absolute = generateVariation(danceClip(), 0, p, "a").variation;
+  ASSERT_EQ(travel.order, absolute.order);  // placement does not change the order
+  const Clip t = playVariation(danceClip(), travel);
+  const Clip a = playVariation(danceClip(), absolute);
+  EXPECT_EQ(a.motion.translations(0)[50], danceClip().motion.translations(0)[absolute.order[50]]);
+  const auto cut = std::find_if(travel.transitions.begin(), travel.transitions.end(),
+                                [](const ProjectTransition& c) { return c.to != c.from; });
+  ASSERT_NE(cut, travel.transitions.end());
+  const int firstCut = cut->index;
+  EXPECT_EQ(t.motion.translations(0)[firstCut - 1], a.motion.translations(0)[firstCut - 1]);
+  EXPECT_FALSE(t.motion.translations(0)[firstCut].isApprox(a.motion.translations(0)[firstCut]));
 }
 
 }  // namespace
