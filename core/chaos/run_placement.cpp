@@ -54,12 +54,11 @@ std::vector<FloorTransform> runPlacements(std::span<const Eigen::Quaterniond> ro
   for (std::size_t i = 1; i < order.size(); ++i) {
     const int previous = order[i - 1];
     const int next = order[i];
-    if (next != previous + 1) {
+    // A hold (the same frame again) stands on the spot: the placement stays as it is.
+    if (next != previous + 1 && next != previous) {
       // Where the source would have stood one frame after `previous`, in its own coordinates.
       FloorTransform target;
-      if (next == previous) {
-        target = frameOf(previous);  // a hold: the dancer stays on the spot
-      } else if (previous + 1 < frames) {
+      if (previous + 1 < frames) {
         target = frameOf(previous + 1);
       } else if (previous >= 1) {
         // The clip's last frame: repeat its last step, F_p F_{p-1}^-1 F_p.

@@ -2,14 +2,13 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
-
-#include <unistd.h>
 
 #include "tests/support/corpus.h"
 #include "tests/support/run_command.h"
@@ -21,7 +20,9 @@ using ::testing::HasSubstr;
 using testing::runCommand;
 using testing::shellQuote;
 
-std::string cli() { return shellQuote(CHAOREO_CLI); }
+std::string cli() {
+  return shellQuote(CHAOREO_CLI);
+}
 
 class InterpolateCli : public ::testing::Test {
  protected:
@@ -99,15 +100,29 @@ TEST(EvalInbetweenCli, PrintsAllThreeMethodsPerLength) {
   for (const auto& row : rows) {
     byKey[std::make_pair(row["method"].get<std::string>(), row["length"].get<int>())] = row;
     EXPECT_GT(row["windows"].get<int>(), 0);
-    for (const char* metric : {"l2q", "l2p", "npss"}) {
+    for (const char* metric : {"l2q", "l2p", "npss", "foot_skate", "seam_velocity_jump", "jerk",
+                               "nearest_training_deg"}) {
       EXPECT_TRUE(std::isfinite(row[metric].get<double>())) << metric;
       EXPECT_GE(row[metric].get<double>(), 0.0) << metric;
+    }
+    for (const char* metric :
+         {"foot_skate", "seam_velocity_jump", "jerk", "nearest_training_deg"}) {
+      ASSERT_TRUE(row["truth"].contains(metric)) << metric;
+      EXPECT_TRUE(std::isfinite(row["truth"][metric].get<double>())) << metric;
     }
   }
   ASSERT_EQ(byKey.size(), 6u);
   // On real motion, standing still is worse than interpolating, and worse for longer gaps.
   EXPECT_GT(l2q("zero-velocity", 15), l2q("interpolation", 15));
   EXPECT_GT(l2q("zero-velocity", 15), l2q("zero-velocity", 5));
+  // What a dancer sees: a frozen body has planted feet that never slide, and jolts at both
+  // seams more than a blend does.
+  const auto metric = [&](const char* method, int length, const char* name) {
+    return byKey[std::make_pair(std::string(method), length)][name].get<double>();
+  };
+  EXPECT_EQ(metric("zero-velocity", 15, "foot_skate"), 0.0);
+  EXPECT_GT(metric("zero-velocity", 15, "seam_velocity_jump"),
+            metric("interpolation", 15, "seam_velocity_jump"));
   const auto& interpolation = byKey[std::make_pair(std::string("interpolation"), 5)];
   EXPECT_EQ(interpolation["complete"], interpolation["windows"]);
 }
