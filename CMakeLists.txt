@@ -33,6 +33,8 @@ if(CHAOREO_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(${PROJECT_SOURCE_DIR}/cmake/ChaoreoBuildSpeed.cmake)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(FastFloat REQUIRED)
 find_package(nanoflann REQUIRED)

@@ -9,3 +9,4 @@ target_link_libraries(chaoreo_core
   PRIVATE chaoreo_warnings FastFloat::fast_float nanoflann::nanoflann assimp::assimp)
 target_compile_definitions(chaoreo_core PUBLIC CHAOREO_VERSION="${PROJECT_VERSION}")
 set_target_properties(chaoreo_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+chaoreo_precompile(chaoreo_core ${chaoreo_pch_core})

@@ -12,3 +12,4 @@ set(icon_dir ${PROJECT_SOURCE_DIR}/resources/icons)
 file(GLOB chaoreo_icon_files CONFIGURE_DEPENDS ${icon_dir}/*.svg)
 qt_add_resources(chaoreo_ui "chaoreo_icons" PREFIX "/icons" BASE ${icon_dir}
                  FILES ${chaoreo_icon_files})
+chaoreo_precompile(chaoreo_ui ${chaoreo_pch_core} <QtWidgets> <QUndoCommand>)
