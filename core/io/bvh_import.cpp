@@ -46,6 +46,32 @@ Eigen::Vector3d positionChannels(const JointColumns& c, const double* row,
   return p;
 }
 
+// The joint's rotation at one frame: the product of its Euler channels in file order. Each
+// factor has one non-zero vector component, so the product is written out for that axis;
+// the terms it leaves out are exact zeros, so the result equals the full Hamilton product.
+// A zero angle (common: fingers, toes, unused channels) is the identity factor, skipped.
+Eigen::Quaterniond rotationFromChannels(const JointColumns& c, const double* row) {
+  constexpr double kHalfDegToRad = M_PI / 360.0;
+  double w = 1.0, v[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < c.rotationCount; ++k) {
+    const double angle = row[c.rotationColumns[k]];
+    if (angle == 0.0) continue;
+    const double half = angle * kHalfDegToRad;
+    const double s = std::sin(half), co = std::cos(half);
+    // (w, v) * (co, s e_a) = (w co - s v_a, co v + s w e_a + s (v x e_a)).
+    const int a = c.rotationAxes[k], b = (a + 1) % 3, d = (a + 2) % 3;
+    const double wa = w * co - s * v[a];
+    const double va = v[a] * co + s * w;
+    const double vb = v[b] * co + s * v[d];
+    const double vd = v[d] * co - s * v[b];
+    w = wa;
+    v[a] = va;
+    v[b] = vb;
+    v[d] = vd;
+  }
+  return Eigen::Quaterniond(w, v[0], v[1], v[2]);
+}
+
 }  // namespace
 
 PositionConventionGuess detectPositionConvention(const BvhDocument& doc) {
@@ -74,7 +100,8 @@ PositionConventionGuess detectPositionConvention(const BvhDocument& doc) {
   PositionConventionGuess guess;
   if (replaceVotes + additiveVotes == 0) {
     guess.conventionsAgree = true;
-    guess.reason = "every joint with position channels has a zero OFFSET, so both conventions agree";
+    guess.reason =
+        "every joint with position channels has a zero OFFSET, so both conventions agree";
   } else if (replaceVotes > additiveVotes) {
     guess.convention = PositionConvention::Replace;
     guess.reason = fmt::format(
@@ -101,33 +128,30 @@ Clip clipFromBvh(const BvhDocument& doc, const BvhImportOptions& options) {
   Motion& motion = clip.motion;
   const auto columns = columnsOf(skeleton);
   const std::size_t stride = static_cast<std::size_t>(skeleton.channelCount());
-  constexpr double kHalfDegToRad = M_PI / 360.0;
+  const int joints = skeleton.jointCount();
 
-  for (int j = 0; j < skeleton.jointCount(); ++j) {
-    const JointColumns& c = columns[j];
-    auto rotations = motion.rotations(j);
-    const double* row = doc.values.data();
-    Eigen::Quaterniond previous = Eigen::Quaterniond::Identity();
-    for (int f = 0; f < doc.frameCount; ++f, row += stride) {
-      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
-      for (int k = 0; k < c.rotationCount; ++k) {
-        const double half = row[c.rotationColumns[k]] * kHalfDegToRad;
-        Eigen::Quaterniond r(std::cos(half), 0, 0, 0);
-        r.coeffs()[c.rotationAxes[k]] = std::sin(half);
-        q = q * r;
-      }
-      if (f > 0 && previous.dot(q) < 0.0) q.coeffs() = -q.coeffs();
-      rotations[f] = q;
-      previous = q;
-    }
+  // Frame by frame, so each row of values is read once while it is in cache (joint by joint
+  // walked the 3 MB of values once per joint); each joint's track is written sequentially.
+  std::vector<Eigen::Quaterniond*> rotationTracks(joints);
+  std::vector<Eigen::Vector3d*> translationTracks(joints, nullptr);
+  std::vector<Eigen::Vector3d> offsets(joints, Eigen::Vector3d::Zero());
+  for (int j = 0; j < joints; ++j) {
+    rotationTracks[j] = motion.rotations(j).data();
     if (motion.hasTranslation(j)) {
+      translationTracks[j] = motion.translations(j).data();
       // Replace: axes without a channel are 0, as in Blender's importer (bvh_loc - rest_head).
-      const Eigen::Vector3d offset = skeleton.joints[j].offset;
-      auto translations = motion.translations(j);
-      row = doc.values.data();
-      for (int f = 0; f < doc.frameCount; ++f, row += stride) {
-        translations[f] = additive ? Eigen::Vector3d(offset + positionChannels(c, row, Eigen::Vector3d::Zero()))
-                                   : positionChannels(c, row, Eigen::Vector3d::Zero());
+      if (additive) offsets[j] = skeleton.joints[j].offset;
+    }
+  }
+  const double* row = doc.values.data();
+  for (int f = 0; f < doc.frameCount; ++f, row += stride) {
+    for (int j = 0; j < joints; ++j) {
+      const JointColumns& c = columns[j];
+      Eigen::Quaterniond* track = rotationTracks[j];
+      const Eigen::Quaterniond q = rotationFromChannels(c, row);
+      track[f] = (f > 0 && track[f - 1].dot(q) < 0.0) ? Eigen::Quaterniond(-q.coeffs()) : q;
+      if (translationTracks[j]) {
+        translationTracks[j][f] = offsets[j] + positionChannels(c, row, Eigen::Vector3d::Zero());
       }
     }
   }

@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "core/io/file_error.h"
@@ -15,7 +17,58 @@ namespace chaoreo {
 
 namespace {
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+constexpr bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// isBlank as a table, for the motion rows' inner loop.
+constexpr std::array<bool, 256> kBlankTable = [] {
+  std::array<bool, 256> table{};
+  for (int c = 0; c < 256; ++c) table[c] = isBlank(static_cast<char>(c));
+  return table;
+}();
+bool isBlankFast(char c) {
+  return kBlankTable[static_cast<unsigned char>(c)];
+}
+
+// 10^k, exact in a double for k <= 22.
+constexpr double kExactPowersOfTen[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// The motion rows' common case, plain decimals like "-17.8049" or "0" (fast_float spent ~200
+// instructions on each): with at most 15 digits, digits / 10^decimals is one correctly
+// rounded division of two exact doubles (Clinger's fast path), so the value equals
+// fast_float's bit for bit.
+// Returns the end of the number, or nullptr to hand anything else (exponents, long digit
+// strings, inf, nan, junk) to fast_float.
+const char* parsePlainDecimal(const char* p, const char* end, double& value) {
+  const bool negative = p != end && *p == '-';
+  if (negative || (p != end && *p == '+')) ++p;
+  std::uint64_t digits = 0;
+  const char* const start = p;
+  while (p != end && static_cast<unsigned>(*p - '0') < 10) {
+    digits = digits * 10 + static_cast<unsigned>(*p - '0');
+    ++p;
+  }
+  const char* const integerEnd = p;
+  int decimals = 0;
+  if (p != end && *p == '.') {
+    const char* const fractionStart = ++p;
+    while (p != end && static_cast<unsigned>(*p - '0') < 10) {
+      digits = digits * 10 + static_cast<unsigned>(*p - '0');
+      ++p;
+    }
+    decimals = static_cast<int>(p - fractionStart);
+  }
+  // At most 15 digits in all (leading zeros included) keeps digits below 10^15 < 2^53.
+  const std::ptrdiff_t digitCount = (integerEnd - start) + decimals;
+  if (digitCount == 0 || digitCount > 15) return nullptr;
+  if (p != end && (*p == 'e' || *p == 'E')) return nullptr;
+  const double magnitude = static_cast<double>(digits) / kExactPowersOfTen[decimals];
+  value = negative ? -magnitude : magnitude;
+  return p;
+}
 
 // A cursor over the text that knows its line number.
 class Lexer {
@@ -29,7 +82,10 @@ class Lexer {
   }
 
   int line() const { return line_; }
-  bool atEnd() { skipSpace(); return p_ == end_; }
+  bool atEnd() {
+    skipSpace();
+    return p_ == end_;
+  }
 
   // Next whitespace-separated token, or empty at end of input.
   std::string_view token() {
@@ -60,8 +116,9 @@ class Lexer {
 
   void expect(std::string_view word) {
     const std::string_view t = token();
-    if (t != word) fail(t.empty() ? fmt::format("expected '{}', found end of file", word)
-                                  : fmt::format("expected '{}', found '{}'", word, printable(t)));
+    if (t != word)
+      fail(t.empty() ? fmt::format("expected '{}', found end of file", word)
+                     : fmt::format("expected '{}', found '{}'", word, printable(t)));
   }
 
   double number(std::string_view what) {
@@ -104,8 +161,10 @@ class Lexer {
  private:
   void skipSpace() {
     while (p_ != end_) {
-      if (*p_ == '\n') ++line_;
-      else if (!isBlank(*p_)) break;
+      if (*p_ == '\n')
+        ++line_;
+      else if (!isBlank(*p_))
+        break;
       ++p_;
     }
   }
@@ -197,7 +256,8 @@ void parseJointTree(Lexer& lex, Skeleton& skeleton, int parentOfFirst) {
       lex.failAt(line, fmt::format("end of file inside joint '{}' (missing '}}')",
                                    skeleton.joints[current].name));
     } else if (t == "MOTION" || t == "ROOT") {
-      lex.fail(fmt::format("'{}' inside joint '{}' (missing '}}')", t, skeleton.joints[current].name));
+      lex.fail(
+          fmt::format("'{}' inside joint '{}' (missing '}}')", t, skeleton.joints[current].name));
     } else {
       lex.fail(fmt::format("unexpected '{}' in joint '{}'", Lexer::printable(t),
                            skeleton.joints[current].name));
@@ -209,9 +269,11 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
   const int channels = doc.skeleton.channelCount();
   // Never trust the header's count for an allocation: a row needs at least 2 bytes per value.
   const std::size_t bytesLeft = static_cast<std::size_t>(lex.end() - lex.cursor());
-  const std::size_t plausibleRows = channels > 0 ? bytesLeft / (2 * static_cast<std::size_t>(channels)) + 1 : 0;
-  doc.values.reserve(std::min<std::size_t>(static_cast<std::size_t>(doc.frameCount), plausibleRows) *
-                     static_cast<std::size_t>(channels));
+  const std::size_t plausibleRows =
+      channels > 0 ? bytesLeft / (2 * static_cast<std::size_t>(channels)) + 1 : 0;
+  doc.values.reserve(
+      std::min<std::size_t>(static_cast<std::size_t>(doc.frameCount), plausibleRows) *
+      static_cast<std::size_t>(channels));
 
   const char*& p = lex.cursor();
   const char* const end = lex.end();
@@ -231,13 +293,18 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
     const int line = lex.line();
     int found = 0;
     while (true) {
-      while (p != end && isBlank(*p)) ++p;
+      while (p != end && isBlankFast(*p)) ++p;
       if (p == end || *p == '\n') break;
       double v;
-      const char* first = (*p == '+') ? p + 1 : p;
-      const auto r = fast_float::from_chars(first, end, v);
-      if (r.ec != std::errc() || (r.ptr != end && !isBlank(*r.ptr) && *r.ptr != '\n') ||
-          !std::isfinite(v)) {
+      const char* next = parsePlainDecimal(p, end, v);
+      bool ok = next != nullptr;
+      if (!ok) {
+        const char* first = (*p == '+') ? p + 1 : p;
+        const auto r = fast_float::from_chars(first, end, v);
+        ok = r.ec == std::errc() && std::isfinite(v);
+        next = r.ptr;
+      }
+      if (!ok || (next != end && !isBlankFast(*next) && *next != '\n')) {
         const char* stop = p;
         while (stop != end && !isBlank(*stop) && *stop != '\n') ++stop;
         throw FileError(std::string(source), line,
@@ -245,19 +312,19 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
                                     Lexer::printable({p, static_cast<std::size_t>(stop - p)})));
       }
       if (found == channels) {
-        throw FileError(std::string(source), line,
-                        fmt::format("motion row has more than the {} values the hierarchy declares",
-                                    channels));
+        throw FileError(
+            std::string(source), line,
+            fmt::format("motion row has more than the {} values the hierarchy declares", channels));
       }
       doc.values.push_back(v);
       ++found;
-      p = r.ptr;
+      p = next;
     }
     if (found == 0) continue;  // blank line (typically at the end)
     if (found != channels) {
-      throw FileError(std::string(source), line,
-                      fmt::format("motion row has {} values, the hierarchy declares {}", found,
-                                  channels));
+      throw FileError(
+          std::string(source), line,
+          fmt::format("motion row has {} values, the hierarchy declares {}", found, channels));
     }
     if (++rows > maxRows) {
       throw FileError(std::string(source), line,
@@ -266,9 +333,10 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
     }
   }
   if (rows != doc.frameCount) {
-    doc.warnings.push_back(fmt::format("{}: header says Frames: {} but the file holds {} motion rows; "
-                                       "all {} rows were loaded",
-                                       source, doc.frameCount, rows, rows));
+    doc.warnings.push_back(
+        fmt::format("{}: header says Frames: {} but the file holds {} motion rows; "
+                    "all {} rows were loaded",
+                    source, doc.frameCount, rows, rows));
     doc.frameCount = rows;
   }
 }
@@ -315,8 +383,8 @@ BvhDocument parseBvh(std::string_view text, std::string_view source) {
   lex.expect("Time:");
   doc.frameTime = lex.number("Frame Time");
   if (doc.frameTime <= 0.0) {
-    doc.warnings.push_back(fmt::format("{}:{}: Frame Time {} is not positive; using 1/30 s",
-                                       source, lex.line(), doc.frameTime));
+    doc.warnings.push_back(fmt::format("{}:{}: Frame Time {} is not positive; using 1/30 s", source,
+                                       lex.line(), doc.frameTime));
     doc.frameTime = 1.0 / 30.0;
   }
   parseMotionRows(lex, doc, source);
