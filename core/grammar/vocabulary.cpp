@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <nanoflann.hpp>
@@ -86,7 +87,11 @@ const std::string& Vocabulary::label(int index) const {
   return labels_.empty() ? kNoLabel : labels_[index];
 }
 
-Snap Vocabulary::snap(const Eigen::Quaterniond& q) const {
+int Vocabulary::nearest(const Eigen::Quaterniond& q) const {
+  return nearest(q, -1);
+}
+
+int Vocabulary::nearest(const Eigen::Quaterniond& q, int hint) const {
   if (!index_) throw std::logic_error("snap on an empty vocabulary");
   // The states are canonical (w >= 0) but q may be either sign, so the nearest of {q, -q}
   // over the canonical set is the sign-invariant nearest. One result set for both queries:
@@ -97,9 +102,24 @@ Snap Vocabulary::snap(const Eigen::Quaterniond& q) const {
   result.init(&best, &bestSquared);
   const std::array<double, 4> plus{q.w(), q.x(), q.y(), q.z()};
   const std::array<double, 4> minus{-q.w(), -q.x(), -q.y(), -q.z()};
+  if (hint >= 0 && hint < size()) {
+    // The hint's squared distance summed as the tree's L2 adaptor sums it (w, x, y, z), so a
+    // state is taken over the hint exactly when the tree finds it strictly closer.
+    const std::array<double, 4>& s = index_->points.xyzw[static_cast<std::size_t>(hint)];
+    double toPlus = 0, toMinus = 0;
+    for (int d = 0; d < 4; ++d) {
+      toPlus += (plus[d] - s[d]) * (plus[d] - s[d]);
+      toMinus += (minus[d] - s[d]) * (minus[d] - s[d]);
+    }
+    result.addPoint(std::min(toPlus, toMinus), static_cast<std::uint32_t>(hint));
+  }
   index_->tree->findNeighbors(result, plus.data(), nanoflann::SearchParams());
   index_->tree->findNeighbors(result, minus.data(), nanoflann::SearchParams());
-  const int state = static_cast<int>(best);
+  return static_cast<int>(best);
+}
+
+Snap Vocabulary::snap(const Eigen::Quaterniond& q) const {
+  const int state = nearest(q);
   return Snap{state, geodesicAngle(states_[state], q.normalized())};
 }
 

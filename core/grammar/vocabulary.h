@@ -42,7 +42,10 @@ class Vocabulary {
   bool hasLabels() const { return !labels_.empty(); }
 
   // The nearest state to `q` (or, equally, to -q). Throws std::logic_error when empty.
-  int nearest(const Eigen::Quaterniond& q) const { return snap(q).state; }
+  int nearest(const Eigen::Quaterniond& q) const;
+  // The same state, found faster when `hint` is at or near it: the search starts with the
+  // hint's distance as its radius (k-means passes each sample's previous centre).
+  int nearest(const Eigen::Quaterniond& q, int hint) const;
   Snap snap(const Eigen::Quaterniond& q) const;
 
   // Editing (what the dancer does to a learned vocabulary). Each rebuilds the k-d tree.

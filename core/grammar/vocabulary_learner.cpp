@@ -84,8 +84,9 @@ class Seeding {
   std::vector<Eigen::Quaterniond> centres_;
 };
 
-// One Lloyd step: assign every sample to its nearest centre (k-d tree), replace each centre
-// by the principal eigenvector of its cluster's sum q q^T. Returns how many assignments
+// One Lloyd step: assign every sample to its nearest centre (k-d tree, searched from the
+// sample's previous centre: most keep theirs, and the search only has to confirm it), replace each
+// centre by the principal eigenvector of its cluster's sum q q^T. Returns how many assignments
 // changed; empty clusters keep their centre.
 long long lloydStep(std::span<const Eigen::Quaterniond> samples,
                     std::vector<Eigen::Quaterniond>& centres, std::vector<int>& assignment) {
@@ -93,7 +94,7 @@ long long lloydStep(std::span<const Eigen::Quaterniond> samples,
   std::vector<Eigen::Matrix4d> scatter(centres.size(), Eigen::Matrix4d::Zero());
   long long changed = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const int nearest = current.nearest(samples[i]);
+    const int nearest = current.nearest(samples[i], assignment[i]);
     if (nearest != assignment[i]) ++changed;
     assignment[i] = nearest;
     const Eigen::Vector4d v = samples[i].coeffs();
