@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/chaos/chaotic_system.h"
@@ -37,5 +38,12 @@ Eigen::Vector3d advance(const ChaoticSystem& system, Eigen::Vector3d state, doub
 std::vector<Eigen::Vector3d> sampleTrajectory(const ChaoticSystem& system,
                                               const Eigen::Vector3d& start,
                                               const IntegrationSettings& settings, int count);
+
+// The same as sampleTrajectory(start_a, count_a) and sampleTrajectory(start_b, count_b), bit for
+// bit (errors included), integrating both at once: a variation's reference and perturbed
+// trajectories share the system and settings, so the two run in the lanes of one SSE2 register.
+std::pair<std::vector<Eigen::Vector3d>, std::vector<Eigen::Vector3d>> sampleTrajectoryPair(
+    const ChaoticSystem& system, const Eigen::Vector3d& startA, int countA,
+    const Eigen::Vector3d& startB, int countB, const IntegrationSettings& settings);
 
 }  // namespace chaoreo

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace chaoreo {
 
@@ -27,9 +28,9 @@ Variation variationOrder(int postureCount, const VariationSettings& settings) {
   const Eigen::Vector3d settled = advance(settings.system, settings.initialCondition,
                                           integration.step, integration.transientSteps);
   Variation v;
-  v.reference = sampleTrajectory(settings.system, settled, integration, postureCount);
-  v.trajectory = sampleTrajectory(settings.system, settled + settings.perturbation, integration,
-                                  settings.length.value_or(postureCount));
+  std::tie(v.reference, v.trajectory) =
+      sampleTrajectoryPair(settings.system, settled, postureCount, settled + settings.perturbation,
+                           settings.length.value_or(postureCount), integration);
   const CellLocator locator(v.reference, settings.mapping, settings.projection);
   v.order = locator.cellsOf(v.trajectory);
   return v;
