@@ -3,10 +3,10 @@ include(GoogleTest)
 
 # Finds ../shared/corpus (or $CHAOREO_CORPUS) for tests and benchmarks alike.
 add_library(chaoreo_test_support STATIC support/corpus.cpp support/genre_corpus.cpp
-            support/run_command.cpp)
+            support/run_command.cpp support/synthetic_music.cpp)
 target_include_directories(chaoreo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(chaoreo_test_support PRIVATE CHAOREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core PRIVATE chaoreo_warnings)
+target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core ${CHAOREO_SNDFILE_LIBRARY} PRIVATE chaoreo_warnings)
 
 # Core unit tests mirror core/: tests/core/<module>/<file>_test.cpp.
 file(GLOB_RECURSE core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
@@ -23,6 +23,15 @@ if(cli_test_sources)
   target_compile_definitions(chaoreo_cli_tests PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>")
   add_dependencies(chaoreo_cli_tests chaoreo-cli)
   gtest_discover_tests(chaoreo_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+endif()
+
+# Golden outputs of the CLI on the shared corpus (tests/golden/golden.sh; regenerate with
+# `tests/golden/golden.sh build/ci/app/chaoreo-cli --update`). The hashes are of an optimised
+# build, so the test is registered for those only (not the sanitizer build).
+if(CMAKE_BUILD_TYPE MATCHES "^(RelWithDebInfo|Release)$")
+  add_test(NAME golden.cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/golden.sh $<TARGET_FILE:chaoreo-cli>)
+  set_tests_properties(golden.cli PROPERTIES LABELS "cli;golden" TIMEOUT 120)
 endif()
 
 if(CHAOREO_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
