@@ -4,8 +4,6 @@
 #include <cassert>
 #include <cmath>
 
-#include "core/motion/forward_kinematics.h"
-
 namespace chaoreo {
 
 PostureDistance::PostureDistance(const Clip& clip, PostureDistanceSettings settings)
@@ -17,12 +15,30 @@ PostureDistance::PostureDistance(const Clip& clip, PostureDistanceSettings setti
 const std::vector<Eigen::Vector3d>& PostureDistance::centredPositions(int frame) {
   auto& cached = cache_[static_cast<std::size_t>(frame)];
   if (!cached.empty() || clip_.skeleton.jointCount() == 0) return cached;
-  const WorldPose pose =
-      forwardKinematics(clip_.skeleton, clip_.motion.posture(clip_.skeleton, frame));
-  const Eigen::Vector3d root = pose.jointPositions.front();
-  cached.reserve(pose.jointPositions.size());
-  for (const auto& p : pose.jointPositions)
-    cached.emplace_back(p.x() - root.x(), p.y(), p.z() - root.z());
+  // forwardKinematics' joint loop, written here to read the motion in place and reuse two
+  // buffers (a Posture and a WorldPose per frame were most of the scoring's allocations);
+  // same expressions, so the same positions bit for bit.
+  const Skeleton& skeleton = clip_.skeleton;
+  const std::size_t n = skeleton.joints.size();
+  positions_.resize(n);
+  rotations_.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const int joint = static_cast<int>(j);
+    const int parent = skeleton.joints[j].parent;
+    const Eigen::Vector3d translation = clip_.motion.localTranslation(skeleton, joint, frame);
+    const Eigen::Quaterniond& rotation = clip_.motion.rotation(joint, frame);
+    if (parent < 0) {
+      positions_[j] = translation;
+      rotations_[j] = rotation;
+    } else {
+      const Eigen::Quaterniond& parentRotation = rotations_[static_cast<std::size_t>(parent)];
+      positions_[j] = positions_[static_cast<std::size_t>(parent)] + parentRotation * translation;
+      rotations_[j] = parentRotation * rotation;
+    }
+  }
+  const Eigen::Vector3d root = positions_.front();
+  cached.reserve(n);
+  for (const auto& p : positions_) cached.emplace_back(p.x() - root.x(), p.y(), p.z() - root.z());
   return cached;
 }
 

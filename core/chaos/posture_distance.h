@@ -13,7 +13,7 @@
 // With the defaults, consecutive frames of the 60 fps corpus score a median 0.01 to 0.04 and
 // random pairs of frames a median 0.3 to 0.46 (docs/chaos.md has the measured distribution).
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "core/motion/motion.h"
@@ -46,6 +46,8 @@ class PostureDistance {
   PostureDistanceSettings settings_;
   double scale_;  // 1 / restHeight (1 when the skeleton has no extent)
   std::vector<std::vector<Eigen::Vector3d>> cache_;  // per frame; empty until computed
+  std::vector<Eigen::Vector3d> positions_;           // forward kinematics scratch
+  std::vector<Eigen::Quaterniond> rotations_;
 };
 
 }  // namespace chaoreo
