@@ -17,3 +17,4 @@ target_link_libraries(chaoreo_core
           ${CHAOREO_SNDFILE_LIBRARY} ${CHAOREO_AUBIO_LIBRARY})
 target_compile_definitions(chaoreo_core PUBLIC CHAOREO_VERSION="${PROJECT_VERSION}")
 set_target_properties(chaoreo_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+chaoreo_precompile(chaoreo_core ${chaoreo_pch_core})
