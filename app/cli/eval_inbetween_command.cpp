@@ -6,18 +6,23 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/cli/commands.h"
+#include "app/cli/fill_options.h"
 #include "app/cli/search_options.h"
 #include "core/grammar/corpus.h"
 #include "core/grammar/training_job.h"
 #include "core/inbetween/baseline_fill.h"
+#include "core/inbetween/continuous_seams.h"
+#include "core/inbetween/exemplar_fill.h"
 #include "core/inbetween/inbetween_evaluation.h"
 #include "core/inbetween/resample_clip.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
+#include "core/io/bvh_writer.h"
 #include "core/search/body_state_search.h"
 
 namespace chaoreo::cli {
@@ -36,8 +41,13 @@ struct EvalArgs {
   double plantTolerance = PathFillOptions{}.plantTolerance;
   int smoothingPasses = PathFillOptions{}.smoothingPasses;
   TrainingOptions training;
+  FillOptions fill;
+  std::vector<std::string> methods{"zero-velocity", "interpolation", "interpolation+seams",
+                                   "chaoreo", "chaoreo-state-path"};
   bool json = false;
   PositionOption positions;
+  int writeWindow = -1;  // --write-window: BVH of this test window's fills, for figures
+  std::string writeDir = ".";
 };
 
 std::vector<Clip> loadAt(const std::vector<std::string>& files, const EvalArgs& args) {
@@ -82,12 +92,51 @@ void run(EvalArgs& args) {
     fillGapFromStatePath(model, result.path, motion, gap, fillOptions);
     return result.reachedGoal;
   };
+  // The default fill: observed corpus walks per joint (exemplar_fill.h).
+  const ExemplarLibrary library(model, training);
+  ExemplarFillOptions exemplarOptions = args.fill.exemplar;
+  exemplarOptions.plantTolerance = args.plantTolerance;
+  ExemplarFillResult madeOf;  // summed over every chaoreo fill: what the fills were made of
+  const auto exemplarFill = [&](Motion& motion, const Gap& gap) {
+    const ExemplarFillResult made = fillGapFromExemplars(model, library, motion, gap, exemplarOptions);
+    madeOf.exemplarJoints += made.exemplarJoints;
+    madeOf.inheritedJoints += made.inheritedJoints;
+    madeOf.interpolatedJoints += made.interpolatedJoints;
+    madeOf.unmatchedJoints += made.unmatchedJoints;
+    madeOf.sameWalkAsParent += made.sameWalkAsParent;
+    madeOf.observedSteps += made.observedSteps;
+    madeOf.bridgeSteps += made.bridgeSteps;
+    return made.unmatchedJoints == 0;
+  };
+  const SeamOptions seams = args.fill.exemplar.seams;
+  const std::map<std::string, InbetweenMethod> available{
+      {"zero-velocity", {"zero-velocity", [](Motion& m, const Gap& g) { fillZeroVelocity(m, g); return true; }}},
+      {"interpolation", {"interpolation", [](Motion& m, const Gap& g) { fillInterpolation(m, g); return true; }}},
+      {"interpolation+seams",
+       {"interpolation+seams",
+        [seams](Motion& m, const Gap& g) {
+          fillInterpolation(m, g);
+          applyContinuousSeams(m, g, seams);
+          return true;
+        }}},
+      {"chaoreo", {"chaoreo", exemplarFill}},
+      {"chaoreo-state-path", {"chaoreo-state-path", chaoreoFill}}};
   InbetweenEvaluation evaluation{.training = &training, .test = &test};
   evaluation.settings.lengths = args.lengths;
-  evaluation.methods = {
-      {"zero-velocity", [](Motion& m, const Gap& g) { fillZeroVelocity(m, g); return true; }},
-      {"interpolation", [](Motion& m, const Gap& g) { fillInterpolation(m, g); return true; }},
-      {"chaoreo", chaoreoFill}};
+  for (const std::string& name : args.methods) evaluation.methods.push_back(available.at(name));
+  if (args.writeWindow >= 0) {
+    evaluation.observe = [&](int window, int length, const std::string& method, const Motion& filled,
+                             const Motion& truth) {
+      if (window != args.writeWindow) return;
+      Clip clip;
+      clip.name = method;
+      clip.skeleton = model.skeleton();
+      clip.motion = filled;
+      saveBvh(fmt::format("{}/{}_{}.bvh", args.writeDir, method, length), clip);
+      clip.motion = truth;
+      saveBvh(fmt::format("{}/truth_{}.bvh", args.writeDir, length), clip);
+    };
+  }
   const std::vector<EvaluationRow> rows = evaluation.run();
 
   if (args.json) {
@@ -110,6 +159,14 @@ void run(EvalArgs& args) {
                                 {"strategy", args.search.strategy},
                                 {"search_expansions", expansions},
                                 {"search_peak_nodes", peakNodes},
+                                {"chaoreo_fill",
+                                 {{"exemplar_joints", madeOf.exemplarJoints},
+                                  {"inherited_joints", madeOf.inheritedJoints},
+                                  {"interpolated_joints", madeOf.interpolatedJoints},
+                                  {"unmatched_joints", madeOf.unmatchedJoints},
+                                  {"same_walk_as_parent", madeOf.sameWalkAsParent},
+                                  {"observed_steps", madeOf.observedSteps},
+                                  {"bridge_steps", madeOf.bridgeSteps}}},
                                 {"rows", out}}
                      .dump(2)
               << "\n";
@@ -117,10 +174,10 @@ void run(EvalArgs& args) {
   }
   fmt::print("LaFAN1 protocol at {} fps: {} test windows; grammar trained in {:.2f} s\n", args.fps,
              rows.empty() ? 0 : rows.front().windows, trained.seconds);
-  fmt::print("{:<14} {:>4} {:>8} {:>8} {:>8} {:>10} {:>12}\n", "method", "n", "L2Q", "L2P", "NPSS",
+  fmt::print("{:<20} {:>4} {:>8} {:>8} {:>8} {:>10} {:>12}\n", "method", "n", "L2Q", "L2P", "NPSS",
              "complete", "ms/window");
   for (const auto& r : rows) {
-    fmt::print("{:<14} {:>4} {:>8.3f} {:>8.3f} {:>8.4f} {:>5}/{:<4} {:>12.2f}\n", r.method, r.length,
+    fmt::print("{:<20} {:>4} {:>8.3f} {:>8.3f} {:>8.4f} {:>5}/{:<4} {:>12.2f}\n", r.method, r.length,
                r.scores.l2q, r.scores.l2p, r.scores.npss, r.complete, r.windows,
                r.windows > 0 ? r.milliseconds / r.windows : 0.0);
   }
@@ -163,6 +220,16 @@ void addEvalInbetweenCommand(CLI::App& app) {
   cmd->add_option("--error-deg", args->training.vocabulary.errorBoundDeg,
                   "Vocabulary error bound for training, degrees")
       ->capture_default_str();
+  args->fill.addTo(*cmd);
+  cmd->add_option("--methods", args->methods, "Rows to score, in order")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"zero-velocity", "interpolation", "interpolation+seams", "chaoreo",
+                             "chaoreo-state-path"}))
+      ->capture_default_str();
+  cmd->add_option("--write-window", args->writeWindow,
+                  "Write this test window's fills as BVH (METHOD_N.bvh, truth_N.bvh; -1 = none)");
+  cmd->add_option("--write-dir", args->writeDir, "Folder for --write-window's files")
+      ->check(CLI::ExistingDirectory);
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });

@@ -16,9 +16,9 @@ std::vector<EvaluationWindow> windowsOf(const std::vector<Clip>& clips, const Wi
   std::vector<EvaluationWindow> windows;
   for (const Clip& clip : clips) {
     if (clip.skeleton.jointCount() != joints) {
-      throw std::invalid_argument(fmt::format(
-          "in-betweening evaluation: {} has {} joints, the first clip {}", clip.name,
-          clip.skeleton.jointCount(), joints));
+      throw std::invalid_argument(
+          fmt::format("in-betweening evaluation: {} has {} joints, the first clip {}", clip.name,
+                      clip.skeleton.jointCount(), joints));
     }
     auto more = extractWindows(clip, s);
     windows.insert(windows.end(), std::make_move_iterator(more.begin()),
@@ -67,7 +67,8 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
     const Gap gap{.before = context - 1, .after = context + n};
     std::vector<GlobalMotion> truths;
     truths.reserve(testWindows.size());
-    for (const auto& w : testWindows) truths.push_back(globalMotion(skeleton, w.motion, context, context + n));
+    for (const auto& w : testWindows)
+      truths.push_back(globalMotion(skeleton, w.motion, context, context + n));
     for (const InbetweenMethod& method : methods) {
       progress.check();
       progress.report(done++ / total, fmt::format("{} at {} frames", method.name, n));
@@ -83,10 +84,11 @@ std::vector<EvaluationRow> InbetweenEvaluation::run() const {
         Motion visible = sliceClip(holder, 0, gap.after + 1).motion;
         const auto began = std::chrono::steady_clock::now();
         const bool complete = method.fill(visible, gap);
-        row.milliseconds += std::chrono::duration<double, std::milli>(
-                                std::chrono::steady_clock::now() - began)
-                                .count();
+        row.milliseconds +=
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began)
+                .count();
         if (complete) ++row.complete;
+        if (observe) observe(static_cast<int>(i), n, method.name, visible, testWindows[i].motion);
         scores.add(globalMotion(skeleton, visible, context, context + n), truths[i]);
         ++row.windows;
       }

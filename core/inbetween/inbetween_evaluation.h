@@ -36,8 +36,8 @@ struct EvaluationRow {
   int length = 0;
   InbetweenScores scores;
   int windows = 0;
-  int complete = 0;            // windows where the method's fill returned true
-  double milliseconds = 0.0;   // time spent in the method's fill, summed over windows
+  int complete = 0;           // windows where the method's fill returned true
+  double milliseconds = 0.0;  // time spent in the method's fill, summed over windows
 };
 
 // Clips must already be at the rate to evaluate at (resampleClip, 30 fps for LaFAN1) and share
@@ -50,6 +50,11 @@ struct InbetweenEvaluation {
   std::vector<InbetweenMethod> methods{};
   EvaluationSettings settings{};
   Progress progress{};
+  // Called after each fill with the test window's index, the length, the method's name, the
+  // filled frames (context, gap, target) and the whole true window: for figures (null = none).
+  std::function<void(int window, int length, const std::string& method, const Motion& filled,
+                     const Motion& truth)>
+      observe{};
 
   std::vector<EvaluationRow> run() const;
 };

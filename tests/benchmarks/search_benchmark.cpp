@@ -2,6 +2,9 @@
 // (search + states to motion), with the median over the pairs, the share bridged and peak
 // memory as counters. Run: build/release/tests/benchmarks/bench_search
 // Each benchmark trains its grammar once (not timed), then times every pair once.
+// BM_Fill60*: the body-state search and fillGapFromStatePath (issue 4). BM_ExemplarFill60*:
+// the default fill (exemplar_fill.h: observed walks per joint, seams), with the frame before
+// the start as context; "bridged" = every moving joint got an observed walk.
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -15,6 +18,7 @@
 
 #include "core/grammar/corpus.h"
 #include "core/grammar/training_job.h"
+#include "core/inbetween/exemplar_fill.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
 #include "core/search/body_state_search.h"
@@ -31,6 +35,7 @@ constexpr int kGapFrames = 60;
 struct Trained {
   Corpus corpus;
   GrammarModel model;
+  ExemplarLibrary library;
 };
 
 const Trained& trained(const std::vector<std::string>& files) {
@@ -41,7 +46,9 @@ const Trained& trained(const std::vector<std::string>& files) {
     for (const auto& f : files) clips.push_back(loadBvh(testing::corpusFile(f)));
     Corpus corpus(std::move(clips));
     GrammarModel model = TrainingJob{&corpus, {}, {}}.run().model;
-    slot = std::make_unique<Trained>(Trained{std::move(corpus), std::move(model)});
+    ExemplarLibrary library(model, corpus.clips());
+    slot =
+        std::make_unique<Trained>(Trained{std::move(corpus), std::move(model), std::move(library)});
   }
   return *slot;
 }
@@ -57,7 +64,8 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
-void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& files) {
+void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& files,
+                     bool exemplar) {
   const Trained& t = trained(files);
   const Skeleton& skeleton = t.model.skeleton();
   std::mt19937 random(2024);
@@ -70,8 +78,9 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
   for (int i = 0; i < kPairs; ++i) {
     const int a = pickClip(random);
     const int b = pickClip(random);
-    pairs.push_back({a, std::uniform_int_distribution<int>(0, clips[a].motion.frameCount() - 1)(random),
-                     b, std::uniform_int_distribution<int>(0, clips[b].motion.frameCount() - 1)(random)});
+    pairs.push_back(
+        {a, std::uniform_int_distribution<int>(1, clips[a].motion.frameCount() - 1)(random), b,
+         std::uniform_int_distribution<int>(0, clips[b].motion.frameCount() - 1)(random)});
   }
   std::vector<double> ms;
   std::vector<double> cpuMs;  // this thread's CPU time: what an idle machine's wall time would be
@@ -92,9 +101,29 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
       const double cpuBegan = threadCpuMs();
       const Clip& from = clips[p.fromClip];
       const Clip& to = clips[p.toClip];
-      BodyStateSearch search{.model = &t.model,
-                             .start = t.model.snapPosture(from.motion.posture(skeleton, p.fromFrame)),
-                             .goal = t.model.snapPosture(to.motion.posture(skeleton, p.toFrame))};
+      if (exemplar) {
+        Motion motion(skeleton, kGapFrames + 3, from.motion.frameTime());
+        motion.setPosture(0, from.motion.posture(skeleton, p.fromFrame - 1));
+        motion.setPosture(1, from.motion.posture(skeleton, p.fromFrame));
+        motion.setPosture(kGapFrames + 2, to.motion.posture(skeleton, p.toFrame));
+        const ExemplarFillResult made = fillGapFromExemplars(
+            t.model, t.library, motion, {.before = 1, .after = kGapFrames + 2});
+        benchmark::DoNotOptimize(motion.rotation(0, kGapFrames / 2));
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began)
+                .count());
+        cpuMs.push_back(threadCpuMs() - cpuBegan);
+        expansions.push_back(0.0);
+        if (made.unmatchedJoints == 0)
+          ++bridged;
+        else
+          ++stops["joints without an observed walk"];
+        continue;
+      }
+      BodyStateSearch search{
+          .model = &t.model,
+          .start = t.model.snapPosture(from.motion.posture(skeleton, p.fromFrame)),
+          .goal = t.model.snapPosture(to.motion.posture(skeleton, p.toFrame))};
       search.settings.exactSteps = kGapFrames + 1;
       const SearchResult r = search.run();
       Motion motion(skeleton, kGapFrames + 2, from.motion.frameTime());
@@ -102,13 +131,17 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
       motion.setPosture(kGapFrames + 1, to.motion.posture(skeleton, p.toFrame));
       fillGapFromStatePath(t.model, r.path, motion, {.before = 0, .after = kGapFrames + 1});
       benchmark::DoNotOptimize(motion.rotation(0, kGapFrames / 2));
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began).count());
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - began)
+              .count());
       cpuMs.push_back(threadCpuMs() - cpuBegan);
       expansions.push_back(static_cast<double>(r.expansions));
       peakNodes = std::max(peakNodes, r.peakNodes);
       if (r.relaxedInfluence) ++relaxed;
-      if (r.reachedGoal) ++bridged;
-      else ++stops[std::string(searchStopName(r.stop)) + ": " + r.reason];
+      if (r.reachedGoal)
+        ++bridged;
+      else
+        ++stops[std::string(searchStopName(r.stop)) + ": " + r.reason];
     }
   }
   rusage usage{};
@@ -129,19 +162,35 @@ void fillSixtyFrames(benchmark::State& state, const std::vector<std::string>& fi
       peakNodes * (sizeof(BoundedNodeStore::Node) + 2.0 * activeJoints + 40.0) / (1024.0 * 1024.0);
   state.counters["process_peak_RSS_MiB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
   state.SetLabel(std::to_string(kPairs) + " pairs, " + std::to_string(kGapFrames) + "-frame gap");
-  for (const auto& [why, count] : stops) std::cerr << "  not bridged x" << count << ": " << why << "\n";
+  for (const auto& [why, count] : stops)
+    std::cerr << "  not bridged x" << count << ": " << why << "\n";
 }
 
+const std::vector<std::string> kModernDance{
+    "cmu-modern-dance-iclone/005_02.bvh", "cmu-modern-dance-iclone/005_11.bvh",
+    "cmu-modern-dance-iclone/005_16.bvh", "cmu-modern-dance-iclone/005_17.bvh"};
+const std::vector<std::string> kSalsa{"cmu-salsa-beemsoft/60_01_scaled.bvh",
+                                      "cmu-salsa-beemsoft/61_01_scaled.bvh"};
+
 void BM_Fill60ModernDance(benchmark::State& state) {
-  fillSixtyFrames(state, {"cmu-modern-dance-iclone/005_02.bvh", "cmu-modern-dance-iclone/005_11.bvh",
-                          "cmu-modern-dance-iclone/005_16.bvh", "cmu-modern-dance-iclone/005_17.bvh"});
+  fillSixtyFrames(state, kModernDance, false);
 }
 BENCHMARK(BM_Fill60ModernDance)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 void BM_Fill60Salsa(benchmark::State& state) {
-  fillSixtyFrames(state, {"cmu-salsa-beemsoft/60_01_scaled.bvh", "cmu-salsa-beemsoft/61_01_scaled.bvh"});
+  fillSixtyFrames(state, kSalsa, false);
 }
 BENCHMARK(BM_Fill60Salsa)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_ExemplarFill60ModernDance(benchmark::State& state) {
+  fillSixtyFrames(state, kModernDance, true);
+}
+BENCHMARK(BM_ExemplarFill60ModernDance)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+void BM_ExemplarFill60Salsa(benchmark::State& state) {
+  fillSixtyFrames(state, kSalsa, true);
+}
+BENCHMARK(BM_ExemplarFill60Salsa)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -91,7 +91,9 @@ TEST(EvalInbetweenCli, PrintsAllThreeMethodsPerLength) {
                  shellQuote(same) + " --lengths 5,15 --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto rows = nlohmann::json::parse(r.out)["rows"];
-  ASSERT_EQ(rows.size(), 6u);
+  // Five rows per length: zero-velocity, interpolation, interpolation+seams, chaoreo (the
+  // exemplar fill) and chaoreo-state-path (issue 4's fill of the searched state path).
+  ASSERT_EQ(rows.size(), 10u);
   std::map<std::pair<std::string, int>, nlohmann::json> byKey;
   const auto l2q = [&](const char* method, int length) {
     return byKey[std::make_pair(std::string(method), length)]["l2q"].get<double>();
@@ -104,7 +106,7 @@ TEST(EvalInbetweenCli, PrintsAllThreeMethodsPerLength) {
       EXPECT_GE(row[metric].get<double>(), 0.0) << metric;
     }
   }
-  ASSERT_EQ(byKey.size(), 6u);
+  ASSERT_EQ(byKey.size(), 10u);
   // On real motion, standing still is worse than interpolating, and worse for longer gaps.
   EXPECT_GT(l2q("zero-velocity", 15), l2q("interpolation", 15));
   EXPECT_GT(l2q("zero-velocity", 15), l2q("zero-velocity", 5));

@@ -1,0 +1,24 @@
+#!/bin/sh
+# A filmstrip of one in-betweening window (docs/search.md figure): the truth above, a method's
+# fill below, every STEP frames from the last context frame to the target, rendered by the
+# editor (xvfb, software GL) and tiled with ffmpeg.
+#   scripts/inbetween_filmstrip.sh EDITOR DIR LENGTH METHOD OUT.png [STEP]
+# DIR holds truth_LENGTH.bvh and METHOD_LENGTH.bvh from `eval-inbetween --write-window`.
+set -eu
+editor=$1 dir=$2 n=$3 method=$4 out=$5 step=${6:-5}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+first=9
+last=$((10 + n))
+k=0
+for name in truth "$method"; do
+  f=$first
+  while [ "$f" -le "$last" ]; do
+    k=$((k + 1))
+    QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1920x1080x24" \
+      "$editor" --screenshot "$tmp/$(printf %03d $k).png" --size 300x420 --frame "$f" "$dir/${name}_$n.bvh" >/dev/null 2>&1
+    f=$((f + step))
+  done
+done
+per_row=$(( (last - first) / step + 1 ))
+ffmpeg -loglevel error -y -i "$tmp/%03d.png" -filter_complex "tile=${per_row}x2" -frames:v 1 "$out"
