@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """One joint's angle across a gap for the truth, SLERP and Chaoreo (docs/search.md figure).
 
 Reads the BVH files `chaoreo-cli eval-inbetween --write-window I --write-dir DIR` wrote
