@@ -4,6 +4,8 @@
 # editor (xvfb, software GL) and tiled with ffmpeg.
 #   scripts/inbetween_filmstrip.sh EDITOR DIR LENGTH METHOD OUT.png [STEP]
 # DIR holds truth_LENGTH.bvh and METHOD_LENGTH.bvh from `eval-inbetween --write-window`.
+# CROP (ffmpeg w:h:x:y) cuts the 3D view out of each window grab (the default fits the main
+# window's layout at its minimum size, 1225x986).
 set -eu
 editor=$1 dir=$2 n=$3 method=$4 out=$5 step=${6:-5}
 tmp=$(mktemp -d)
@@ -20,5 +22,9 @@ for name in truth "$method"; do
     f=$((f + step))
   done
 done
+crop=${CROP:-318:560:503:125}
+for shot in "$tmp"/*.png; do
+  ffmpeg -loglevel error -y -i "$shot" -vf "crop=$crop" "$tmp/c_$(basename "$shot")"
+done
 per_row=$(( (last - first) / step + 1 ))
-ffmpeg -loglevel error -y -i "$tmp/%03d.png" -filter_complex "tile=${per_row}x2" -frames:v 1 "$out"
+ffmpeg -loglevel error -y -i "$tmp/c_%03d.png" -filter_complex "tile=${per_row}x2" -frames:v 1 "$out"
