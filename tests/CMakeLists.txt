@@ -11,7 +11,7 @@ target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core PRIVATE chaoreo_w
 # Core unit tests mirror core/: tests/core/<module>/<file>_test.cpp.
 file(GLOB_RECURSE core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(chaoreo_core_tests ${core_test_sources})
-target_link_libraries(chaoreo_core_tests PRIVATE chaoreo_core chaoreo_test_support GTest::gtest_main
+target_link_libraries(chaoreo_core_tests PRIVATE chaoreo_core chaoreo_video chaoreo_test_support GTest::gtest_main
                       GTest::gmock chaoreo_warnings)
 gtest_discover_tests(chaoreo_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
