@@ -17,7 +17,10 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, ...) from the binaries.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# The OpenGL driver and the demo's BVH captures are not linked libraries.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libgl1-mesa-dri, qt6-qpa-plugins")
+# The OpenGL driver and the demo's BVH captures are not linked libraries. FFmpeg's libraries
+# are linked (shlibdeps finds them too) but named as well: Export Video and render-video need
+# libavcodec59's libx264 encoder at run time, which Debian's build of it brings.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libgl1-mesa-dri, qt6-qpa-plugins, libavcodec59, libavformat59, libswscale6, libswresample4")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "assimp-testmodels")
 include(CPack)

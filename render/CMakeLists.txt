@@ -4,7 +4,7 @@ file(GLOB_RECURSE chaoreo_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURC
 add_library(chaoreo_render STATIC ${chaoreo_render_sources})
 target_include_directories(chaoreo_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(chaoreo_render
-  PUBLIC chaoreo_core Qt6::Gui Qt6::OpenGL glm::glm
+  PUBLIC chaoreo_core chaoreo_video Qt6::Gui Qt6::OpenGL glm::glm
   PRIVATE chaoreo_warnings)
 # GLM's experimental extensions (quaternion helpers) need this switch.
 target_compile_definitions(chaoreo_render PUBLIC GLM_ENABLE_EXPERIMENTAL GLM_FORCE_CXX17)

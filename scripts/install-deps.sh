@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libglm-dev libnanoflann-dev nlohmann-json3-dev libboost-dev
   libcli11-dev libfmt-dev libfast-float-dev libassimp-dev libtinygltf-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libswresample-dev  # core/video (MP4 export)
+  ffmpeg  # ffprobe/ffmpeg judge the exported videos in the tests
   xvfb xauth libgl1-mesa-dri assimp-testmodels clang
   dpkg-dev file  # cpack -G DEB (dpkg-shlibdeps) in scripts/check-package.sh
 )

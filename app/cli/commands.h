@@ -18,6 +18,9 @@ void addInterpolateCommand(CLI::App& app);
 void addEvalInbetweenCommand(CLI::App& app);
 void addVaryCommand(CLI::App& app);
 void addSmoothCommand(CLI::App& app);
+// Linked with render/ and Qt Gui only in GUI builds (render_video_command.cpp); elsewhere a
+// stub that explains (render_video_unavailable.cpp).
+void addRenderVideoCommand(CLI::App& app);
 
 // The --positions option shared by every command that reads BVH: auto|additive|replace.
 struct PositionOption {

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   chaoreo::cli::addEvalInbetweenCommand(app);
   chaoreo::cli::addVaryCommand(app);
   chaoreo::cli::addSmoothCommand(app);
+  chaoreo::cli::addRenderVideoCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -55,8 +55,9 @@ int main(int argc, char* argv[]) {
                   "smooth N of them first.", "N");
   const QCommandLineOption panel("panel", "Screenshot: bring this dock forward (attractor, variation, grammar).",
                                  "NAME");
+  const QCommandLineOption viewOnly("view-only", "Screenshot: the 3D view alone, --size pixels.");
   parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail, compare,
-                     sameSpace, selectHead, frames, project, workflow, panel});
+                     sameSpace, selectHead, frames, project, workflow, panel, viewOnly});
   parser.addPositionalArgument("files", "BVH files to open.", "[FILE...]");
   parser.process(app);
 
@@ -74,6 +75,7 @@ int main(int argc, char* argv[]) {
   options.project = parser.value(project);
   options.workflowSmooth = parser.isSet(workflow) ? parser.value(workflow).toInt() : -1;
   options.panel = parser.value(panel);
+  options.viewOnly = parser.isSet(viewOnly);
   if (parser.isSet(size)) {
     bool ok = false;
     options.size = parseSize(parser.value(size), &ok);

@@ -15,3 +15,10 @@ endforeach()
 
 # The variation workflow's own QTest tests (issue 7).
 add_subdirectory(workflow)
+
+# render-video runs the real programs: chaoreo-cli for the video, chaoreo for the screenshot.
+if(TARGET render_video_test)
+  target_compile_definitions(render_video_test PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>"
+                             CHAOREO_GUI="$<TARGET_FILE:chaoreo>")
+  add_dependencies(render_video_test chaoreo-cli chaoreo)
+endif()

@@ -23,6 +23,12 @@ int runScreenshot(const ScriptedRunOptions& options) {
   window.resize(options.size);
   window.show();
   if (!openForScript(window, options)) return 1;
+  if (options.viewOnly && !sizeViewerForScript(window, options.size)) {
+    err << "screenshot: the 3D view could not be made " << options.size.width() << "x"
+        << options.size.height() << " (it is " << window.viewer()->width() << "x"
+        << window.viewer()->height() << ")\n";
+    return 1;
+  }
   if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth)) return 1;
   window.document()->setCurrentFrame(options.frame);
   waitForPaint(window);
@@ -61,7 +67,9 @@ int runScreenshot(const ScriptedRunOptions& options) {
     QApplication::processEvents();
     shown = dock;
   }
-  const QPixmap picture = shown->grab();
+  // --view-only: the 3D view alone, as render-video draws its frames (plus the heads-up text).
+  const QPixmap picture =
+      options.viewOnly ? QPixmap::fromImage(window.viewer()->grabFramebuffer()) : shown->grab();
   if (picture.isNull() || !picture.save(options.output)) {
     err << "screenshot: could not write " << options.output << "\n";
     return 1;

@@ -23,6 +23,7 @@ struct ScriptedRunOptions {
   QString project;            // a project to open instead of files
   int workflowSmooth = -1;    // >= 0: train, generate, select jarring, smooth and accept this many
   QString panel;              // screenshot: dock to bring forward ("attractor", "variation"...)
+  bool viewOnly = false;      // screenshot: only the 3D view, `size` pixels (docks hidden)
 };
 
 // Opens the files (or the demo), plays `frames` frames drawing each, plays in real time for

@@ -1,6 +1,7 @@
 #include "ui/app/window_script.h"
 
 #include <QCoreApplication>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QTextStream>
 #include <QThread>
@@ -92,6 +93,16 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
   }
   out << "\n";
   return true;
+}
+
+bool sizeViewerForScript(MainWindow& window, const QSize& size) {
+  for (QDockWidget* dock : window.findChildren<QDockWidget*>()) dock->hide();
+  waitForPaint(window);
+  for (int attempt = 0; attempt < 6 && window.viewer()->size() != size; ++attempt) {
+    window.resize(window.size() + size - window.viewer()->size());
+    waitForPaint(window);
+  }
+  return window.viewer()->size() == size;
 }
 
 bool waitForPaint(MainWindow& window, int timeoutMs) {

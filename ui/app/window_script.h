@@ -17,6 +17,10 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options);
 // `smoothCount` of them. Returns false, after printing why, when a step fails.
 bool runWorkflowForScript(MainWindow& window, int smoothCount);
 
+// Hides the docks and grows or shrinks the window until its 3D view has exactly `size`
+// pixels. False when the window cannot get there (the screen is too small).
+bool sizeViewerForScript(MainWindow& window, const QSize& size);
+
 // Runs the event loop until the viewer has drawn at least once more (or `timeoutMs` passes).
 bool waitForPaint(MainWindow& window, int timeoutMs = 5000);
 

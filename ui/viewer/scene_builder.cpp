@@ -1,120 +1,45 @@
 #include "ui/viewer/scene_builder.h"
 
 #include <algorithm>
-#include <cmath>
 
 namespace chaoreo {
-namespace {
 
-constexpr glm::vec3 kPastGhost(0.45f, 0.62f, 1.0f);    // where the dancer was: cool blue
-constexpr glm::vec3 kFutureGhost(0.55f, 0.92f, 0.6f);  // where the dancer goes: green
-
-std::vector<int> shownClips(const EditorDocument& document) {
-  std::vector<int> clips;
-  if (document.activeClipIndex() >= 0) clips.push_back(document.activeClipIndex());
-  if (document.compareClipIndex() >= 0) clips.push_back(document.compareClipIndex());
+std::vector<SceneClip> shownSceneClips(const EditorDocument& document) {
+  std::vector<SceneClip> clips;
+  for (int index : {document.activeClipIndex(), document.compareClipIndex()}) {
+    if (index < 0) continue;
+    const LoadedClip& loaded = document.clip(index);
+    SceneClip shown{loaded.clip.get(), &loaded.extent};
+    if (clips.empty()) {
+      // The active clip's trail covers the play range; the compared one's its whole take.
+      shown.trailBegin = document.playRange().in;
+      shown.trailEnd = document.playRange().out;
+    }
+    clips.push_back(shown);
+  }
   return clips;
 }
 
-void addGhosts(CharacterView& view, const Clip& clip, int frame, const ViewOptions& options,
-               const glm::vec3& offset) {
-  const int count = std::max(options.onionCount, 0);
-  const int step = std::max(options.onionStep, 1);
-  // Farthest first, so nearer ghosts blend over farther ones.
-  for (int k = count; k >= 1; --k) {
-    const float opacity = 0.06f + 0.3f * (1.0f - static_cast<float>(k - 1) / static_cast<float>(count));
-    for (int direction : {-1, 1}) {
-      const int ghostFrame = frame + direction * k * step;
-      if (ghostFrame < 0 || ghostFrame >= clip.motion.frameCount()) continue;
-      view.ghosts.push_back({bodyPoseAt(clip, ghostFrame, offset),
-                             glm::vec4(direction < 0 ? kPastGhost : kFutureGhost, opacity)});
-    }
-  }
-}
-
-void addTrail(CharacterView& view, const LoadedClip& loaded, FrameRange range, int frame,
-              float floorHeight, float lift, const glm::vec3& offset) {
-  const auto& path = loaded.extent.rootPath;
-  if (path.empty()) return;
-  const int last = static_cast<int>(path.size()) - 1;
-  const int begin = std::clamp(range.in, 0, last);
-  const int end = std::clamp(range.out, begin, last);
-  // About 400 segments whatever the clip's length and rate: smooth, and cheap to draw.
-  const int stride = std::max(1, (end - begin) / 400);
-  view.trailCurrent = 0;
-  for (int f = begin; f <= end; f += stride) {
-    // The floor pattern: the root's path projected onto the floor, as choreographers draw it.
-    view.trail.emplace_back(path[f].x + offset.x, floorHeight + lift, path[f].z + offset.z);
-    if (f <= frame) view.trailCurrent = static_cast<int>(view.trail.size()) - 1;
-  }
-}
-
-}  // namespace
-
-glm::vec3 characterColor(int character) {
-  static const glm::vec3 colors[] = {{0.93f, 0.56f, 0.26f}, {0.26f, 0.72f, 0.82f},
-                                     {0.78f, 0.48f, 0.86f}};
-  return colors[static_cast<std::size_t>(character) % 3];
-}
-
-int frameAtSameTime(const Clip& clip, int frame, double frameTime) {
-  const double t = clip.motion.frameTime() > 0.0 ? clip.motion.frameTime() : frameTime;
-  const int f = static_cast<int>(std::lround(frame * frameTime / t));
-  return std::clamp(f, 0, std::max(clip.motion.frameCount() - 1, 0));
+SceneLook sceneLook(const ViewOptions& options) {
+  SceneLook look;
+  look.onionSkins = options.onionSkins;
+  look.onionCount = options.onionCount;
+  look.onionStep = options.onionStep;
+  look.showTrail = options.showTrail;
+  look.sideBySide = options.sideBySide;
+  look.showGrid = options.showGrid;
+  look.showShadows = options.showShadows;
+  return look;
 }
 
 std::vector<glm::vec3> characterOffsets(const EditorDocument& document, const ViewOptions& options) {
-  std::vector<glm::vec3> offsets;
-  float nextLeft = 0.0f;
-  for (int index : shownClips(document)) {
-    const ClipExtent& extent = document.clip(index).extent;
-    if (offsets.empty() || !options.sideBySide) {
-      offsets.emplace_back(0.0f);
-    } else {
-      // Place this clip's box just right of the previous one, with a body's width between.
-      offsets.emplace_back(nextLeft - extent.boxMin.x + extent.bodyHeight * 0.4f, 0.0f, 0.0f);
-    }
-    nextLeft = extent.boxMax.x + offsets.back().x;
-  }
-  return offsets;
+  return clipOffsets(shownSceneClips(document), options.sideBySide);
 }
 
 RenderScene buildScene(const EditorDocument& document, const ViewOptions& options,
                        const JointPick& highlight) {
-  RenderScene scene;
-  scene.showGrid = options.showGrid;
-  scene.showShadows = options.showShadows;
-  const std::vector<int> clips = shownClips(document);
-  if (clips.empty()) return scene;
-  const LoadedClip& active = document.clip(clips.front());
-  scene.bodyHeight = active.extent.bodyHeight;
-  scene.floorHeight = active.extent.floorHeight;
-  for (int index : clips) {
-    scene.floorHeight = std::min(scene.floorHeight, document.clip(index).extent.floorHeight);
-  }
-
-  const std::vector<glm::vec3> offsets = characterOffsets(document, options);
-  for (std::size_t c = 0; c < clips.size(); ++c) {
-    const LoadedClip& loaded = document.clip(clips[c]);
-    const Clip& clip = *loaded.clip;
-    const int frame = c == 0 ? document.currentFrame()
-                             : frameAtSameTime(clip, document.currentFrame(), document.frameTime());
-    CharacterView view;
-    view.color = characterColor(static_cast<int>(c));
-    view.pose = bodyPoseAt(clip, frame, offsets[c]);
-    if (highlight.character == static_cast<int>(c)) view.highlightedJoint = highlight.joint;
-    if (options.onionSkins) addGhosts(view, clip, frame, options, offsets[c]);
-    if (options.showTrail) {
-      const FrameRange range = c == 0 ? document.playRange()
-                                      : FrameRange{0, std::max(clip.motion.frameCount() - 1, 0)};
-      addTrail(view, loaded, range, frame, scene.floorHeight,
-               scene.bodyHeight * BodyProportions::trailRadius, offsets[c]);
-    }
-    scene.characters.push_back(std::move(view));
-  }
-  const auto& root = scene.characters.front().pose.joints;
-  if (!root.empty()) scene.focus = glm::vec3(root.front().x, scene.floorHeight, root.front().z);
-  return scene;
+  return buildClipScene(shownSceneClips(document), document.currentFrame(), document.frameTime(),
+                        sceneLook(options), highlight.character, highlight.joint);
 }
 
 }  // namespace chaoreo

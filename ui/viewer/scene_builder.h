@@ -1,7 +1,9 @@
 #pragma once
 // Turns the document's state at its current frame into the plain RenderScene the renderer
-// draws: the active clip (and the compared one), their onion skins and trails.
+// draws: the active clip (and the compared one), their onion skins and trails. The drawing
+// rules live in render/clip_scene.h, shared with the video export.
 
+#include "render/clip_scene.h"
 #include "render/joint_picking.h"
 #include "render/render_scene.h"
 #include "ui/document/editor_document.h"
@@ -9,11 +11,10 @@
 
 namespace chaoreo {
 
-// Colours of the characters, in order: the active clip, then the compared one.
-glm::vec3 characterColor(int character);
-
-// Frame of `clip` at the same time as `frame` of a clip with `frameTime` seconds per frame.
-int frameAtSameTime(const Clip& clip, int frame, double frameTime);
+// The shown clips (active first, then the compared one) as render/clip_scene.h wants them;
+// views into the document, valid until its clips change.
+std::vector<SceneClip> shownSceneClips(const EditorDocument& document);
+SceneLook sceneLook(const ViewOptions& options);
 
 // An empty scene when the document has no clip. `highlight` marks the picked joint.
 RenderScene buildScene(const EditorDocument& document, const ViewOptions& options,

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <glm/common.hpp>
 
+#include "render/body_framing.h"
 #include "render/scene_renderer.h"
 #include "ui/viewer/joint_state_label.h"
 #include "ui/viewer/scene_builder.h"
@@ -110,27 +111,8 @@ void ViewerWidget::select(const JointPick& pick) {
 }
 
 void ViewerWidget::frameCharacters() {
-  const RenderScene scene = buildScene(*document_, options_);
-  if (scene.characters.empty()) return;
-  bool first = true;
-  glm::vec3 low(0.0f), high(0.0f);
-  for (const auto& character : scene.characters) {
-    for (const auto& bone : character.pose.bones) {
-      for (const glm::vec3& p : {bone.from, bone.to}) {
-        low = first ? p : glm::min(low, p);
-        high = first ? p : glm::max(high, p);
-        first = false;
-      }
-    }
-  }
-  if (first) return;
-  // Stand the box on the floor and keep some air above the head, so the dancer is framed
-  // whole with the contact shadow in view.
-  low.y = std::min(low.y, scene.floorHeight);
-  high.y = std::max(high.y, low.y + scene.bodyHeight);
   const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(height(), 1));
-  camera_.frame(low, high, aspect);
-  redraw();
+  if (frameBodies(camera_, buildScene(*document_, options_), aspect)) redraw();
 }
 
 void ViewerWidget::initializeGl() {

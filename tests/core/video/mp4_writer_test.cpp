@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/io/file_error.h"
+#include "core/video/queued_mp4_writer.h"
 #include "tests/support/run_command.h"
 
 namespace chaoreo {
@@ -269,6 +270,43 @@ TEST_F(Mp4WriterTest, AnUnreadableSoundFileIsNamed) {
     EXPECT_EQ(error.path(), sound.string());
   }
   EXPECT_FALSE(fs::exists(dir_ / "out.mp4"));
+}
+
+TEST_F(Mp4WriterTest, TheQueuedWriterEncodesEveryFrameInOrderOnItsThread) {
+  VideoSettings settings;
+  settings.width = 160;
+  settings.height = 96;
+  settings.fps = 30.0;
+  settings.crf = 12;
+  const fs::path out = dir_ / "queued.mp4";
+  {
+    QueuedMp4Writer writer(out, settings, 2);
+    for (int i = 0; i < 40; ++i) {
+      std::vector<std::uint8_t> rgba = writer.takeBuffer();
+      const std::vector<std::uint8_t> frame = syntheticFrame(160, 96, i);
+      ASSERT_EQ(rgba.size(), frame.size());
+      std::copy(frame.begin(), frame.end(), rgba.begin());
+      writer.write({std::move(rgba), false});
+    }
+    writer.finish();
+    EXPECT_EQ(writer.framesEncoded(), 40);
+  }
+  EXPECT_EQ(probe(out)["nb_read_frames"], "40");
+  const std::vector<std::uint8_t> rgb = decodeFrame(out, 23, 160, 96);
+  EXPECT_NEAR(rgb[static_cast<std::size_t>((48 * 160 + 120) * 3)], 230, 4);
+}
+
+TEST_F(Mp4WriterTest, ACancelledQueuedWriterLeavesNoFile) {
+  VideoSettings settings;
+  settings.width = 64;
+  settings.height = 64;
+  const fs::path out = dir_ / "cancelled.mp4";
+  {
+    QueuedMp4Writer writer(out, settings);
+    for (int i = 0; i < 10; ++i) writer.write({syntheticFrame(64, 64, i), false});
+    EXPECT_THROW(writer.write({std::vector<std::uint8_t>(10), false}), FileError);
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 }  // namespace
