@@ -15,7 +15,8 @@ void addGhosts(CharacterView& view, const Clip& clip, int frame, const SceneLook
   const int step = std::max(look.onionStep, 1);
   // Farthest first, so nearer ghosts blend over farther ones.
   for (int k = count; k >= 1; --k) {
-    const float opacity = 0.06f + 0.3f * (1.0f - static_cast<float>(k - 1) / static_cast<float>(count));
+    const float opacity =
+        0.06f + 0.3f * (1.0f - static_cast<float>(k - 1) / static_cast<float>(count));
     for (int direction : {-1, 1}) {
       const int ghostFrame = frame + direction * k * step;
       if (ghostFrame < 0 || ghostFrame >= clip.motion.frameCount()) continue;
@@ -25,8 +26,8 @@ void addGhosts(CharacterView& view, const Clip& clip, int frame, const SceneLook
   }
 }
 
-void addTrail(CharacterView& view, const SceneClip& shown, int frame, float floorHeight,
-              float lift, const glm::vec3& offset) {
+void addTrail(CharacterView& view, const SceneClip& shown, int frame, float floorHeight, float lift,
+              const glm::vec3& offset) {
   const auto& path = shown.extent->rootPath;
   if (path.empty()) return;
   const int last = static_cast<int>(path.size()) - 1;
@@ -45,8 +46,8 @@ void addTrail(CharacterView& view, const SceneClip& shown, int frame, float floo
 }  // namespace
 
 glm::vec3 characterColor(int character) {
-  static const glm::vec3 colors[] = {{0.93f, 0.56f, 0.26f}, {0.26f, 0.72f, 0.82f},
-                                     {0.78f, 0.48f, 0.86f}};
+  static const glm::vec3 colors[] = {
+      {0.93f, 0.56f, 0.26f}, {0.26f, 0.72f, 0.82f}, {0.78f, 0.48f, 0.86f}};
   return colors[static_cast<std::size_t>(character) % 3];
 }
 

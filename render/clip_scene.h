@@ -29,8 +29,8 @@ struct SceneClip {
 
 struct SceneLook {
   bool onionSkins = false;
-  int onionCount = 5;   // ghosts on each side of the current frame
-  int onionStep = 10;   // frames between ghosts
+  int onionCount = 5;  // ghosts on each side of the current frame
+  int onionStep = 10;  // frames between ghosts
   bool showTrail = true;
   bool sideBySide = true;  // later clips stand beside the first, not in its space
   bool showGrid = true;

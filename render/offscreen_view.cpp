@@ -14,8 +14,9 @@ OffscreenView::OffscreenView(const QSize& size) : size_(size) {
   surface_.create();
   context_.setFormat(format);
   if (!context_.create() || !surface_.isValid() || !context_.makeCurrent(&surface_)) {
-    throw std::runtime_error("cannot create an offscreen OpenGL context (is there a display? "
-                             "run under xvfb-run on a machine without one)");
+    throw std::runtime_error(
+        "cannot create an offscreen OpenGL context (is there a display? "
+        "run under xvfb-run on a machine without one)");
   }
   const QSurfaceFormat got = context_.format();
   if (got.majorVersion() * 10 + got.minorVersion() < 33) {

@@ -1,8 +1,9 @@
 #include "render/playblast.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "core/video/queued_mp4_writer.h"
 #include "render/body_framing.h"
@@ -52,7 +53,8 @@ int PlayblastJob::videoFrameCount() const {
 
 int PlayblastJob::clipFrameAt(int index) const {
   const double seconds = index / video.fps;
-  const int frame = firstFrame + static_cast<int>(std::floor(seconds / secondsPerFrame(*this) + 1e-6));
+  const int frame =
+      firstFrame + static_cast<int>(std::floor(seconds / secondsPerFrame(*this) + 1e-6));
   return std::clamp(frame, firstFrame, lastFrameOf(*this));
 }
 
@@ -73,8 +75,8 @@ PlayblastRun::PlayblastRun(const PlayblastJob& job) : job_(job) {
   // Half a second either side: steady through a step's sway, still with the dancer.
   const int smoothing =
       job_.followDancer ? static_cast<int>(std::lround(0.5 / secondsPerFrame(job_))) : 0;
-  std::vector<glm::vec3> path = job_.followDancer ? job_.clips.front().extent->rootPath
-                                                  : std::vector<glm::vec3>{};
+  std::vector<glm::vec3> path =
+      job_.followDancer ? job_.clips.front().extent->rootPath : std::vector<glm::vec3>{};
   camera_.emplace(framed, std::move(path), job_.firstFrame, smoothing);
   writer_ = std::make_unique<QueuedMp4Writer>(job_.output, job_.video);
 }

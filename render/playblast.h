@@ -8,13 +8,12 @@
 // framed on the dancers at the first frame exactly as the viewer's "frame" (F) does, then
 // sliding over the floor with the first dancer (render/body_framing.h).
 
+#include <QString>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <QString>
 
 #include "core/util/progress.h"
 #include "core/video/mp4_writer.h"
@@ -33,10 +32,10 @@ struct PlayblastJob {
   int lastFrame = -1;            // inclusive; -1: its last frame
   double frameTime = 0.0;        // seconds per frame of the first clip; 0: its header's
   SceneLook look;
-  OrbitCamera camera;            // where to look from (its angles, at least)
-  bool frameFirst = true;        // frame the dancers at the first frame (the viewer's F)
-  bool followDancer = true;      // slide with the first dancer; false: the camera stays
-  VideoSettings video;           // size, rate, quality, sound track
+  OrbitCamera camera;        // where to look from (its angles, at least)
+  bool frameFirst = true;    // frame the dancers at the first frame (the viewer's F)
+  bool followDancer = true;  // slide with the first dancer; false: the camera stays
+  VideoSettings video;       // size, rate, quality, sound track
   std::filesystem::path output;
 
   // Empty when the job can run, else what is wrong with it.

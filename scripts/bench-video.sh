@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # How long `chaoreo-cli render-video` takes for 10 s of 1280x720 video at 30 fps of a salsa
-# take (frames 0..1199 at the header's 120 fps), under Mesa's llvmpipe in a virtual X server.
+# take (frames 0..1199 of 60_01 at the header's 120 fps), under Mesa's llvmpipe in a virtual X server.
 # Prints each run and the median real-time factor (seconds taken / seconds of video); the
 # goal is <= 2x. Usage: scripts/bench-video.sh [BUILD_DIR] [RUNS] [extra render-video options]
 set -euo pipefail
@@ -9,7 +9,7 @@ build=${1:-build/ci}
 runs=${2:-3}
 shift $(( $# > 2 ? 2 : $# ))
 corpus=${CHAOREO_CORPUS:-../shared/corpus}
-take="$corpus/cmu-salsa-beemsoft/60_10_scaled.bvh"
+take="$corpus/cmu-salsa-beemsoft/60_01_scaled.bvh"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 export QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1

@@ -56,7 +56,8 @@ int parseNumber(std::string_view text, std::string_view what, std::string_view w
 std::pair<int, int> parseRange(const std::string& text, int frames) {
   const auto colon = text.find(':');
   if (colon == std::string::npos) {
-    throw std::invalid_argument(fmt::format("--range '{}' must look like A:B (first and last frame)", text));
+    throw std::invalid_argument(
+        fmt::format("--range '{}' must look like A:B (first and last frame)", text));
   }
   const std::string_view view(text);
   const int first = colon == 0 ? 0 : parseNumber(view.substr(0, colon), "--range", text);
@@ -67,7 +68,8 @@ std::pair<int, int> parseRange(const std::string& text, int frames) {
 
 std::pair<int, int> parseSize(const std::string& text) {
   const auto x = text.find_first_of("xX");
-  if (x == std::string::npos) throw std::invalid_argument(fmt::format("--size '{}' must look like 1280x720", text));
+  if (x == std::string::npos)
+    throw std::invalid_argument(fmt::format("--size '{}' must look like 1280x720", text));
   return {parseNumber(std::string_view(text).substr(0, x), "--size", text),
           parseNumber(std::string_view(text).substr(x + 1), "--size", text)};
 }
@@ -140,15 +142,18 @@ int run(const RenderVideoArgs& args) {
   }
   const auto rendered = std::chrono::steady_clock::now();
   playblast.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double videoSeconds = playblast.frameCount() / job.video.fps;
   const int lastFrame = job.lastFrame < 0 ? clip.motion.frameCount() - 1 : job.lastFrame;
   if (!args.json) {
     fmt::print("wrote {}\n", args.output);
-    fmt::print("{}: frames {}:{} of {}, {} video frames {}x{} at {:.6g} fps ({:.3f} s), H.264 (libx264 {}, crf {}){}\n",
-               shownName, job.firstFrame, lastFrame, clip.name, playblast.frameCount(), job.video.width,
-               job.video.height, job.video.fps, videoSeconds, job.video.preset, job.video.crf,
-               args.audio.empty() ? "" : ", sound " + args.audio);
+    fmt::print(
+        "{}: frames {}:{} of {}, {} video frames {}x{} at {:.6g} fps ({:.3f} s), H.264 (libx264 "
+        "{}, crf {}){}\n",
+        shownName, job.firstFrame, lastFrame, clip.name, playblast.frameCount(), job.video.width,
+        job.video.height, job.video.fps, videoSeconds, job.video.preset, job.video.crf,
+        args.audio.empty() ? "" : ", sound " + args.audio);
     fmt::print("took {:.2f} s ({:.2f}x real time; drawing done after {:.2f} s) on {}\n", seconds,
                seconds / videoSeconds, std::chrono::duration<double>(rendered - start).count(),
                playblast.rendererName().toStdString());
@@ -178,14 +183,17 @@ void addRenderVideoCommand(CLI::App& app) {
   auto args = std::make_shared<RenderVideoArgs>();
   CLI::App* cmd = app.add_subcommand(
       "render-video", "Render the 3D view of a clip or project to an MP4 video (H.264)");
-  cmd->add_option("input", args->input, "A clip (.bvh, .gltf, .glb, .fbx, .dae) or a project (.chaoreo)")
+  cmd->add_option("input", args->input,
+                  "A clip (.bvh, .gltf, .glb, .fbx, .dae) or a project (.chaoreo)")
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", args->output, "The .mp4 to write")->required();
   cmd->add_option("--size", args->size, "Video size WxH (even numbers)")->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frame rate")->capture_default_str();
-  cmd->add_option("--range", args->range, "Frames A:B of the clip, 0-based, both included (A: or :B)");
-  cmd->add_option("--quality", args->quality, "x264 CRF: 0 lossless .. 51 worst")->capture_default_str();
+  cmd->add_option("--range", args->range,
+                  "Frames A:B of the clip, 0-based, both included (A: or :B)");
+  cmd->add_option("--quality", args->quality, "x264 CRF: 0 lossless .. 51 worst")
+      ->capture_default_str();
   cmd->add_option("--preset", args->preset, "x264 speed preset")
       ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
                              "slow", "slower", "veryslow"}))
@@ -196,7 +204,8 @@ void addRenderVideoCommand(CLI::App& app) {
                   "Seconds into the sound file that play with the first frame");
   cmd->add_option("--variation", args->variation, "Project: render this variation (0-based)");
   cmd->add_flag("--fixed-camera", args->fixedCamera, "Do not follow the dancer across the floor");
-  cmd->add_option("--onion", args->onion, "Onion skins on each side (0: none)")->capture_default_str();
+  cmd->add_option("--onion", args->onion, "Onion skins on each side (0: none)")
+      ->capture_default_str();
   cmd->add_flag("--no-trail", args->noTrail, "Leave out the root's floor trail");
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);

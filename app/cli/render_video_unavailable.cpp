@@ -1,6 +1,8 @@
 // render-video in a chaoreo-cli built without the GUI libraries (CHAOREO_BUILD_GUI=OFF, as
 // the sanitizer build is): the command exists and says why it cannot run.
 
+#include <stdexcept>
+
 #include "app/cli/commands.h"
 
 namespace chaoreo::cli {

@@ -35,8 +35,9 @@ void QueuedMp4Writer::run() {
     changed_.notify_all();  // room in the queue
     try {
       const std::ptrdiff_t stride = static_cast<std::ptrdiff_t>(settings_.width) * 4;
-      const std::uint8_t* top =
-          frame.bottomUp ? frame.pixels.data() + (settings_.height - 1) * stride : frame.pixels.data();
+      const std::uint8_t* top = frame.bottomUp
+                                    ? frame.pixels.data() + (settings_.height - 1) * stride
+                                    : frame.pixels.data();
       writer_.write({top, frame.bottomUp ? -stride : stride});
       std::lock_guard lock(mutex_);
       ++encoded_;
@@ -66,7 +67,9 @@ void QueuedMp4Writer::write(OwnedRgbaFrame frame) {
 
 std::vector<std::uint8_t> QueuedMp4Writer::takeBuffer() {
   std::lock_guard lock(mutex_);
-  if (spare_.empty()) return std::vector<std::uint8_t>(static_cast<std::size_t>(settings_.width) * settings_.height * 4);
+  if (spare_.empty())
+    return std::vector<std::uint8_t>(static_cast<std::size_t>(settings_.width) * settings_.height *
+                                     4);
   std::vector<std::uint8_t> buffer = std::move(spare_.back());
   spare_.pop_back();
   return buffer;

@@ -17,8 +17,10 @@ endforeach()
 add_subdirectory(workflow)
 
 # render-video runs the real programs: chaoreo-cli for the video, chaoreo for the screenshot.
-if(TARGET render_video_test)
-  target_compile_definitions(render_video_test PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>"
-                             CHAOREO_GUI="$<TARGET_FILE:chaoreo>")
-  add_dependencies(render_video_test chaoreo-cli chaoreo)
-endif()
+foreach(name render_video_cli_test render_video_frame_test)
+  if(TARGET ${name})
+    target_compile_definitions(${name} PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>"
+                               CHAOREO_GUI="$<TARGET_FILE:chaoreo>")
+    add_dependencies(${name} chaoreo-cli chaoreo)
+  endif()
+endforeach()

@@ -46,7 +46,8 @@ class VideoExportTest : public QObject {
  private slots:
   void dialogOffersSizesRatesAndRangesAndRefusesWhatCannotBeEncoded() {
     QTemporaryDir dir;
-    VideoExportDialog dialog({"take", 1200, 120.0, FrameRange{100, 339}, QSize(961, 601), dir.path(), {}});
+    VideoExportDialog dialog(
+        {"take", 1200, 120.0, FrameRange{100, 339}, QSize(961, 601), dir.path(), {}});
     VideoExportChoice c = dialog.choice();
     QCOMPARE(c.size, QSize(1280, 720));
     QCOMPARE(c.framesPerSecond, 30.0);
@@ -104,9 +105,9 @@ class VideoExportTest : public QObject {
     QCOMPARE(lastRendered, 24);
     QVERIFY(ticks >= progressReports);  // the event loop ran between batches
     QProcess probe;
-    probe.start("ffprobe", {"-v", "error", "-count_frames", "-select_streams", "v:0",
-                            "-show_entries", "stream=width,height,nb_read_frames,r_frame_rate",
-                            "-of", "default=nw=1", path});
+    probe.start("ffprobe",
+                {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                 "stream=width,height,nb_read_frames,r_frame_rate", "-of", "default=nw=1", path});
     QVERIFY(probe.waitForFinished(30000));
     const QString info = QString::fromUtf8(probe.readAllStandardOutput());
     QVERIFY2(info.contains("width=320\nheight=180\n"), qPrintable(info));
@@ -124,7 +125,7 @@ class VideoExportTest : public QObject {
       old.write("an older video");
     }
     VideoExportRequest r = request(clip, path);
-    r.choice.range = FrameRange{0, 1199};  // long enough to be cancelled part way
+    r.choice.range = FrameRange{0, 1100};  // long enough to be cancelled part way
     VideoExportTask task(nullptr, r);
     connect(&task, &VideoExportTask::progressed, &task, [&task](int rendered, int) {
       if (rendered > 0) task.cancel();
@@ -133,8 +134,8 @@ class VideoExportTest : public QObject {
     connect(&task, &VideoExportTask::finished, [&outcome](const ExportOutcome& o) { outcome = o; });
     task.start();
     task.waitUntilDone();
-    QVERIFY(outcome.cancelled);
-    QVERIFY(task.framesRendered() == 0 || !task.isRunning());
+    QVERIFY2(outcome.cancelled, qPrintable(outcome.error + outcome.summary));
+    QVERIFY(!task.isRunning());
     QFile old(path);
     QVERIFY(old.open(QIODevice::ReadOnly));
     QCOMPARE(old.readAll(), QByteArray("an older video"));

@@ -7,14 +7,31 @@
 #include "ui/app/scripted_run.h"
 #include "ui/app/window_script.h"
 #include "ui/graph/transition_graph_dock.h"
+#include "ui/viewer/viewer_widget.h"
 #include "ui/vocabulary/vocabulary_dock.h"
 #include "ui/workflow/attractor_dock.h"
 #include "ui/workflow/grammar_dock.h"
 #include "ui/workflow/variation_inspector_dock.h"
 #include "ui/workflow/variation_track_dock.h"
-#include "ui/viewer/viewer_widget.h"
 
 namespace chaoreo {
+
+namespace {
+
+// The view's pixels as the screen shows them. Blended parts (grid, shadows, trail) leave the
+// framebuffer's alpha below 1, but the window is opaque: the colour channels are the picture.
+QImage opaqueView(MainWindow& window) {
+  QImage view = window.viewer()->grabFramebuffer();
+  const QImage::Format format = view.format();
+  if (format == QImage::Format_RGBA8888 || format == QImage::Format_RGBA8888_Premultiplied) {
+    view.reinterpretAsFormat(QImage::Format_RGBX8888);
+  } else if (format == QImage::Format_ARGB32 || format == QImage::Format_ARGB32_Premultiplied) {
+    view.reinterpretAsFormat(QImage::Format_RGB32);
+  }
+  return view;
+}
+
+}  // namespace
 
 int runScreenshot(const ScriptedRunOptions& options) {
   QTextStream out(stdout);
@@ -29,7 +46,8 @@ int runScreenshot(const ScriptedRunOptions& options) {
         << window.viewer()->height() << ")\n";
     return 1;
   }
-  if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth)) return 1;
+  if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth))
+    return 1;
   window.document()->setCurrentFrame(options.frame);
   waitForPaint(window);
   window.viewer()->frameCharacters();  // the dancer may have travelled since frame 0
@@ -47,15 +65,17 @@ int runScreenshot(const ScriptedRunOptions& options) {
   QWidget* shown = &window;
   if (!options.panel.isEmpty()) {
     const QString name = options.panel.toLower();
-    QDockWidget* dock = name == "attractor"   ? static_cast<QDockWidget*>(window.attractorDock())
-                        : name == "variation" ? static_cast<QDockWidget*>(window.variationInspector())
-                        : name == "grammar"   ? static_cast<QDockWidget*>(window.grammarDock())
-                        : name == "track"     ? static_cast<QDockWidget*>(window.variationTrackDock())
-                        : name == "graph"     ? static_cast<QDockWidget*>(window.graphDock())
+    QDockWidget* dock = name == "attractor" ? static_cast<QDockWidget*>(window.attractorDock())
+                        : name == "variation"
+                            ? static_cast<QDockWidget*>(window.variationInspector())
+                        : name == "grammar" ? static_cast<QDockWidget*>(window.grammarDock())
+                        : name == "track"   ? static_cast<QDockWidget*>(window.variationTrackDock())
+                        : name == "graph"   ? static_cast<QDockWidget*>(window.graphDock())
                         : name == "vocabulary" ? static_cast<QDockWidget*>(window.vocabularyDock())
-                                              : nullptr;
+                                               : nullptr;
     if (!dock) {
-      err << "screenshot: --panel wants attractor, variation, grammar, graph, vocabulary or track\n";
+      err << "screenshot: --panel wants attractor, variation, grammar, graph, vocabulary or "
+             "track\n";
       return 1;
     }
     // Floated and enlarged, so the panel's picture is readable on its own.
@@ -68,8 +88,7 @@ int runScreenshot(const ScriptedRunOptions& options) {
     shown = dock;
   }
   // --view-only: the 3D view alone, as render-video draws its frames (plus the heads-up text).
-  const QPixmap picture =
-      options.viewOnly ? QPixmap::fromImage(window.viewer()->grabFramebuffer()) : shown->grab();
+  const QPixmap picture = options.viewOnly ? QPixmap::fromImage(opaqueView(window)) : shown->grab();
   if (picture.isNull() || !picture.save(options.output)) {
     err << "screenshot: could not write " << options.output << "\n";
     return 1;

@@ -97,12 +97,12 @@ VideoExportDialog::VideoExportDialog(const ClipFacts& facts, QWidget* parent)
   quality_->setObjectName("videoQuality");
   quality_->setRange(0, 51);
   quality_->setValue(20);
-  quality_->setToolTip(tr("H.264 constant quality (CRF): lower is better and larger; "
-                          "18–23 look clean, 0 is lossless"));
+  quality_->setToolTip(
+      tr("H.264 constant quality (CRF): lower is better and larger; "
+         "18–23 look clean, 0 is lossless"));
 
-  auto* sound = new QLabel(facts.soundName.isEmpty()
-                               ? tr("none (the project has no sound track)")
-                               : tr("%1, muxed in").arg(facts.soundName),
+  auto* sound = new QLabel(facts.soundName.isEmpty() ? tr("none (the project has no sound track)")
+                                                     : tr("%1, muxed in").arg(facts.soundName),
                            this);
   sound->setObjectName("videoSound");
   summary_ = new QLabel(this);
@@ -191,9 +191,10 @@ QString VideoExportDialog::problem() const {
 }
 
 void VideoExportDialog::browse() {
-  const QString chosen = QFileDialog::getSaveFileName(this, tr("Export Video"), path(),
-                                                      tr("MP4 video (*.mp4)"));
-  if (!chosen.isEmpty()) setPath(chosen.endsWith(".mp4", Qt::CaseInsensitive) ? chosen : chosen + ".mp4");
+  const QString chosen =
+      QFileDialog::getSaveFileName(this, tr("Export Video"), path(), tr("MP4 video (*.mp4)"));
+  if (!chosen.isEmpty())
+    setPath(chosen.endsWith(".mp4", Qt::CaseInsensitive) ? chosen : chosen + ".mp4");
 }
 
 void VideoExportDialog::update() {

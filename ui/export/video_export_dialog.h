@@ -26,7 +26,7 @@ struct VideoExportChoice {
   FrameRange range;          // frames of the shown clip, inclusive
   bool frameDancers = true;  // frame them at the first frame; off: the view's camera as it is
   bool followDancer = true;
-  int quality = 20;          // x264 CRF
+  int quality = 20;  // x264 CRF
 };
 
 class VideoExportDialog : public QDialog {

@@ -92,7 +92,8 @@ void VideoExportTask::renderSome() {
     if (dialog_) dialog_->setLabelText(tr("Finishing the file…"));
     run_->finish();
     const VideoExportChoice& c = request_.choice;
-    end({false, {},
+    end({false,
+         {},
          tr("Exported %1 video frames (%2 × %3 at %4 fps) to %5")
              .arg(run_->frameCount())
              .arg(c.size.width())
@@ -119,7 +120,8 @@ void VideoExportTask::end(ExportOutcome outcome) {
 }
 
 void VideoExportTask::waitUntilDone() {
-  while (running_) QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
+  while (running_)
+    QCoreApplication::processEvents(QEventLoop::AllEvents | QEventLoop::WaitForMoreEvents, 50);
 }
 
 VideoExportTask* startVideoExport(QWidget* parent, VideoExportRequest request,

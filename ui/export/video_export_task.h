@@ -26,11 +26,11 @@ struct VideoExportRequest {
   std::vector<LoadedClip> clips;  // shown clips, active first (shared motion, copied extents)
   double frameTime = 0.0;         // seconds per frame of the first clip, as the editor plays it
   SceneLook look;
-  OrbitCamera camera;             // the 3D view's camera
+  OrbitCamera camera;  // the 3D view's camera
   VideoExportChoice choice;
   QString path;
-  QString soundFile;              // the project's sound track; empty for none
-  double soundStartSeconds = 0.0; // time in the sound at the first exported frame
+  QString soundFile;               // the project's sound track; empty for none
+  double soundStartSeconds = 0.0;  // time in the sound at the first exported frame
 };
 
 class VideoExportTask : public QObject {

@@ -32,7 +32,8 @@ SceneLook sceneLook(const ViewOptions& options) {
   return look;
 }
 
-std::vector<glm::vec3> characterOffsets(const EditorDocument& document, const ViewOptions& options) {
+std::vector<glm::vec3> characterOffsets(const EditorDocument& document,
+                                        const ViewOptions& options) {
   return clipOffsets(shownSceneClips(document), options.sideBySide);
 }
 

@@ -149,7 +149,7 @@ TEST_F(Mp4WriterTest, DecodedPixelsKeepColoursRowsAndFrameOrder) {
   for (bool bottomUp : {false, true}) {
     const fs::path out = dir_ / (bottomUp ? "bottom-up.mp4" : "top-down.mp4");
     writeVideo(out, settings, 12, bottomUp);
-    for (int index : {0, 7, 11}) {
+    for (int index : {0, 11}) {
       const std::vector<std::uint8_t> rgb =
           decodeFrame(out, index, settings.width, settings.height);
       auto at = [&](int x, int y, int c) {

@@ -1,8 +1,7 @@
-// `chaoreo-cli render-video` (issue 18): the video of a salsa take has the duration, rate and
-// size asked for (ffprobe), and its frames are the editor's picture: a decoded frame matches
-// `chaoreo --screenshot --view-only` of the same clip frame within a small pixel tolerance.
+// `chaoreo-cli render-video` (issue 18): a video frame is the editor's picture: a frame
+// decoded by ffmpeg matches `chaoreo --screenshot --view-only` of the same clip frame within
+// a small pixel tolerance, and not the screenshot of another frame.
 
-#include <QDir>
 #include <QImage>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -39,16 +38,18 @@ QString run(const QString& program, const QStringList& arguments, bool* ok) {
 // Frame `index` of a video, decoded by the ffmpeg program to a PNG.
 QImage decodedFrame(const QString& video, int index, const QString& png) {
   bool ok = false;
-  run("ffmpeg", {"-v", "error", "-y", "-i", video, "-vf", QString("select=eq(n\\,%1)").arg(index),
-                 "-frames:v", "1", png},
+  run("ffmpeg",
+      {"-v", "error", "-y", "-i", video, "-vf", QString("select=eq(n\\,%1)").arg(index),
+       "-frames:v", "1", png},
       &ok);
   return ok ? QImage(png).convertToFormat(QImage::Format_RGB32) : QImage();
 }
 
 QImage viewScreenshot(const QString& png, int frame) {
   bool ok = false;
-  run(CHAOREO_GUI, {"--screenshot", png, "--view-only", "--size", QString("%1x%2").arg(kWidth).arg(kHeight),
-                    "--frame", QString::number(frame), takePath()},
+  run(CHAOREO_GUI,
+      {"--screenshot", png, "--view-only", "--size", QString("%1x%2").arg(kWidth).arg(kHeight),
+       "--frame", QString::number(frame), takePath()},
       &ok);
   return ok ? QImage(png).convertToFormat(QImage::Format_RGB32) : QImage();
 }
@@ -82,43 +83,19 @@ Difference compare(const QImage& a, const QImage& b) {
 
 }  // namespace
 
-class RenderVideoTest : public QObject {
+class RenderVideoFrameTest : public QObject {
   Q_OBJECT
 
  private slots:
-  void ffprobeReadsTheRequestedDurationRateAndSize() {
-    QTemporaryDir dir;
-    const QString video = dir.filePath("salsa.mp4");
-    bool ok = false;
-    // Frames 240..479 at 120 fps: 2 s, at 24 fps: 48 frames.
-    run(CHAOREO_CLI, {"render-video", takePath(), "-o", video, "--size", "480x270", "--fps", "24",
-                      "--range", "240:479"},
-        &ok);
-    QVERIFY(ok);
-    const QString probe = run(
-        "ffprobe", {"-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
-                    "stream=codec_name,width,height,r_frame_rate,nb_read_frames:format=duration",
-                    "-of", "default=nw=1", video},
-        &ok);
-    QVERIFY(ok);
-    QVERIFY2(probe.contains("codec_name=h264\n"), qPrintable(probe));
-    QVERIFY2(probe.contains("width=480\n"), qPrintable(probe));
-    QVERIFY2(probe.contains("height=270\n"), qPrintable(probe));
-    QVERIFY2(probe.contains("r_frame_rate=24/1\n"), qPrintable(probe));
-    QVERIFY2(probe.contains("nb_read_frames=48\n"), qPrintable(probe));
-    const qsizetype at = probe.indexOf("duration=");
-    QVERIFY(at >= 0);
-    QCOMPARE(probe.mid(at + 9).section('\n', 0, 0).toDouble(), 2.0);
-  }
-
   void aVideoFrameMatchesTheViewersScreenshotOfThatFrame() {
     QTemporaryDir dir;
     const QString video = dir.filePath("salsa.mp4");
     bool ok = false;
     const int first = 600;
-    run(CHAOREO_CLI, {"render-video", takePath(), "-o", video, "--size",
-                      QString("%1x%2").arg(kWidth).arg(kHeight), "--fps", "30", "--range",
-                      QString("%1:%2").arg(first).arg(first + 59), "--quality", "16"},
+    run(CHAOREO_CLI,
+        {"render-video", takePath(), "-o", video, "--size",
+         QString("%1x%2").arg(kWidth).arg(kHeight), "--fps", "30", "--range",
+         QString("%1:%2").arg(first).arg(first + 7), "--quality", "16"},
         &ok);
     QVERIFY(ok);
     const QImage decoded = decodedFrame(video, 0, dir.filePath("video-frame.png"));
@@ -139,23 +116,7 @@ class RenderVideoTest : public QObject {
           first + 60, other.meanAbs, 100.0 * other.fractionOver);
     QVERIFY(other.fractionOver > 4 * same.fractionOver + 0.002);
   }
-
-  void badArgumentsAreClearErrorsAndLeaveNoFile() {
-    QTemporaryDir dir;
-    const QString video = dir.filePath("odd.mp4");
-    QProcess process;
-    process.start(CHAOREO_CLI, {"render-video", takePath(), "-o", video, "--size", "641x360"});
-    QVERIFY(process.waitForFinished(60000));
-    QCOMPARE(process.exitCode(), 1);
-    const QString err = QString::fromUtf8(process.readAllStandardError());
-    QVERIFY2(err.contains("odd.mp4") && err.contains("width 641 is odd"), qPrintable(err));
-    process.start(CHAOREO_CLI, {"render-video", takePath(), "-o", video, "--range", "5000:6000"});
-    QVERIFY(process.waitForFinished(60000));
-    QCOMPARE(process.exitCode(), 1);
-    QVERIFY(QString::fromUtf8(process.readAllStandardError()).contains("outside the clip's frames"));
-    QVERIFY(QDir(dir.path()).isEmpty());
-  }
 };
 
-CHAOREO_GUI_TEST_MAIN(RenderVideoTest)
-#include "render_video_test.moc"
+CHAOREO_GUI_TEST_MAIN(RenderVideoFrameTest)
+#include "render_video_frame_test.moc"
