@@ -4,7 +4,7 @@
 #include <QMessageBox>
 #include <QSettings>
 
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/export/video_export_dialog.h"
 #include "ui/export/video_export_task.h"
 #include "ui/viewer/scene_builder.h"
@@ -12,7 +12,7 @@
 
 namespace chaoreo {
 
-VideoExportTask* exportVideoOfView(QWidget* parent, const EditorDocument& document,
+VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document,
                                    ViewerWidget& viewer,
                                    const std::function<void(const QString&)>& status) {
   const LoadedClip* active = document.activeClip();

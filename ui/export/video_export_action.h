@@ -10,13 +10,13 @@ class QWidget;
 
 namespace chaoreo {
 
-class EditorDocument;
+class Document;
 class ViewerWidget;
 class VideoExportTask;
 
 // `status` shows a line in the status bar. Returns the started task (null when the user
 // cancelled the dialog or nothing is open); it deletes itself when done.
-VideoExportTask* exportVideoOfView(QWidget* parent, const EditorDocument& document,
+VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document,
                                    ViewerWidget& viewer,
                                    const std::function<void(const QString&)>& status);
 

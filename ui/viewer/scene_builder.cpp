@@ -4,7 +4,7 @@
 
 namespace chaoreo {
 
-std::vector<SceneClip> shownSceneClips(const EditorDocument& document) {
+std::vector<SceneClip> shownSceneClips(const Document& document) {
   std::vector<SceneClip> clips;
   for (int index : {document.activeClipIndex(), document.compareClipIndex()}) {
     if (index < 0) continue;
@@ -32,12 +32,12 @@ SceneLook sceneLook(const ViewOptions& options) {
   return look;
 }
 
-std::vector<glm::vec3> characterOffsets(const EditorDocument& document,
+std::vector<glm::vec3> characterOffsets(const Document& document,
                                         const ViewOptions& options) {
   return clipOffsets(shownSceneClips(document), options.sideBySide);
 }
 
-RenderScene buildScene(const EditorDocument& document, const ViewOptions& options,
+RenderScene buildScene(const Document& document, const ViewOptions& options,
                        const JointPick& highlight) {
   return buildClipScene(shownSceneClips(document), document.currentFrame(), document.frameTime(),
                         sceneLook(options), highlight.character, highlight.joint);

@@ -6,21 +6,21 @@
 #include "render/clip_scene.h"
 #include "render/joint_picking.h"
 #include "render/render_scene.h"
-#include "ui/document/editor_document.h"
+#include "ui/document/document.h"
 #include "ui/viewer/view_options.h"
 
 namespace chaoreo {
 
 // The shown clips (active first, then the compared one) as render/clip_scene.h wants them;
 // views into the document, valid until its clips change.
-std::vector<SceneClip> shownSceneClips(const EditorDocument& document);
+std::vector<SceneClip> shownSceneClips(const Document& document);
 SceneLook sceneLook(const ViewOptions& options);
 
 // An empty scene when the document has no clip. `highlight` marks the picked joint.
-RenderScene buildScene(const EditorDocument& document, const ViewOptions& options,
+RenderScene buildScene(const Document& document, const ViewOptions& options,
                        const JointPick& highlight = {});
 
 // Where each shown character is shifted to (side-by-side layout), in character order.
-std::vector<glm::vec3> characterOffsets(const EditorDocument& document, const ViewOptions& options);
+std::vector<glm::vec3> characterOffsets(const Document& document, const ViewOptions& options);
 
 }  // namespace chaoreo
