@@ -28,6 +28,7 @@
 #include "ui/document/project_session.h"
 #include "ui/export/export_dialog.h"
 #include "ui/export/export_task.h"
+#include "ui/export/video_export_action.h"
 #include "ui/graph/transition_graph_dock.h"
 #include "ui/inspector/inspector_dock.h"
 #include "ui/timeline/timeline_dock.h"
@@ -140,6 +141,8 @@ void MainWindow::createActions() {
   a.exportVariation =
       makeAction(this, tr("Export &Variation…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_E,
                  tr("Export the active variation, with its accepted fills"));
+  a.exportVideo = makeAction(this, tr("Export Vi&deo…"), "", {},
+                             tr("Render the 3D view to an MP4 video to share"));
   a.quit = makeAction(this, tr("&Quit"), "", QKeySequence::Quit);
   a.undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
   a.undo->setIcon(editorIcon("undo"));
@@ -201,6 +204,10 @@ void MainWindow::createActions() {
   connect(a.saveClipAs, &QAction::triggered, this, &MainWindow::saveClipAs);
   connect(a.exportClip, &QAction::triggered, this, [this] { showExportDialog(false); });
   connect(a.exportVariation, &QAction::triggered, this, [this] { showExportDialog(true); });
+  connect(a.exportVideo, &QAction::triggered, this, [this] {
+    exportVideoOfView(this, document_, *viewer_,
+                      [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  });
   connect(a.quit, &QAction::triggered, this, &QWidget::close);
   connect(a.addMarker, &QAction::triggered, this, [this] {
     if (document_.frameCount() == 0) return;
@@ -320,6 +327,7 @@ void MainWindow::createMenus() {
   file->addAction(actions_.saveClipAs);
   file->addAction(actions_.exportClip);
   file->addAction(actions_.exportVariation);
+  file->addAction(actions_.exportVideo);
   file->addSeparator();
   file->addAction(actions_.quit);
 

@@ -39,6 +39,7 @@ struct RenderVideoArgs {
   bool fixedCamera = false;
   int onion = 0;
   bool noTrail = false;
+  bool noAudio = false;
   bool json = false;
   PositionOption positions;
 };
@@ -75,7 +76,9 @@ std::pair<int, int> parseSize(const std::string& text) {
 }
 
 // The clip to show: a motion file as it is, or a project's active clip (or a variation).
-Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName) {
+// A project's sound track (docs/music.md) comes with it unless --audio names another.
+Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
+                   std::optional<ProjectSoundTrack>& sound) {
   const std::filesystem::path input(args.input);
   if (input.extension() != ".chaoreo") {
     if (args.variation) throw std::invalid_argument("--variation needs a project (.chaoreo)");
@@ -85,6 +88,7 @@ Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName) {
     return clip;
   }
   const Project project = loadProject(input);
+  sound = project.soundTrack;
   if (args.variation) {
     const int v = *args.variation;
     if (v < 0 || v >= static_cast<int>(project.variations.size())) {
@@ -114,7 +118,8 @@ int run(const RenderVideoArgs& args) {
   QGuiApplication app(argc, argv);
 
   std::string shownName;
-  const Clip clip = loadShownClip(args, shownName);
+  std::optional<ProjectSoundTrack> sound;
+  const Clip clip = loadShownClip(args, shownName, sound);
   const ClipExtent extent = measureClipExtent(clip);
   PlayblastJob job;
   job.clips.push_back({&clip, &extent});
@@ -127,6 +132,22 @@ int run(const RenderVideoArgs& args) {
   job.video.preset = args.preset;
   job.video.audioFile = args.audio;
   job.video.audioStartSeconds = args.audioStart;
+  std::string soundNote = args.audio.empty() ? "" : ", sound " + args.audio;
+  if (args.audio.empty() && sound && !args.noAudio) {
+    // The project's music: its offset is the sound time at frame 0.
+    job.video.audioFile = sound->path;
+    const double frameTime = clip.motion.frameTime() > 0.0 ? clip.motion.frameTime() : 1.0 / 30.0;
+    job.video.audioStartSeconds = sound->offsetSeconds + job.firstFrame * frameTime;
+    soundNote = ", the project's sound track " + sound->path.filename().string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(sound->path, ec)) {
+      throw std::invalid_argument(
+          fmt::format("{}: the project's sound track {} is missing (relocate it in the editor, or "
+                      "--no-audio)",
+                      args.input, sound->path.string()));
+    }
+  }
+  if (args.noAudio) job.video.audioFile.clear();
   job.look.onionSkins = args.onion > 0;
   if (args.onion > 0) job.look.onionCount = args.onion;
   job.look.showTrail = !args.noTrail;
@@ -171,7 +192,8 @@ int run(const RenderVideoArgs& args) {
                               {"duration_s", videoSeconds},
                               {"seconds", seconds},
                               {"real_time_factor", seconds / videoSeconds},
-                              {"renderer", playblast.rendererName().toStdString()}}
+                              {"renderer", playblast.rendererName().toStdString()},
+                              {"sound", job.video.audioFile.string()}}
                    .dump(2)
             << "\n";
   return 0;
@@ -202,6 +224,7 @@ void addRenderVideoCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--audio-start", args->audioStart,
                   "Seconds into the sound file that play with the first frame");
+  cmd->add_flag("--no-audio", args->noAudio, "Leave out the project's sound track");
   cmd->add_option("--variation", args->variation, "Project: render this variation (0-based)");
   cmd->add_flag("--fixed-camera", args->fixedCamera, "Do not follow the dancer across the floor");
   cmd->add_option("--onion", args->onion, "Onion skins on each side (0: none)")

@@ -193,7 +193,11 @@ AudioTrackEncoder::AudioTrackEncoder(const std::filesystem::path& soundFile, dou
   s.chunk = av_frame_alloc();
   s.packet = av_packet_alloc();
   if (!s.fifo || !s.decoded || !s.chunk || !s.packet) s.fail("out of memory for sound");
-  s.skipSamples = static_cast<std::int64_t>(std::llround(startSeconds * kSampleRate));
+  // A positive start skips into the sound; a negative one delays it (its first packet's
+  // time is later than the video's first frame).
+  const std::int64_t start = std::llround(startSeconds * kSampleRate);
+  s.skipSamples = std::max<std::int64_t>(start, 0);
+  s.encodedSamples = std::max<std::int64_t>(-start, 0);
 }
 
 AudioTrackEncoder::~AudioTrackEncoder() = default;

@@ -48,7 +48,7 @@ std::string VideoSettings::validate() const {
   if (height % 2 != 0) return fmt::format("height {} is odd (H.264 needs even sizes)", height);
   if (!(fps >= 1.0 && fps <= 240.0)) return fmt::format("frame rate {} is outside 1..240", fps);
   if (crf < 0 || crf > 51) return fmt::format("quality (crf) {} is outside 0..51", crf);
-  if (!(audioStartSeconds >= 0.0)) return "the sound track cannot start before its file";
+  if (!std::isfinite(audioStartSeconds)) return "the sound track's start time is not a number";
   return {};
 }
 

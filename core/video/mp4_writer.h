@@ -23,7 +23,8 @@ struct VideoSettings {
   std::string preset = "veryfast";  // x264 speed preset; faster presets give larger files
   // The sound track to mux in (WAV, FLAC, MP3, ...; anything libavformat reads), empty for
   // none. It is re-encoded to AAC and cut to the video's length; `audioStartSeconds` is the
-  // time in the sound file that plays with the video's first frame.
+  // time in the sound file that plays with the video's first frame (negative: the sound
+  // starts that much into the video).
   std::filesystem::path audioFile;
   double audioStartSeconds = 0.0;
 

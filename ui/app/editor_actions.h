@@ -17,6 +17,7 @@ struct EditorActions {
   QAction* saveClipAs = nullptr;
   QAction* exportClip = nullptr;       // File -> Export: the shown clip
   QAction* exportVariation = nullptr;  // the active variation with its accepted fills
+  QAction* exportVideo = nullptr;      // File -> Export Video: the 3D view as MP4
   QAction* quit = nullptr;
   // Edit
   QAction* undo = nullptr;

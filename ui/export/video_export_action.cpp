@@ -12,8 +12,7 @@
 
 namespace chaoreo {
 
-VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document,
-                                   ViewerWidget& viewer,
+VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document, ViewerWidget& viewer,
                                    const std::function<void(const QString&)>& status) {
   const LoadedClip* active = document.activeClip();
   if (!active) {

@@ -16,8 +16,7 @@ class VideoExportTask;
 
 // `status` shows a line in the status bar. Returns the started task (null when the user
 // cancelled the dialog or nothing is open); it deletes itself when done.
-VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document,
-                                   ViewerWidget& viewer,
+VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document, ViewerWidget& viewer,
                                    const std::function<void(const QString&)>& status);
 
 }  // namespace chaoreo

@@ -32,8 +32,7 @@ SceneLook sceneLook(const ViewOptions& options) {
   return look;
 }
 
-std::vector<glm::vec3> characterOffsets(const Document& document,
-                                        const ViewOptions& options) {
+std::vector<glm::vec3> characterOffsets(const Document& document, const ViewOptions& options) {
   return clipOffsets(shownSceneClips(document), options.sideBySide);
 }
 
