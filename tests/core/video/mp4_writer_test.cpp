@@ -258,6 +258,32 @@ TEST_F(Mp4WriterTest, TheSoundTrackIsMuxedAndCutToTheVideo) {
   EXPECT_EQ(video["nb_read_frames"], "60");
 }
 
+TEST_F(Mp4WriterTest, ANegativeSoundStartDelaysTheSound) {
+  const fs::path tone = dir_ / "tone.wav";
+  writeTone(tone, 5.0, 44100);
+  VideoSettings settings;
+  settings.width = 64;
+  settings.height = 64;
+  settings.fps = 30.0;
+  settings.audioFile = tone;
+  settings.audioStartSeconds = -0.5;  // the music starts half a second into the dance
+  const fs::path out = dir_ / "late-sound.mp4";
+  writeVideo(out, settings, 60, false);
+  const auto result = runCommand(
+      "ffprobe -v error -select_streams a:0 -show_entries "
+      "stream=start_time,duration -of default=nw=1 " +
+      shellQuote(out.string()));
+  ASSERT_EQ(result.exitCode, 0) << result.err;
+  std::map<std::string, std::string> audio;
+  std::istringstream lines(result.out);
+  for (std::string line; std::getline(lines, line);) {
+    const auto eq = line.find('=');
+    if (eq != std::string::npos) audio.emplace(line.substr(0, eq), line.substr(eq + 1));
+  }
+  EXPECT_NEAR(std::stod(audio["start_time"]), 0.5, 0.03) << result.out;
+  EXPECT_NEAR(std::stod(audio["duration"]), 1.5, 0.05) << result.out;
+}
+
 TEST_F(Mp4WriterTest, AnUnreadableSoundFileIsNamed) {
   const fs::path sound = dir_ / "not-sound.wav";
   { std::ofstream(sound) << "no audio here"; }
