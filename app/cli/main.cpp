@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   chaoreo::cli::addVaryCommand(app);
   chaoreo::cli::addSmoothCommand(app);
   chaoreo::cli::addBeatsCommand(app);
+  chaoreo::cli::addRenderVideoCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

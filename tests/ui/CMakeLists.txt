@@ -15,3 +15,12 @@ endforeach()
 
 # The variation workflow's own QTest tests (issue 7).
 add_subdirectory(workflow)
+
+# render-video runs the real programs: chaoreo-cli for the video, chaoreo for the screenshot.
+foreach(name render_video_cli_test render_video_frame_test)
+  if(TARGET ${name})
+    target_compile_definitions(${name} PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>"
+                               CHAOREO_GUI="$<TARGET_FILE:chaoreo>")
+    add_dependencies(${name} chaoreo-cli chaoreo)
+  endif()
+endforeach()
