@@ -50,7 +50,9 @@ cp "$work/g.bin" "$out/export_005_16.bin"
 run export_glb.json "$cli" export "$corpus/parser-cases/131_03.bvh" -o "$work/m.glb" --range 0:60 --mesh --scale 0.01 --json
 cp "$work/m.glb" "$out/export_131_03_mesh.glb"
 run train.json "$cli" train "$dance/005_16.bvh" "$dance/005_11.bvh" -o "$work/g.model" --max-states 60 --threads 1 --json
-cp "$work/g.model" "$out/train.model"
+# The model records its source files' absolute paths, and its header line holds the byte count
+# and checksum of that path-dependent text: compare the body with the corpus path normalised.
+grep -v '^bytes ' "$work/g.model" | normalise > "$out/train.model"
 run graph_hip.dot "$cli" graph "$work/g.model" --joint CC_Base_Hip --format dot
 run graph_thigh.json "$cli" graph "$work/g.model" --joint CC_Base_L_Thigh --format json
 
