@@ -18,10 +18,13 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <QUrl>
+#include <algorithm>
 
 #include "core/io/bvh_writer.h"
 #include "ui/app/app_icon.h"
 #include "ui/app/demo_files.h"
+#include "ui/app/dock_scrolling.h"
+#include "ui/app/wheel_needs_focus.h"
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
 #include "ui/corpus/corpus_browser_dock.h"
@@ -74,6 +77,8 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   createMenus();
   createToolBar();
   createStatusBar();
+  // Scrolling over a dock must not change the field under the pointer.
+  takeWheelOnlyWhenFocused(this);
   defaultState_ = saveState();
 
   connect(&loader_, &ClipLoader::clipLoaded, this, &MainWindow::onClipLoaded);
@@ -186,12 +191,7 @@ void MainWindow::createActions() {
   a.about = makeAction(this, tr("&About Chaoreo"), "", {});
 
   connect(a.newProject, &QAction::triggered, this, [this] {
-    if (document_.isModified() &&
-        QMessageBox::question(this, tr("New Project"), tr("Discard the unsaved changes?")) !=
-            QMessageBox::Yes) {
-      return;
-    }
-    project_->newProject();
+    if (saveChangesFirst(tr("New Project"))) project_->newProject();
   });
   connect(a.openProject, &QAction::triggered, this, &MainWindow::openProjectDialog);
   connect(a.saveProject, &QAction::triggered, this, [this] { saveProjectDialog(false); });
@@ -299,6 +299,8 @@ void MainWindow::createDocks() {
   variationTrack_ = new VariationTrackDock(&document_, workflow_, this);
   addDockWidget(Qt::BottomDockWidgetArea, variationTrack_);
   splitDockWidget(timeline_, variationTrack_, Qt::Vertical);
+  // Tall panels scroll, so the window fits a 1366x768 laptop.
+  letDocksScroll(this);
   resizeDocks({corpus_, inspector_}, {420, 360}, Qt::Horizontal);
   // A new variation brings its views forward.
   connect(&document_, &Document::variationsChanged, this, [this] {
@@ -449,14 +451,27 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::openProjectDialog() {
-  if (document_.isModified() &&
-      QMessageBox::question(this, tr("Open Project"), tr("Discard the unsaved changes?")) !=
-          QMessageBox::Yes) {
-    return;
-  }
+  if (!saveChangesFirst(tr("Open Project"))) return;
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open Project"), {}, tr("Chaoreo project (*.chaoreo);;All files (*)"));
-  if (!path.isEmpty()) project_->open(path);
+  if (!path.isEmpty()) openProject(path);
+}
+
+bool MainWindow::saveChangesFirst(const QString& title) {
+  if (!document_.isModified()) return true;
+  const auto answer = QMessageBox::question(
+      this, title, tr("Save the changes to %1?").arg(document_.displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  return answer == QMessageBox::Discard ||
+         (answer == QMessageBox::Save && saveProjectDialog(false));
+}
+
+void MainWindow::openProject(const QString& path) {
+  if (project_->open(path)) addRecentFile(document_.fileName());
+}
+
+bool MainWindow::isProjectFile(const QString& path) {
+  return path.endsWith(".chaoreo", Qt::CaseInsensitive);
 }
 
 bool MainWindow::saveProjectDialog(bool askForPath) {
@@ -468,10 +483,24 @@ bool MainWindow::saveProjectDialog(bool askForPath) {
     if (path.isEmpty()) return false;
     if (!path.endsWith(".chaoreo")) path += ".chaoreo";
   }
-  return project_->save(path);
+  if (!project_->save(path)) return false;
+  addRecentFile(document_.fileName());
+  return true;
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
+  // A project among the files (a double-click in the file manager, a drop, Open Recent) opens
+  // as the project, replacing the document; the motion files named with it join it.
+  const auto project = std::find_if(paths.begin(), paths.end(), isProjectFile);
+  if (project != paths.end()) {
+    if (!saveChangesFirst(tr("Open Project"))) return;
+    openProject(*project);
+    QStringList motion;
+    for (const QString& path : paths) {
+      if (!isProjectFile(path)) motion << path;
+    }
+    return openFiles(motion);
+  }
   if (paths.isEmpty()) return;
   if (loader_.isBusy()) {
     statusBar()->showMessage(tr("Still reading the previous files; try again in a moment"), 4000);
@@ -537,7 +566,8 @@ void MainWindow::showOpenDialog() {
   if (!recentFiles_.isEmpty()) folder = QFileInfo(recentFiles_.front()).absolutePath();
   const QStringList paths = QFileDialog::getOpenFileNames(
       this, tr("Open Motion"), folder,
-      tr("Motion (*.bvh *.gltf *.glb *.fbx *.dae);;BVH motion capture (*.bvh);;"
+      tr("Motion or project (*.bvh *.gltf *.glb *.fbx *.dae *.chaoreo);;"
+         "BVH motion capture (*.bvh);;Chaoreo project (*.chaoreo);;"
          "glTF, FBX, COLLADA through Assimp (*.gltf *.glb *.fbx *.dae);;All files (*)"));
   openFiles(paths);
 }
@@ -691,15 +721,9 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (options_.confirmClose && document_.isModified()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(document_.displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel ||
-        (answer == QMessageBox::Save && !saveProjectDialog(false))) {
-      event->ignore();
-      return;
-    }
+  if (options_.confirmClose && !saveChangesFirst(tr("Unsaved Changes"))) {
+    event->ignore();
+    return;
   }
   playback_.pause();
   loader_.cancel();

@@ -95,6 +95,12 @@ class MainWindow : public QMainWindow {
   // File -> Export: the shown clip, or the active variation as it plays.
   void showExportDialog(bool variation);
   void openProjectDialog();
+  // Asks "save the changes?" (Save, Discard, Cancel) if there are any; false on Cancel or a
+  // failed save, when the caller must keep the document as it is.
+  bool saveChangesFirst(const QString& title);
+  // Opens a project and lists it under Open Recent; errors are shown by the ProjectSession.
+  void openProject(const QString& path);
+  static bool isProjectFile(const QString& path);
   bool saveProjectDialog(bool askForPath);
   void updateTitle();
   void showAbout();

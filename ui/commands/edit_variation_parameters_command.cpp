@@ -9,8 +9,12 @@ namespace chaoreo {
 EditVariationParametersCommand::EditVariationParametersCommand(Document* document,
                                                                VariationParameters before,
                                                                VariationParameters after,
-                                                               const QString& field)
-    : document_(document), before_(std::move(before)), after_(std::move(after)), field_(field) {
+                                                               const QString& field, int gesture)
+    : document_(document),
+      before_(std::move(before)),
+      after_(std::move(after)),
+      field_(field),
+      gesture_(gesture) {
   setText(QCoreApplication::translate("EditVariationParametersCommand", "Change %1").arg(field));
 }
 
@@ -24,7 +28,9 @@ void EditVariationParametersCommand::undo() {
 
 bool EditVariationParametersCommand::mergeWith(const QUndoCommand* other) {
   const auto* edit = static_cast<const EditVariationParametersCommand*>(other);
-  if (edit->document_ != document_ || edit->field_ != field_) return false;
+  if (edit->document_ != document_ || edit->field_ != field_ || edit->gesture_ != gesture_) {
+    return false;
+  }
   after_ = edit->after_;
   setObsolete(after_ == before_);  // spun back to where it started: no step at all
   return true;

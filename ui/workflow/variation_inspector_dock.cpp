@@ -22,6 +22,10 @@ QDoubleSpinBox* spin(QWidget* parent, double low, double high, int decimals, dou
   box->setRange(low, high);
   box->setDecimals(decimals);
   box->setSingleStep(step);
+  // The value is taken when the user presses Enter or leaves the box, not at every keystroke:
+  // a half-typed "0." would otherwise become an edit whose echo rewrites the text under the
+  // cursor (typing 0.2 showed 0.000).
+  box->setKeyboardTracking(false);
   return box;
 }
 
@@ -61,10 +65,17 @@ VariationInspectorDock::VariationInspectorDock(Document* document, WorkflowContr
   length_->setRange(0, 1000000);
   length_->setSpecialValueText(tr("as the source"));
   length_->setSuffix(tr(" frames"));
+  length_->setKeyboardTracking(false);
   form->addRow(tr("Length"), length_);
   threshold_ = spin(body, 0.0, 10.0, 3, 0.01);
   threshold_->setToolTip(tr("Transitions scoring above this are jarring (red on the track)"));
   form->addRow(tr("Jarring above"), threshold_);
+  // Which variation is shown: generating again can keep the one before, and its fills, here.
+  shown_ = new QComboBox(body);
+  shown_->setToolTip(tr("The variation shown, smoothed and exported"));
+  form->insertRow(0, tr("Variation"), shown_);
+  connect(shown_, &QComboBox::activated, document_,
+          [this](int index) { document_->setActiveVariation(index); });
   layout->addLayout(form);
   auto* generate = new QToolButton(body);
   generate->setDefaultAction(controller_->actions().generateVariation);
@@ -88,7 +99,7 @@ VariationInspectorDock::VariationInspectorDock(Document* document, WorkflowContr
       change(after);
       if (after == before) return;
       document_->undoStack()->push(
-          new EditVariationParametersCommand(document_, before, after, field));
+          new EditVariationParametersCommand(document_, before, after, field, gesture_));
     };
   };
   // Picking a system also picks its classic a, b, c, so the flow is chaotic: one step.
@@ -123,10 +134,17 @@ VariationInspectorDock::VariationInspectorDock(Document* document, WorkflowContr
               p.perturbation[i] = perturbation_[k]->value();
             }));
   }
+  // A value typed and committed (Enter, or leaving the box) ends the gesture: the arrows'
+  // steps before it merge into one undo step, the next value typed is a step of its own.
+  for (QAbstractSpinBox* box : body->findChildren<QAbstractSpinBox*>()) {
+    connect(box, &QAbstractSpinBox::editingFinished, this, [this] { ++gesture_; });
+  }
   // Undo, redo and a shown variation change the parameters: the boxes follow.
   connect(document_, &Document::variationParametersChanged, this,
           [this] { showParameters(document_->variationParameters()); });
   connect(document_, &Document::activeVariationChanged, this,
+          &VariationInspectorDock::showActiveVariation);
+  connect(document_, &Document::variationsChanged, this,
           &VariationInspectorDock::showActiveVariation);
   connect(document_, &Document::variationChanged, this,
           &VariationInspectorDock::showActiveVariation);
@@ -150,6 +168,12 @@ void VariationInspectorDock::showParameters(const VariationParameters& p) {
 
 void VariationInspectorDock::showActiveVariation() {
   const int active = document_->activeVariation();
+  shown_->clear();
+  for (int i = 0; i < document_->variationCount(); ++i) {
+    shown_->addItem(QString::fromStdString(document_->variation(i).variation.name));
+  }
+  shown_->setCurrentIndex(active);
+  shown_->setEnabled(document_->variationCount() > 1);
   if (active < 0) {
     facts_->setText(tr("Generate makes a variation of the clip shown in the viewer."));
     return;

@@ -31,12 +31,15 @@ class VariationInspectorDock : public QDockWidget {
   QDoubleSpinBox* perturbationBox(int axis) {
     return perturbation_[static_cast<std::size_t>(axis)];
   }
+  QDoubleSpinBox* jarringThresholdBox() { return threshold_; }
+  QComboBox* shownVariationBox() { return shown_; }
 
  private:
   void showActiveVariation();
 
   Document* document_;
   WorkflowController* controller_;
+  QComboBox* shown_;
   QComboBox* system_;
   std::array<QDoubleSpinBox*, 3> abc_{};
   std::array<QDoubleSpinBox*, 3> initial_{};
@@ -46,6 +49,7 @@ class VariationInspectorDock : public QDockWidget {
   QDoubleSpinBox* threshold_;
   QLabel* facts_;
   bool showing_ = false;
+  int gesture_ = 0;  // edits in one gesture merge into one undo step
 };
 
 }  // namespace chaoreo

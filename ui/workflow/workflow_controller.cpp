@@ -3,6 +3,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QPushButton>
 #include <algorithm>
 #include <cmath>
 
@@ -253,11 +254,34 @@ int WorkflowController::variationSourceClip() const {
 bool WorkflowController::generateVariation() {
   const int source = variationSourceClip();
   if (source < 0) return false;
+  // Generating again used to rebuild over a variation and its accepted fills without a word.
+  int replacing = -1;
+  const int active = document_->activeVariation();
+  if (active >= 0 && !document_->variation(active).variation.fills.empty()) {
+    QMessageBox box(QMessageBox::Question, tr("Generate Variation"),
+                    tr("%1 has %n accepted fill(s).", nullptr,
+                       static_cast<int>(document_->variation(active).variation.fills.size()))
+                        .arg(QString::fromStdString(document_->variation(active).variation.name)),
+                    QMessageBox::Cancel, window_);
+    box.setInformativeText(tr("Replace it and its fills, or keep it and make a new variation?"));
+    QPushButton* replace = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
+    QPushButton* keep = box.addButton(tr("Keep as New Variation"), QMessageBox::AcceptRole);
+    box.setDefaultButton(keep);
+    box.exec();
+    if (box.clickedButton() == replace) {
+      replacing = active;
+    } else if (box.clickedButton() != keep) {
+      return false;
+    }
+  }
   try {
     const Clip& clip = *document_->clip(source).clip;
-    GeneratedVariation result = chaoreo::generateVariation(
-        clip, source, document_->variationParameters(), document_->nextVariationName(clip.name));
-    document_->undoStack()->push(new GenerateVariationCommand(document_, std::move(result)));
+    const std::string name = replacing >= 0 ? document_->variation(replacing).variation.name
+                                            : document_->nextVariationName(clip.name);
+    GeneratedVariation result =
+        chaoreo::generateVariation(clip, source, document_->variationParameters(), name);
+    document_->undoStack()->push(
+        new GenerateVariationCommand(document_, std::move(result), replacing));
     return true;
   } catch (const std::exception& error) {
     report(tr("Could Not Make the Variation"), QString::fromStdString(error.what()));

@@ -64,8 +64,9 @@ class WorkflowController : public QObject {
   // The clip a new variation is made from: the active one, or the shown variation's source.
   int variationSourceClip() const;
   // Computes the variation of the source clip with the document's variation parameters and
-  // pushes the command.
-  // False (after showing the error) when the parameters are bad.
+  // pushes the command. When the shown variation has accepted fills, asks first whether to
+  // replace it (fills and all) or keep it and add the new one beside it.
+  // False (after showing the error) when the parameters are bad, or the user cancelled.
   bool generateVariation();
 
   // --- smoothing ---

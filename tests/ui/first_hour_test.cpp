@@ -1,0 +1,276 @@
+// Issue 18's first-hour problems, each reproduced as a new user meets it in the main window:
+// typing decimals in the Variation panel, the wheel over unfocused spin boxes, projects opened
+// like any file, generating again over accepted fills, and the window at 1366x768.
+
+#include <QAbstractButton>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QUndoStack>
+#include <QWheelEvent>
+
+#include "tests/support/corpus.h"
+#include "tests/ui/gui_test_main.h"
+#include "ui/commands/accept_fill_command.h"
+#include "ui/document/project_session.h"
+#include "ui/inspector/inspector_dock.h"
+#include "ui/main_window.h"
+#include "ui/viewer/viewer_widget.h"
+#include "ui/workflow/variation_inspector_dock.h"
+#include "ui/workflow/workflow_controller.h"
+
+using namespace chaoreo;
+
+namespace {
+
+// What a user does: click into the box, select its text, type, press Enter.
+void typeInto(QDoubleSpinBox* box, const QString& text) {
+  box->setFocus();
+  QLineEdit* edit = box->findChild<QLineEdit*>();
+  edit->selectAll();
+  QTest::keyClicks(edit, text);
+  QTest::keyClick(edit, Qt::Key_Return);
+}
+
+// One notch of the wheel up over the middle of `widget`, as the window system delivers it.
+void wheelUp(QWidget* widget) {
+  const QPointF at(widget->width() / 2.0, widget->height() / 2.0);
+  QWheelEvent event(at, widget->mapToGlobal(at), QPoint(0, 0), QPoint(0, 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
+  QApplication::sendEvent(widget, &event);
+}
+
+QString salsaClip() {
+  return QString::fromStdString(
+      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
+}
+
+void openAndWait(MainWindow& window, const QStringList& paths) {
+  window.openFiles(paths);
+  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+  QCoreApplication::processEvents();
+}
+
+// Answers the next message box with `answer`, noting the buttons it offered.
+void answerNextMessageBox(QMessageBox::StandardButton answer,
+                          QMessageBox::StandardButtons* offered) {
+  QTimer::singleShot(0, [answer, offered] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return answerNextMessageBox(answer, offered);  // not shown yet
+    *offered = box->standardButtons();
+    if (QAbstractButton* button = box->button(answer)) return button->click();
+    box->reject();  // not offered: close it as Escape would
+  });
+}
+
+// Clicks the button labelled `text` in the next message box.
+void clickInNextMessageBox(const QString& text) {
+  QTimer::singleShot(0, [text] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    if (!box) return clickInNextMessageBox(text);
+    for (QAbstractButton* button : box->buttons()) {
+      if (button->text().remove('&') == text) return button->click();
+    }
+    box->reject();
+  });
+}
+
+// A fill over frames [begin, begin + 3) of variation 0 holding the source's first posture.
+ProjectFill fillAt(const Clip& source, int begin) {
+  const Posture posture = source.motion.posture(source.skeleton, 0);
+  ProjectFill f;
+  f.transitionIndex = begin + 1;
+  f.begin = begin;
+  f.end = begin + 3;
+  for (int i = 0; i < 3; ++i) {
+    f.rotations.push_back(posture.rotations);
+    f.translations.push_back(posture.translations);
+  }
+  return f;
+}
+
+}  // namespace
+
+class FirstHourTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // Item 1: "0.2" in Perturbation and "0.25" in Jarring threshold are kept as typed, and
+  // each typed value is one undo step, not one per keystroke.
+  void variationPanelTakesTypedDecimals() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    Document* document = window.document();
+    QUndoStack* stack = document->undoStack();
+    VariationInspectorDock* panel = window.variationInspector();
+    const VariationParameters start = document->variationParameters();
+    const int steps = stack->count();
+
+    QDoubleSpinBox* x = panel->perturbationBox(0);
+    typeInto(x, "0.2");
+    QCOMPARE(x->value(), 0.2);
+    QCOMPARE(document->variationParameters().perturbation.x(), 0.2);
+    QCOMPARE(stack->count(), steps + 1);
+    typeInto(x, "0.3");  // a second value typed is a second step
+    QCOMPARE(document->variationParameters().perturbation.x(), 0.3);
+    QCOMPARE(stack->count(), steps + 2);
+    stack->undo();
+    QCOMPARE(x->value(), 0.2);
+
+    QDoubleSpinBox* threshold = panel->jarringThresholdBox();
+    typeInto(threshold, "0.25");
+    QCOMPARE(threshold->value(), 0.25);
+    QCOMPARE(document->variationParameters().jarringThreshold, 0.25);
+    typeInto(threshold, ".25");  // the same value again: no step
+    QCOMPARE(stack->count(), steps + 2);
+
+    stack->undo();
+    QCOMPARE(document->variationParameters().jarringThreshold, start.jarringThreshold);
+    stack->undo();
+    QVERIFY(document->variationParameters() == start);
+    QCOMPARE(x->value(), start.perturbation.x());
+  }
+
+  // Item 7: scrolling over the Inspector leaves its boxes alone; a box the user clicked into
+  // still takes the wheel.
+  void wheelChangesOnlyFocusedSpinBoxes() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    const QList<QSpinBox*> boxes = window.inspector()->findChildren<QSpinBox*>();
+    QVERIFY(!boxes.isEmpty());
+    QSpinBox* ghosts = boxes.front();
+    for (QCheckBox* box : window.inspector()->findChildren<QCheckBox*>()) {
+      if (box->text() == "Onion skins") box->setChecked(true);  // the Ghosts box is live
+    }
+    QVERIFY(ghosts->isEnabled());
+    ghosts->setValue(ghosts->minimum() + 1);  // room to move either way
+    window.viewer()->setFocus();
+    QTRY_VERIFY(!ghosts->hasFocus());
+    const int before = ghosts->value();
+    wheelUp(ghosts);
+    QCOMPARE(ghosts->value(), before);
+    QVERIFY(!ghosts->hasFocus());  // the wheel does not take the focus either
+    ghosts->setFocus();
+    QTRY_VERIFY(ghosts->hasFocus());
+    wheelUp(ghosts);
+    QCOMPARE(ghosts->value(), before + ghosts->singleStep());
+  }
+
+  // Item 3: Generate again over a variation with accepted fills asks first; the fills survive
+  // Cancel, "Keep as New Variation" (the old one is still there to pick) and Replace's undo.
+  void generateAgainKeepsAcceptedFills() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    openAndWait(window, {salsaClip()});
+    Document* document = window.document();
+    QVERIFY(window.workflow()->generateVariation());  // no fills yet: no question
+    QCOMPARE(document->variationCount(), 1);
+    document->undoStack()->push(
+        new AcceptFillCommand(document, 0, fillAt(*document->clip(0).clip, 30)));
+    QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{1});
+    const std::string firstName = document->variation(0).variation.name;
+
+    clickInNextMessageBox("Cancel");
+    QVERIFY(!window.workflow()->generateVariation());
+    QCOMPARE(document->variationCount(), 1);
+    QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{1});
+
+    clickInNextMessageBox("Keep as New Variation");
+    QVERIFY(window.workflow()->generateVariation());
+    QCOMPARE(document->variationCount(), 2);
+    QCOMPARE(document->activeVariation(), 1);
+    QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{1});
+    // The kept one can be shown again from the Variation panel.
+    QComboBox* shown = window.variationInspector()->shownVariationBox();
+    QCOMPARE(shown->count(), 2);
+    QVERIFY(shown->isEnabled());
+    shown->setCurrentIndex(0);
+    emit shown->activated(0);  // what a user's pick emits
+    QCOMPARE(document->activeVariation(), 0);
+
+    clickInNextMessageBox("Replace");
+    QVERIFY(window.workflow()->generateVariation());
+    QCOMPARE(document->variationCount(), 2);
+    QCOMPARE(document->activeVariation(), 0);
+    QCOMPARE(document->variation(0).variation.name, firstName);
+    QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{0});
+    document->undoStack()->undo();
+    QCOMPARE(document->variationCount(), 2);
+    QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{1});
+  }
+
+  // Item 2: the window fits a 1366x768 laptop screen (less a title bar and a panel), with
+  // every dock shown as it is by default.
+  void windowFitsSmallLaptop() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    const QSize minimum = window.minimumSizeHint().expandedTo(window.minimumSize());
+    QString docks;
+    for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
+      const QSize m = dock->minimumSizeHint();
+      docks += QString(" %1 %2x%3").arg(dock->objectName()).arg(m.width()).arg(m.height());
+    }
+    qInfo().noquote() << "minimum" << minimum << "docks:" << docks;
+    QVERIFY2(
+        minimum.width() <= 1366 && minimum.height() <= 768 - 80,
+        qPrintable(
+            QString("minimum %1x%2;%3").arg(minimum.width()).arg(minimum.height()).arg(docks)));
+    window.resize(1366, 768 - 80);
+    QCoreApplication::processEvents();
+    QCOMPARE(window.size(), QSize(1366, 768 - 80));
+  }
+
+  // Item 8: a project given as a file (command line, Open, drop, Open Recent) opens as a
+  // project, and is listed under Open Recent.
+  void projectOpensLikeAnyFile() {
+    QTemporaryDir folder;
+    const QString path = folder.filePath("dance.chaoreo");
+    {
+      MainWindow window(MainWindow::Options{.useSettings = false});
+      openAndWait(window, {salsaClip()});
+      QVERIFY(window.project()->save(path));
+    }
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    QStringList failures;
+    connect(&window, &MainWindow::filesFailed, this,
+            [&failures](const QString& message) { failures << message; });
+    openAndWait(window, {path});
+    QCOMPARE(failures, QStringList{});
+    QCOMPARE(window.document()->fileName(), QFileInfo(path).absoluteFilePath());
+    QCOMPARE(window.document()->clipCount(), 1);
+    QVERIFY(!window.document()->isModified());
+    QVERIFY(!window.recentFiles().isEmpty());
+    QCOMPARE(window.recentFiles().front(), QFileInfo(path).absoluteFilePath());
+  }
+
+  // Item 8: New Project with unsaved edits offers Save, Discard and Cancel; Cancel keeps them.
+  void newProjectOffersSave() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    window.variationInspector()->perturbationBox(0)->setValue(0.7);  // an edit
+    QVERIFY(window.document()->isModified());
+    QMessageBox::StandardButtons offered;
+    answerNextMessageBox(QMessageBox::Cancel, &offered);
+    window.actions().newProject->trigger();
+    QCOMPARE(offered, QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    QVERIFY(window.document()->isModified());
+    QCOMPARE(window.document()->variationParameters().perturbation.x(), 0.7);
+    answerNextMessageBox(QMessageBox::Discard, &offered);
+    window.actions().newProject->trigger();
+    QVERIFY(!window.document()->isModified());
+  }
+};
+
+CHAOREO_GUI_TEST_MAIN(FirstHourTest)
+#include "first_hour_test.moc"
