@@ -2,6 +2,7 @@
 
 #include <QMainWindow>
 
+#include "ui/app/dock_scrolling.h"
 #include "ui/app/editor_actions.h"
 #include "ui/corpus/corpus_browser_dock.h"
 #include "ui/graph/transition_graph_dock.h"
@@ -52,6 +53,8 @@ EditorDocks createEditorDocks(QMainWindow* window, Document* document, WorkflowC
   d.variationTrack = new VariationTrackDock(document, workflow, window);
   window->addDockWidget(Qt::BottomDockWidgetArea, d.variationTrack);
   window->splitDockWidget(d.timeline, d.variationTrack, Qt::Vertical);
+  // Tall panels scroll, so the window fits a 1366x768 laptop.
+  letDocksScroll(window);
   window->resizeDocks({d.corpus, d.inspector}, {420, 360}, Qt::Horizontal);
   return d;
 }

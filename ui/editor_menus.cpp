@@ -36,6 +36,7 @@ QMenu* createMenus(QMainWindow* window, const EditorActions& a, const WorkflowAc
   file->addAction(a.saveClipAs);
   file->addAction(a.exportClip);
   file->addAction(a.exportVariation);
+  file->addAction(a.exportVideo);
   file->addSeparator();
   file->addAction(a.quit);
 

@@ -13,14 +13,17 @@
 #include <QProgressDialog>
 #include <QStatusBar>
 #include <QUrl>
+#include <algorithm>
 
 #include "ui/app/app_icon.h"
 #include "ui/app/demo_files.h"
 #include "ui/app/recent_files.h"
+#include "ui/app/wheel_needs_focus.h"
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
 #include "ui/document/project_session.h"
 #include "ui/editor_menus.h"
+#include "ui/export/video_export_action.h"
 #include "ui/viewer/viewer_widget.h"
 #include "ui/window_settings.h"
 #include "ui/workflow/background_task.h"
@@ -54,6 +57,8 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
       [this](const QString& path) { openFiles({path}); });
   createToolBars(this, actions_, workflow_->actions());
   createStatusBar();
+  // Scrolling over a dock must not change the field under the pointer.
+  takeWheelOnlyWhenFocused(this);
   defaultState_ = saveState();
 
   connect(&loader_, &AsyncClipLoader::clipLoaded, this, &MainWindow::onClipLoaded);
@@ -107,12 +112,7 @@ MainWindow::~MainWindow() = default;
 void MainWindow::connectActions() {
   const EditorActions& a = actions_;
   connect(a.newProject, &QAction::triggered, this, [this] {
-    if (document_.isModified() &&
-        QMessageBox::question(this, tr("New Project"), tr("Discard the unsaved changes?")) !=
-            QMessageBox::Yes) {
-      return;
-    }
-    project_->newProject();
+    if (saveChangesFirst(tr("New Project"))) project_->newProject();
   });
   connect(a.openProject, &QAction::triggered, this, &MainWindow::openProjectDialog);
   connect(a.saveProject, &QAction::triggered, this, [this] { saveProjectDialog(false); });
@@ -125,6 +125,10 @@ void MainWindow::connectActions() {
           [this] { exportFromDocument(this, document_, false, statusReporter()); });
   connect(a.exportVariation, &QAction::triggered, this,
           [this] { exportFromDocument(this, document_, true, statusReporter()); });
+  connect(a.exportVideo, &QAction::triggered, this, [this] {
+    exportVideoOfView(this, document_, *viewer_,
+                      [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  });
   connect(a.quit, &QAction::triggered, this, &QWidget::close);
   connect(a.addMarker, &QAction::triggered, this, [this] {
     if (document_.frameCount() == 0) return;
@@ -226,14 +230,27 @@ void MainWindow::updateTitle() {
 }
 
 void MainWindow::openProjectDialog() {
-  if (document_.isModified() &&
-      QMessageBox::question(this, tr("Open Project"), tr("Discard the unsaved changes?")) !=
-          QMessageBox::Yes) {
-    return;
-  }
+  if (!saveChangesFirst(tr("Open Project"))) return;
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open Project"), {}, tr("Chaoreo project (*.chaoreo);;All files (*)"));
-  if (!path.isEmpty()) project_->open(path);
+  if (!path.isEmpty()) openProject(path);
+}
+
+bool MainWindow::saveChangesFirst(const QString& title) {
+  if (!document_.isModified()) return true;
+  const auto answer = QMessageBox::question(
+      this, title, tr("Save the changes to %1?").arg(document_.displayName()),
+      QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  return answer == QMessageBox::Discard ||
+         (answer == QMessageBox::Save && saveProjectDialog(false));
+}
+
+void MainWindow::openProject(const QString& path) {
+  if (project_->open(path)) recentFiles_->add(document_.fileName());
+}
+
+bool MainWindow::isProjectFile(const QString& path) {
+  return path.endsWith(".chaoreo", Qt::CaseInsensitive);
 }
 
 bool MainWindow::saveProjectDialog(bool askForPath) {
@@ -245,10 +262,24 @@ bool MainWindow::saveProjectDialog(bool askForPath) {
     if (path.isEmpty()) return false;
     if (!path.endsWith(".chaoreo")) path += ".chaoreo";
   }
-  return project_->save(path);
+  if (!project_->save(path)) return false;
+  recentFiles_->add(document_.fileName());
+  return true;
 }
 
 void MainWindow::openFiles(const QStringList& paths) {
+  // A project among the files (a double-click in the file manager, a drop, Open Recent) opens
+  // as the project, replacing the document; the motion files named with it join it.
+  const auto project = std::find_if(paths.begin(), paths.end(), isProjectFile);
+  if (project != paths.end()) {
+    if (!saveChangesFirst(tr("Open Project"))) return;
+    openProject(*project);
+    QStringList motion;
+    for (const QString& path : paths) {
+      if (!isProjectFile(path)) motion << path;
+    }
+    return openFiles(motion);
+  }
   if (paths.isEmpty()) return;
   if (loader_.isBusy()) {
     statusBar()->showMessage(tr("Still reading the previous files; try again in a moment"), 4000);
@@ -314,7 +345,8 @@ void MainWindow::showOpenDialog() {
   if (!recentFiles().isEmpty()) folder = QFileInfo(recentFiles().front()).absolutePath();
   const QStringList paths = QFileDialog::getOpenFileNames(
       this, tr("Open Motion"), folder,
-      tr("Motion (*.bvh *.gltf *.glb *.fbx *.dae);;BVH motion capture (*.bvh);;"
+      tr("Motion or project (*.bvh *.gltf *.glb *.fbx *.dae *.chaoreo);;"
+         "BVH motion capture (*.bvh);;Chaoreo project (*.chaoreo);;"
          "glTF, FBX, COLLADA through Assimp (*.gltf *.glb *.fbx *.dae);;All files (*)"));
   openFiles(paths);
 }
@@ -354,15 +386,9 @@ StatusReporter MainWindow::statusReporter() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (options_.confirmClose && document_.isModified()) {
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved Changes"), tr("Save the changes to %1?").arg(document_.displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
-    if (answer == QMessageBox::Cancel ||
-        (answer == QMessageBox::Save && !saveProjectDialog(false))) {
-      event->ignore();
-      return;
-    }
+  if (options_.confirmClose && !saveChangesFirst(tr("Unsaved Changes"))) {
+    event->ignore();
+    return;
   }
   playback_.pause();
   loader_.cancel();

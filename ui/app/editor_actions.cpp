@@ -32,6 +32,8 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.exportVariation =
       makeAction(parent, tr("Export &Variation…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_E,
                  tr("Export the active variation, with its accepted fills"));
+  a.exportVideo = makeAction(parent, tr("Export Vi&deo…"), "", {},
+                             tr("Render the 3D view to an MP4 video to share"));
   a.quit = makeAction(parent, tr("&Quit"), "", QKeySequence::Quit);
   a.undo = undoStack->createUndoAction(parent, tr("&Undo"));
   a.undo->setIcon(editorIcon("undo"));

@@ -3,6 +3,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QPushButton>
 #include <algorithm>
 #include <optional>
 
@@ -183,9 +184,30 @@ bool WorkflowController::generateVariation() {
   if (task_ && task_->isRunning()) return false;
   const int source = variationSourceClip();
   if (source < 0) return false;
+  // Generating again used to rebuild over a variation and its accepted fills without a word.
+  int replacing = -1;
+  const int active = document_->activeVariation();
+  if (active >= 0 && !document_->variation(active).variation.fills.empty()) {
+    QMessageBox box(QMessageBox::Question, tr("Generate Variation"),
+                    tr("%1 has %n accepted fill(s).", nullptr,
+                       static_cast<int>(document_->variation(active).variation.fills.size()))
+                        .arg(QString::fromStdString(document_->variation(active).variation.name)),
+                    QMessageBox::Cancel, window_);
+    box.setInformativeText(tr("Replace it and its fills, or keep it and make a new variation?"));
+    QPushButton* replace = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
+    QPushButton* keep = box.addButton(tr("Keep as New Variation"), QMessageBox::AcceptRole);
+    box.setDefaultButton(keep);
+    box.exec();
+    if (box.clickedButton() == replace) {
+      replacing = active;
+    } else if (box.clickedButton() != keep) {
+      return false;
+    }
+  }
   const std::shared_ptr<const Clip> clip = document_->clip(source).clip;
   const VariationParameters parameters = document_->variationParameters();
-  const std::string name = document_->nextVariationName(clip->name);
+  const std::string name = replacing >= 0 ? document_->variation(replacing).variation.name
+                                          : document_->nextVariationName(clip->name);
   auto result = std::make_shared<std::optional<GeneratedVariation>>();
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Generating %1").arg(QString::fromStdString(name)),
@@ -195,7 +217,7 @@ bool WorkflowController::generateVariation() {
       });
   connect(
       task_.get(), &BackgroundTask::finished, this,
-      [this, result](bool cancelled, const QString& error) {
+      [this, result, replacing](bool cancelled, const QString& error) {
         updateActions();
         if (cancelled) {
           emit statusMessage(tr("Generate cancelled"));
@@ -205,7 +227,8 @@ bool WorkflowController::generateVariation() {
           report(tr("Could Not Make the Variation"), error);
           return;
         }
-        document_->undoStack()->push(new GenerateVariationCommand(document_, std::move(**result)));
+        document_->undoStack()->push(
+            new GenerateVariationCommand(document_, std::move(**result), replacing));
       });
   task_->start();
   updateActions();
@@ -238,37 +261,26 @@ bool WorkflowController::startSmoothing() {
   auto outcome = std::make_shared<Outcome>();
   std::shared_ptr<const GrammarModel> model = document_->sharedModel();
   std::shared_ptr<const Clip> played = document_->playedVariation(active);
+  // The same core path as chaoreo-cli smooth, with its defaults (keep the length, the natural
+  // fill length but at least 1/3 s).
+  SmoothingOptions options;
+  options.carryFloor = variation.parameters.placement == "travel";
+  if (const auto source = document_->sourceClip(variation.sourceClip)) {
+    options.rootStepLimit = largestRootStep(source->motion);
+  }
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Smoothing %n transition(s)", nullptr, static_cast<int>(transitions.size())),
-      [model, played, transitions, outcome](const Progress& progress) {
-        for (std::size_t i = 0; i < transitions.size(); ++i) {
-          progress.check();
-          progress.report(static_cast<double>(i) / transitions.size(),
-                          "transition " + std::to_string(transitions[i]));
-          TransitionSmoothingJob job;
-          job.model = model.get();
-          job.played = played.get();
-          job.transitionIndex = transitions[i];
-          job.progress.cancelRequested = progress.cancelRequested;
-          try {
-            ProjectFill fill = job.run().fill;
-            // Neighbouring seams can share frames: the first fill keeps them.
-            const bool overlaps = std::any_of(
-                outcome->fills.begin(), outcome->fills.end(),
-                [&](const ProjectFill& f) { return fill.begin < f.end && f.begin < fill.end; });
-            if (overlaps) {
-              outcome->failures << tr("frame %1: overlaps the fill before it").arg(transitions[i]);
-            } else {
-              outcome->fills.push_back(std::move(fill));
-            }
-          } catch (const Cancelled&) {
-            throw;
-          } catch (const std::exception& error) {
+      [model, played, transitions, options, accepted = variation.fills,
+       outcome](const Progress& progress) {
+        for (SmoothedTransition& s :
+             smoothTransitions(*model, *played, transitions, options, {}, progress, accepted)) {
+          if (s.result) {
+            outcome->fills.push_back(std::move(s.result->fill));
+          } else {
             outcome->failures
-                << tr("frame %1: %2").arg(transitions[i]).arg(QString::fromUtf8(error.what()));
+                << tr("frame %1: %2").arg(s.transitionIndex).arg(QString::fromStdString(s.problem));
           }
         }
-        progress.report(1.0, "done");
       });
   connect(task_.get(), &BackgroundTask::finished, this,
           [this, outcome, active](bool cancelled, const QString& error) {

@@ -51,8 +51,10 @@ class WorkflowController : public QObject {
   // The clip a new variation is made from: the active one, or the shown variation's source.
   int variationSourceClip() const;
   // Computes the variation of the source clip with the document's variation parameters in
-  // the background and pushes the command when it is done; false if it cannot start. Bad
-  // parameters are reported when the job ends.
+  // the background and pushes the command when it is done; false if it cannot start or the
+  // user cancelled. When the shown variation has accepted fills, asks first whether to replace
+  // it (fills and all) or keep it and add the new one beside it. Bad parameters are reported
+  // when the job ends.
   bool generateVariation();
 
   // --- smoothing ---

@@ -16,6 +16,23 @@
 
 namespace chaoreo {
 
+namespace {
+
+// The view's pixels as the screen shows them. Blended parts (grid, shadows, trail) leave the
+// framebuffer's alpha below 1, but the window is opaque: the colour channels are the picture.
+QImage opaqueView(MainWindow& window) {
+  QImage view = window.viewer()->grabFramebuffer();
+  const QImage::Format format = view.format();
+  if (format == QImage::Format_RGBA8888 || format == QImage::Format_RGBA8888_Premultiplied) {
+    view.reinterpretAsFormat(QImage::Format_RGBX8888);
+  } else if (format == QImage::Format_ARGB32 || format == QImage::Format_ARGB32_Premultiplied) {
+    view.reinterpretAsFormat(QImage::Format_RGB32);
+  }
+  return view;
+}
+
+}  // namespace
+
 int runScreenshot(const ScriptedRunOptions& options) {
   QTextStream out(stdout);
   QTextStream err(stderr);
@@ -23,6 +40,12 @@ int runScreenshot(const ScriptedRunOptions& options) {
   window.resize(options.size);
   window.show();
   if (!openForScript(window, options)) return 1;
+  if (options.viewOnly && !sizeViewerForScript(window, options.size)) {
+    err << "screenshot: the 3D view could not be made " << options.size.width() << "x"
+        << options.size.height() << " (it is " << window.viewer()->width() << "x"
+        << window.viewer()->height() << ")\n";
+    return 1;
+  }
   if (options.workflowSmooth >= 0 && !runWorkflowForScript(window, options.workflowSmooth))
     return 1;
   window.document()->setCurrentFrame(options.frame);
@@ -64,7 +87,8 @@ int runScreenshot(const ScriptedRunOptions& options) {
     QApplication::processEvents();
     shown = dock;
   }
-  const QPixmap picture = shown->grab();
+  // --view-only: the 3D view alone, as render-video draws its frames (plus the heads-up text).
+  const QPixmap picture = options.viewOnly ? QPixmap::fromImage(opaqueView(window)) : shown->grab();
   if (picture.isNull() || !picture.save(options.output)) {
     err << "screenshot: could not write " << options.output << "\n";
     return 1;
