@@ -174,6 +174,7 @@ class FirstHourTest : public QObject {
     openAndWait(window, {salsaClip()});
     Document* document = window.document();
     QVERIFY(window.workflow()->generateVariation());  // no fills yet: no question
+    window.workflow()->waitForTask();  // generating runs off the GUI thread
     QCOMPARE(document->variationCount(), 1);
     document->undoStack()->push(
         new AcceptFillCommand(document, 0, fillAt(*document->clip(0).clip, 30)));
@@ -187,6 +188,7 @@ class FirstHourTest : public QObject {
 
     clickInNextMessageBox("Keep as New Variation");
     QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
     QCOMPARE(document->variationCount(), 2);
     QCOMPARE(document->activeVariation(), 1);
     QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{1});
@@ -200,6 +202,7 @@ class FirstHourTest : public QObject {
 
     clickInNextMessageBox("Replace");
     QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
     QCOMPARE(document->variationCount(), 2);
     QCOMPARE(document->activeVariation(), 0);
     QCOMPARE(document->variation(0).variation.name, firstName);
