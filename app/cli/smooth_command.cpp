@@ -1,7 +1,8 @@
 // chaoreo-cli smooth VARIATION --model MODEL [--transitions all|jarring|i[:LEN],...]
-// [--mode keep-length|insert] [--fill-frames N | --fill-seconds S] [search options] -o OUT.bvh
-// [--json]: fills abrupt transitions of a variation (chaoreo-cli vary) with motion searched from
-// a trained grammar, through the same core path as the editor's Smooth
+// [--mode keep-length|insert] [--fill-frames N | --fill-seconds S] [--fill-method
+// exemplar|state-path] [search and exemplar fill options] -o OUT.bvh [--json]: fills abrupt
+// transitions of a variation (chaoreo-cli vary) with motion from a trained grammar and the
+// clips it was trained on, through the same core path as the editor's Smooth
 // (core/project/transition_smoothing.h, docs/chaos.md "Smoothing").
 
 #include <fmt/format.h>
@@ -18,11 +19,14 @@
 #include <string_view>
 
 #include "app/cli/commands.h"
+#include "app/cli/fill_options.h"
 #include "app/cli/search_options.h"
 #include "core/chaos/variation.h"
 #include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/clip_loader.h"
+#include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "core/project/variation_generation.h"
 #include "core/variation/variation_record.h"
@@ -39,6 +43,8 @@ struct SmoothArgs {
   std::optional<double> fillSeconds;
   std::optional<int> fillFrames;
   SearchOptions search;
+  std::string fillMethod = "exemplar";
+  FillOptions fill;
   std::string output;
   bool json = false;
   PositionOption positions;
@@ -122,6 +128,24 @@ FillLength defaultLength(const SmoothArgs& args) {
   return length;
 }
 
+// The model's source files as the exemplar fill's candidates (the source clip, already loaded,
+// stands for its own path); files that are gone or fail to load are left out, and the corpus
+// lists them as missing.
+std::vector<Clip> loadTrainingClips(const GrammarModel& model, const Clip& source,
+                                    const PositionOption& positions) {
+  std::vector<Clip> clips;
+  for (const std::string& file : model.settings().sourceFiles) {
+    if (sameClipPath(file, source.sourcePath) || !std::filesystem::exists(file)) continue;
+    try {
+      clips.push_back(
+          loadClip(file, {.positionConvention = positions.convention(), .framesPerSecond = {}}));
+    } catch (const std::exception&) {
+      // Reported as missing by chooseExemplarCorpus.
+    }
+  }
+  return clips;
+}
+
 void run(SmoothArgs& args) {
   SmoothingOptions options;
   options.mode = *smoothingModeFromName(args.mode);
@@ -145,6 +169,17 @@ void run(SmoothArgs& args) {
   const Clip varied = playOrder(source, record.order, record.settings.placement);
   options.carryFloor = record.settings.placement == Placement::Travel;
   options.rootStepLimit = largestRootStep(source.motion);
+  options.method = *fillMethodFromName(args.fillMethod);
+  options.exemplarFill = args.fill.exemplar;
+  const std::vector<Clip> training = loadTrainingClips(model, source, args.positions);
+  std::vector<const Clip*> candidates{&source};
+  for (const Clip& clip : training) candidates.push_back(&clip);
+  const ExemplarCorpus exemplarCorpus = chooseExemplarCorpus(model, candidates, source);
+  if (options.method == FillMethod::Exemplar) {
+    options.exemplars = makeExemplarLibrary(model, exemplarCorpus);
+  }
+  nlohmann::json exemplarClips = nlohmann::json::array();
+  for (const Clip* clip : exemplarCorpus.clips) exemplarClips.push_back(clip->sourcePath);
 
   // The same path as the editor's Smooth (core/project/transition_smoothing.h).
   std::vector<int> indices;
@@ -164,6 +199,7 @@ void run(SmoothArgs& args) {
   int reached = 0;
   int interpolated = 0;
   int filled = 0;
+  int covered = 0;      // inside another transition's keep-length window: smoothed by that fill
   int shiftFrames = 0;  // frames the fills so far added before the current one
   nlohmann::json perTransition = nlohmann::json::array();
   for (const SmoothedTransition& s : smoothed) {
@@ -173,6 +209,10 @@ void run(SmoothArgs& args) {
                          {"jarring", t.jarring}, {"filled", s.result.has_value()}};
     if (!s.result) {
       entry["problem"] = s.problem;
+      if (s.coveredBy >= 0) {
+        entry["covered_by"] = s.coveredBy;
+        ++covered;
+      }
       perTransition.push_back(std::move(entry));
       continue;
     }
@@ -181,29 +221,36 @@ void run(SmoothArgs& args) {
     ++filled;
     reached += f.reachedGoal ? 1 : 0;
     interpolated += f.method == "interpolation" ? 1 : 0;
-    entry.update({{"mode", f.inserts() ? "insert" : "keep-length"},
-                  {"output_frame", f.begin + shiftFrames},
-                  {"begin", f.begin},
-                  {"end", f.end},
-                  {"frames", f.frameCount()},
-                  {"seconds", f.frameCount() * source.motion.frameTime()},
-                  {"method", f.method},
-                  {"steps_observed", f.observedSteps},
-                  {"steps_bridged", f.bridgedSteps},
-                  {"shift", {f.shift.x(), f.shift.y(), f.shift.z()}},
-                  {"natural_frames", r.naturalFrames},
-                  {"reached_goal", f.reachedGoal},
-                  {"stop", searchStopName(r.search.stop)},
-                  {"reason", r.search.reason},
-                  {"cost", f.cost},
-                  {"expansions", f.expansions},
-                  {"peak_nodes", r.search.peakNodes},
-                  {"ms", f.milliseconds}});
+    entry.update(
+        {{"mode", f.inserts() ? "insert" : "keep-length"},
+         {"output_frame", f.begin + shiftFrames},
+         {"begin", f.begin},
+         {"end", f.end},
+         {"frames", f.frameCount()},
+         {"seconds", f.frameCount() * source.motion.frameTime()},
+         {"method", f.method},
+         {"steps_observed", f.observedSteps},
+         {"steps_bridged", f.bridgedSteps},
+         {"shift", {f.shift.x(), f.shift.y(), f.shift.z()}},
+         {"natural_frames", r.naturalFrames},
+         {"reached_goal", f.reachedGoal},
+         {"stop", r.searched ? nlohmann::json(searchStopName(r.search.stop)) : nlohmann::json()},
+         {"reason", r.search.reason},
+         {"cost", f.cost},
+         {"expansions", f.expansions},
+         {"peak_nodes", r.search.peakNodes},
+         {"ms", f.milliseconds}});
+    if (r.exemplar) {
+      entry.update({{"exemplar_joints", r.exemplar->exemplarJoints},
+                    {"inherited_joints", r.exemplar->inheritedJoints},
+                    {"interpolated_joints", r.exemplar->interpolatedJoints},
+                    {"unmatched_joints", r.exemplar->unmatchedJoints}});
+    }
     shiftFrames += f.frameCount() - (f.end - f.begin);
     perTransition.push_back(std::move(entry));
   }
   const int total = out.motion.frameCount();
-  const int notFilled = static_cast<int>(smoothed.size()) - filled;
+  const int notFilled = static_cast<int>(smoothed.size()) - filled - covered;
   if (args.json) {
     std::cout << nlohmann::json{{"variation", sidecar.string()},
                                 {"model", args.model},
@@ -211,9 +258,14 @@ void run(SmoothArgs& args) {
                                 {"selection", args.transitions},
                                 {"mode", smoothingModeName(options.mode)},
                                 {"fill_length", options.length.describe()},
+                                {"fill_method", fillMethodName(options.method)},
+                                {"exemplar_clips", exemplarClips},
+                                {"exemplar_missing", exemplarCorpus.missing},
+                                {"exemplar_source_only", exemplarCorpus.sourceOnly},
                                 {"placement", placementName(record.settings.placement)},
                                 {"chosen", smoothed.size()},
                                 {"filled", filled},
+                                {"covered", covered},
                                 {"not_filled", notFilled},
                                 {"reached_goal", reached},
                                 {"interpolated", interpolated},
@@ -226,14 +278,29 @@ void run(SmoothArgs& args) {
     return;
   }
   fmt::print(
-      "{}: {} frames ({} in the variation), {} mode, fill length {}; filled {} of {} "
-      "transitions, {} reached the goal by search, {} interpolated\n",
+      "{}: {} frames ({} in the variation), {} mode, fill length {}, {} fill; filled {} of {} "
+      "transitions ({} more inside another's fill, {} not filled), {} reached the goal{}, {} "
+      "interpolated\n",
       args.output, total, record.order.size(), smoothingModeName(options.mode),
-      options.length.describe(), filled, smoothed.size(), reached, interpolated);
+      options.length.describe(), fillMethodName(options.method), filled, smoothed.size(), covered,
+      notFilled, reached,
+      options.method == FillMethod::Exemplar ? " with a corpus walk for every moving joint"
+                                             : " by search",
+      interpolated);
+  if (options.method == FillMethod::Exemplar) {
+    fmt::print("  exemplar corpus: {} clip(s){}{}\n", exemplarCorpus.clips.size(),
+               exemplarCorpus.sourceOnly ? " (the variation's source alone: none of the "
+                                           "model's training files was found)"
+                                         : "",
+               exemplarCorpus.missing.empty() || exemplarCorpus.sourceOnly
+                   ? ""
+                   : fmt::format(", {} training file(s) not found", exemplarCorpus.missing.size()));
+  }
   for (const SmoothedTransition& s : smoothed) {
     const AbruptTransition& t = byIndex.at(s.transitionIndex);
     if (!s.result) {
-      fmt::print("  frame {:6}: {:6} -> {:6}  not filled: {}\n", t.index, t.from, t.to, s.problem);
+      fmt::print("  frame {:6}: {:6} -> {:6}  {}: {}\n", t.index, t.from, t.to,
+                 s.coveredBy >= 0 ? "covered" : "not filled", s.problem);
       continue;
     }
     const ProjectFill& f = s.result->fill;
@@ -241,10 +308,13 @@ void run(SmoothArgs& args) {
         "  frame {:6}: {:6} -> {:6}  {} frames [{}, {}), {} ({}), {} observed / {} "
         "bridged steps, {:.1f} ms\n",
         t.index, t.from, t.to, f.frameCount(), f.begin, f.end,
-        f.method == "interpolation" ? "interpolated"
-        : f.reachedGoal             ? "search reached"
-                                    : "search, goal not reached",
-        searchStopName(s.result->search.stop), f.observedSteps, f.bridgedSteps, f.milliseconds);
+        f.method == "exemplar"
+            ? (f.reachedGoal ? "corpus walks" : "corpus walks, some joints interpolated")
+        : f.method == "interpolation" ? "interpolated"
+        : f.reachedGoal               ? "search reached"
+                                      : "search, goal not reached",
+        s.result->searched ? searchStopName(s.result->search.stop) : "no search", f.observedSteps,
+        f.bridgedSteps, f.milliseconds);
   }
 }
 
@@ -277,7 +347,14 @@ void addSmoothCommand(CLI::App& app) {
                               kMaxFillFrames, kMinimumNaturalFillSeconds));
   cmd->add_option("--fill-seconds", args->fillSeconds,
                   "Seconds per fill (rounded to frames at the variation's rate)");
+  cmd->add_option("--fill-method", args->fillMethod,
+                  "exemplar: observed corpus walks per joint from the clips the model was "
+                  "trained on (found by the paths the model records; the variation's source "
+                  "when none is found); state-path: the search's path of vocabulary states")
+      ->check(CLI::IsMember({"exemplar", "state-path"}))
+      ->capture_default_str();
   args->search.addTo(*cmd, "per transition");
+  args->fill.addTo(*cmd);
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);

@@ -4,13 +4,28 @@
 
 namespace chaoreo {
 
-ExemplarLibrary::ExemplarLibrary(const GrammarModel& model, std::span<const Clip> clips) {
+namespace {
+
+std::vector<const Clip*> pointersTo(std::span<const Clip> clips) {
+  std::vector<const Clip*> out;
+  out.reserve(clips.size());
+  for (const Clip& clip : clips) out.push_back(&clip);
+  return out;
+}
+
+}  // namespace
+
+ExemplarLibrary::ExemplarLibrary(const GrammarModel& model, std::span<const Clip> clips)
+    : ExemplarLibrary(model, std::span<const Clip* const>(pointersTo(clips))) {}
+
+ExemplarLibrary::ExemplarLibrary(const GrammarModel& model, std::span<const Clip* const> clips) {
   const int joints = model.jointCount();
   byState_.resize(static_cast<std::size_t>(joints));
   for (int j = 0; j < joints; ++j)
     byState_[j].resize(static_cast<std::size_t>(model.stateCount(j)));
-  if (!clips.empty()) frameTime_ = clips.front().motion.frameTime();
-  for (const Clip& clip : clips) {
+  if (!clips.empty()) frameTime_ = clips.front()->motion.frameTime();
+  for (const Clip* pointer : clips) {
+    const Clip& clip = *pointer;
     if (clip.motion.jointCount() != joints) {
       throw std::invalid_argument("ExemplarLibrary: " + clip.name +
                                   " has another skeleton than the model");

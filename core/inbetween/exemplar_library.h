@@ -35,6 +35,8 @@ class ExemplarLibrary {
   // time of the first clip is kept). Throws std::invalid_argument for a clip whose joint count
   // differs from the model's.
   ExemplarLibrary(const GrammarModel& model, std::span<const Clip> clips);
+  // The same from clips held elsewhere (no copy of their motion).
+  ExemplarLibrary(const GrammarModel& model, std::span<const Clip* const> clips);
 
   bool empty() const { return takes_.empty(); }
   double frameTime() const { return frameTime_; }

@@ -302,8 +302,9 @@ ProjectFill fillFromJson(const json& o, const std::string& where) {
   // by begin == end and only checked; the step counts read as 0, the method as "search".
   if (search.contains("method")) {
     fill.method = stringMember(search, "method", searchAt);
-    if (fill.method != "search" && fill.method != "interpolation") {
-      throw FormatProblem(child(searchAt, "method") + " is not \"search\" or \"interpolation\"");
+    if (fill.method != "exemplar" && fill.method != "search" && fill.method != "interpolation") {
+      throw FormatProblem(child(searchAt, "method") +
+                          " is not \"exemplar\", \"search\" or \"interpolation\"");
     }
   }
   if (search.contains("observedSteps"))

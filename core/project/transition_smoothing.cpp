@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -16,20 +17,31 @@ namespace chaoreo {
 
 namespace {
 
-// The floor velocity of the root at a seam: the mean of the steps into it and out of it that
-// stay inside one run (t-2 -> t-1 and t -> t+1), per frame.
-Eigen::Vector3d seamFloorVelocity(const Motion& motion, int t) {
+// The floor velocity of the root at a seam t, per frame: the mean of the nearest step into it
+// and the nearest step out of it that stay inside one run. A step that ends on a cut (t, or
+// another chosen transition in `cuts`) is skipped: it is a jump between runs, and after an
+// earlier insert it also carries that insert's shift, which measured as speed would send the
+// dancer off at many times its pace when two seams are a frame apart.
+Eigen::Vector3d seamFloorVelocity(const Motion& motion, int t, std::span<const int> cuts) {
+  constexpr int kReach = 4;  // frames looked at on each side for a step inside one run
   const auto root = motion.translations(0);
   const int frames = motion.frameCount();
+  const auto isCut = [&](int f) {
+    return f == t || std::binary_search(cuts.begin(), cuts.end(), f);
+  };
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   int count = 0;
-  if (t >= 2) {
-    sum += root[t - 1] - root[t - 2];
+  for (int f = t - 1; f >= std::max(1, t - kReach); --f) {  // step f-1 -> f, before the seam
+    if (isCut(f)) continue;
+    sum += root[f] - root[f - 1];
     ++count;
+    break;
   }
-  if (t + 1 < frames) {
-    sum += root[t + 1] - root[t];
+  for (int f = t + 1; f < std::min(frames, t + 1 + kReach); ++f) {  // step f-1 -> f, after it
+    if (isCut(f)) break;  // the run after t ends here: what follows is another run
+    sum += root[f] - root[f - 1];
     ++count;
+    break;
   }
   if (count == 0) return Eigen::Vector3d::Zero();
   Eigen::Vector3d v = sum / count;
@@ -38,6 +50,16 @@ Eigen::Vector3d seamFloorVelocity(const Motion& motion, int t) {
 }
 
 }  // namespace
+
+std::string_view fillMethodName(FillMethod method) {
+  return method == FillMethod::Exemplar ? "exemplar" : "state-path";
+}
+
+std::optional<FillMethod> fillMethodFromName(std::string_view name) {
+  if (name == "exemplar") return FillMethod::Exemplar;
+  if (name == "state-path") return FillMethod::StatePath;
+  return std::nullopt;
+}
 
 BridgeUse countBridgeUse(const GrammarModel& model, std::span<const std::vector<int>> path) {
   BridgeUse use;
@@ -62,6 +84,10 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
                                             model->jointCount(), skeleton.jointCount()));
   }
   if (auto problem = options.length.validate()) throw std::invalid_argument(*problem);
+  const bool exemplar = options.method == FillMethod::Exemplar;
+  if (exemplar && (!options.exemplars || options.exemplars->empty())) {
+    throw std::invalid_argument("the exemplar fill needs the clips the grammar was trained on");
+  }
   const int frames = played->motion.frameCount();
   const int t = transitionIndex;
   if (t < 1 || t >= frames) {
@@ -88,8 +114,11 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
   };
 
   TransitionSmoothingResult out;
-  if (options.length.unit == FillLength::Unit::Natural) {
-    out.naturalFrames = search(played->motion, t - 1, t, 0).naturalFrames();
+  SearchResult naturalSearch;
+  const bool natural = options.length.unit == FillLength::Unit::Natural;
+  if (natural) {
+    naturalSearch = search(played->motion, t - 1, t, 0);
+    out.naturalFrames = naturalSearch.naturalFrames();
   }
   int length = options.length.framesFor(played->motion.frameTime(), out.naturalFrames);
   if (length > kMaxFillFrames) {
@@ -131,7 +160,7 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
       motion = Motion(skeleton, frames + fillFrames, played->motion.frameTime());
       const bool rootMoves = played->motion.hasTranslation(0);
       if (options.carryFloor && rootMoves) {
-        fill.shift = seamFloorVelocity(played->motion, t) * static_cast<double>(fillFrames);
+        fill.shift = seamFloorVelocity(played->motion, t, cuts) * static_cast<double>(fillFrames);
       }
       for (int f = 0; f < frames; ++f) {
         Posture posture = played->motion.posture(skeleton, f);
@@ -143,19 +172,48 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
       fill.end = t;
     }
 
-    attemptOut.search = search(motion, gap.before, gap.after, gap.length() + 1);
-    if (attemptOut.naturalFrames == 0) attemptOut.naturalFrames = attemptOut.search.naturalFrames();
-    if (attemptOut.search.path.size() < 2) {
-      // No path at all (a joint whose graph cannot reach its goal, a model without bridges):
-      // the seam is still filled, by interpolation, and the fill says so.
-      fillInterpolation(motion, gap);
-      fill.method = "interpolation";
+    if (exemplar) {
+      // Observed walks need no path: the natural-length search (if any) is what was searched.
+      attemptOut.search = naturalSearch;
+      attemptOut.searched = natural;
+      const auto started = std::chrono::steady_clock::now();
+      const ExemplarFillResult made =
+          fillGapFromExemplars(*model, *options.exemplars, motion, gap, options.exemplarFill);
+      progress.check();
+      fill.method = "exemplar";
+      // Every step of a walk is an observed transition; joints without a fitting walk are
+      // SLERPed (made.unmatchedJoints), never bridged.
+      fill.observedSteps = static_cast<int>(made.observedSteps);
+      fill.bridgedSteps = static_cast<int>(made.bridgeSteps);
+      fill.reachedGoal = made.unmatchedJoints == 0;
+      fill.cost = naturalSearch.cost;
+      fill.expansions = naturalSearch.expansions;
+      fill.milliseconds =
+          naturalSearch.milliseconds +
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+              .count();
+      attemptOut.exemplar = made;
     } else {
-      fillGapFromStatePath(*model, attemptOut.search.path, motion, gap, options.pathFill);
-      fill.method = "search";
-      const BridgeUse use = countBridgeUse(*model, attemptOut.search.path);
-      fill.observedSteps = use.observedSteps;
-      fill.bridgedSteps = use.bridgedSteps;
+      attemptOut.search = search(motion, gap.before, gap.after, gap.length() + 1);
+      attemptOut.searched = true;
+      if (attemptOut.naturalFrames == 0)
+        attemptOut.naturalFrames = attemptOut.search.naturalFrames();
+      if (attemptOut.search.path.size() < 2) {
+        // No path at all (a joint whose graph cannot reach its goal, a model without
+        // bridges): the seam is still filled, by interpolation, and the fill says so.
+        fillInterpolation(motion, gap);
+        fill.method = "interpolation";
+      } else {
+        fillGapFromStatePath(*model, attemptOut.search.path, motion, gap, options.pathFill);
+        fill.method = "search";
+        const BridgeUse use = countBridgeUse(*model, attemptOut.search.path);
+        fill.observedSteps = use.observedSteps;
+        fill.bridgedSteps = use.bridgedSteps;
+      }
+      fill.reachedGoal = attemptOut.search.reachedGoal;
+      fill.cost = attemptOut.search.cost;
+      fill.expansions = attemptOut.search.expansions;
+      fill.milliseconds = attemptOut.search.milliseconds;
     }
     for (int f = gap.before + 1; f < gap.after; ++f) {
       Posture posture = motion.posture(skeleton, f);
@@ -168,10 +226,6 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
       for (int f = gap.before + 1; f <= gap.after; ++f)
         worstStep = std::max(worstStep, (root[f] - root[f - 1]).norm());
     }
-    fill.reachedGoal = attemptOut.search.reachedGoal;
-    fill.cost = attemptOut.search.cost;
-    fill.expansions = attemptOut.search.expansions;
-    fill.milliseconds = attemptOut.search.milliseconds;
     return attemptOut;
   };
 
@@ -180,13 +234,11 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
   // A natural fill takes as long as the dancer needs: when its root would move faster than
   // the dancer ever does (a cut from standing to crouching), it is lengthened in proportion
   // and made again (at most twice).
-  const bool natural = options.length.unit == FillLength::Unit::Natural;
   for (int tries = 0; natural && options.rootStepLimit > 0.0 && tries < 2; ++tries) {
     if (worstStep <= options.rootStepLimit) break;
     const int longer = std::min(
-        kMaxFillFrames,
-        std::max(length + 1, static_cast<int>(std::ceil(length * 1.1 * worstStep /
-                                                        options.rootStepLimit))));
+        kMaxFillFrames, std::max(length + 1, static_cast<int>(std::ceil(length * 1.1 * worstStep /
+                                                                        options.rootStepLimit))));
     if (longer == length) break;
     length = longer;
     out = attempt(length, worstStep);
@@ -220,9 +272,11 @@ std::vector<SmoothedTransition> smoothTransitions(
     progress.check();
     progress.report(static_cast<double>(i) / static_cast<double>(transitions.size()),
                     fmt::format("transition {}", t));
-    SmoothedTransition entry{.transitionIndex = t, .result = std::nullopt, .problem = {}};
+    SmoothedTransition entry{
+        .transitionIndex = t, .result = std::nullopt, .problem = {}, .coveredBy = -1};
     if (options.mode == SmoothingMode::KeepLength && t < earliest) {
       entry.problem = fmt::format("inside the fill of frame {}", coveringFill);
+      entry.coveredBy = coveringFill;
       out.push_back(std::move(entry));
       continue;
     }
@@ -249,6 +303,7 @@ std::vector<SmoothedTransition> smoothTransitions(
     if (auto it = lengthOf.find(t); it != lengthOf.end()) job.options.length = it->second;
     job.earliestFrame = std::max(earliest, acceptedBefore);
     job.latestFrame = acceptedAfter;
+    job.cuts = transitions;
     job.progress = progress;
     try {
       TransitionSmoothingResult result = job.run();

@@ -1,22 +1,29 @@
 #pragma once
 // Smoothing abrupt transitions of a variation: the one path the editor and chaoreo-cli smooth
-// both take (docs/chaos.md, "Smoothing"). The grammar search runs from the known frame before
-// the fill to the known frame after it, for exactly the fill's frames (fillGapFromStatePath
-// turns its states into motion, with the frames around as context); when it returns no path
-// the fill is made by SLERP/LERP interpolation instead and says so. The result is a ProjectFill
-// the editor previews and accepts with insertFill, and the CLI splices in with spliceFills.
+// both take (docs/chaos.md, "Smoothing"). By default a fill is made of observed corpus motion
+// (fillGapFromExemplars: one walk per joint from the clips the grammar was trained on, bent
+// onto both known frames, continuous seams) from the known frame before the fill to the
+// known frame after it; the grammar search still decides a natural-length fill's length.
+// FillMethod::StatePath keeps the older fill: the search runs for exactly the fill's frames
+// and fillGapFromStatePath turns its states into motion; when it returns no path the fill is
+// made by SLERP/LERP interpolation instead and says so. The result is a ProjectFill the
+// editor previews and accepts with insertFill, and the CLI splices in with spliceFills.
 //
 // Modes (fill_length.h): KeepLength replaces a window of the fill's length around the seam
 // (about half before, half after; moved, never shortened, when it meets the clip's ends or an
 // earlier fill); Insert puts the fill between the seam's two frames.
 
 #include <limits>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/grammar/grammar_model.h"
+#include "core/inbetween/exemplar_fill.h"
+#include "core/inbetween/exemplar_library.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/motion/motion.h"
 #include "core/project/fill_length.h"
@@ -27,10 +34,24 @@
 
 namespace chaoreo {
 
+// How a fill's frames are made.
+enum class FillMethod {
+  Exemplar,   // observed corpus walks per joint (exemplar_fill.h): what eval-inbetween's
+              // "chaoreo" row measures, and the default
+  StatePath,  // the search's path of vocabulary states (state_path_fill.h)
+};
+std::string_view fillMethodName(FillMethod method);  // "exemplar", "state-path"
+std::optional<FillMethod> fillMethodFromName(std::string_view name);
+
 struct SmoothingOptions {
   SmoothingMode mode = SmoothingMode::KeepLength;
   FillLength length;  // default: the search's natural length, at least 1/3 s
   SearchSettings search;
+  FillMethod method = FillMethod::Exemplar;
+  // The corpus the exemplar fill reads, built once per smoothing call (smoothing_exemplars.h);
+  // required for FillMethod::Exemplar (the job throws without one).
+  std::shared_ptr<const ExemplarLibrary> exemplars;
+  ExemplarFillOptions exemplarFill;
   PathFillOptions pathFill;
   // Insert mode only: move every frame after the seam along the floor by the distance the
   // dancer covers during the fill at the seam's speed, so it keeps its pace (travel placement);
@@ -47,9 +68,13 @@ struct SmoothingOptions {
 double largestRootStep(const Motion& motion);
 
 struct TransitionSmoothingResult {
-  ProjectFill fill;       // also when the goal was not reached (the best partial path, blended in)
-  SearchResult search;    // why it stopped (search.reason), its path and its counts
+  ProjectFill fill;  // also when the goal was not reached (the best partial path, blended in)
+  // State path: the search for the fill's frames; exemplar: the natural-length search (none
+  // ran, searched == false, for a length the dancer chose). Why it stopped, path, counts.
+  SearchResult search;
+  bool searched = false;
   int naturalFrames = 0;  // the search's own length between the seam's two frames
+  std::optional<ExemplarFillResult> exemplar;  // what an exemplar fill was made of
 };
 
 struct TransitionSmoothingJob {
@@ -62,6 +87,9 @@ struct TransitionSmoothingJob {
   // made before and after it).
   int earliestFrame = 0;
   int latestFrame = std::numeric_limits<int>::max();
+  // Other transitions (output frames, sorted): the seam's floor speed, which an insert carries
+  // on, is never measured across one of them.
+  std::span<const int> cuts;
   Progress progress;  // cancelling stops the search (run() then throws Cancelled)
 
   // Throws std::invalid_argument for a missing model or clip, a skeleton the model does not
@@ -82,6 +110,9 @@ struct SmoothedTransition {
   int transitionIndex = 0;
   std::optional<TransitionSmoothingResult> result;  // nullopt: not filled, see `problem`
   std::string problem;  // why not ("inside the fill of frame N", the job's error)
+  // Keep-length: the transition whose fill's window holds this one (its frames were replaced
+  // by that fill, so its cut is smoothed too); -1 when it has a fill of its own or failed.
+  int coveredBy = -1;
 };
 
 // Smooths `transitions` (output frames, any order; each with its own length where `lengths`

@@ -176,6 +176,8 @@ void BM_CancelSmoothingModernDance(benchmark::State& state) {
     job.transitionIndex = 120;
     job.options.length = FillLength::frames(120);
     job.options.search = unboundedSearch();
+    // The state-path fill searches for all 120 frames: the long search a Cancel must stop.
+    job.options.method = FillMethod::StatePath;
     job.progress = progress;
     benchmark::DoNotOptimize(job.run());
     return false;

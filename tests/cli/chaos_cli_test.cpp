@@ -11,6 +11,7 @@
 #include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/text_file.h"
+#include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "core/project/variation_generation.h"
 #include "core/variation/variation_record.h"
@@ -165,10 +166,16 @@ TEST(SmoothCli, FillsEveryJarringTransition) {
   auto json = nlohmann::json::parse(r.out);
   ASSERT_EQ(json["filled"].get<int>(), jarring);
   EXPECT_EQ(json["mode"], "insert");
+  EXPECT_EQ(json["fill_method"], "exemplar");  // the default, from the model's training clip
+  ASSERT_EQ(json["exemplar_clips"].size(), 1u);
+  EXPECT_FALSE(json["exemplar_source_only"].get<bool>());
   int inserted = 0;
   for (const auto& t : json["transitions"]) {
     EXPECT_TRUE(t["jarring"].get<bool>());
     EXPECT_EQ(t["mode"], "insert");
+    EXPECT_EQ(t["method"], "exemplar");
+    EXPECT_EQ(t["steps_bridged"].get<int>(), 0) << t.dump();
+    EXPECT_GT(t["exemplar_joints"].get<int>(), 0) << t.dump();
     EXPECT_GT(t["frames"].get<int>(), 0) << t.dump();
     // At least 1/3 s at the clip's 60 fps, unless the search's own length is longer.
     EXPECT_GE(t["frames"].get<int>(), 20) << t.dump();
@@ -191,13 +198,22 @@ TEST(SmoothCli, FillsEveryJarringTransition) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   json = nlohmann::json::parse(r.out);
   EXPECT_EQ(json["mode"], "keep-length");
-  EXPECT_EQ(json["filled"].get<int>() + json["not_filled"].get<int>(), jarring);
+  EXPECT_EQ(json["filled"].get<int>() + json["covered"].get<int>(), jarring);
+  EXPECT_EQ(json["not_filled"].get<int>(), 0);
+  std::vector<std::pair<int, int>> windows;  // [begin, end) of each fill
   for (const auto& t : json["transitions"]) {
     if (t["filled"].get<bool>()) {
       EXPECT_EQ(t["frames"].get<int>(), 30) << t.dump();  // 0.5 s at 60 fps
       EXPECT_EQ(t["end"].get<int>() - t["begin"].get<int>(), 30) << t.dump();
+      windows.emplace_back(t["begin"].get<int>(), t["end"].get<int>());
     } else {
       EXPECT_THAT(t["problem"].get<std::string>(), HasSubstr("inside the fill of frame"));
+      // Covered: its cut lies inside the window of the fill it names, so those frames are new.
+      const int index = t["index"].get<int>();
+      ASSERT_TRUE(t.contains("covered_by")) << t.dump();
+      ASSERT_FALSE(windows.empty()) << t.dump();
+      EXPECT_LT(windows.back().first, index) << t.dump();
+      EXPECT_LT(index, windows.back().second) << t.dump();
     }
   }
   out = loadBvh(smoothed);
@@ -248,11 +264,22 @@ TEST(SmoothCli, GivesTheEditorsFramesForTheSameTransitionAndMode) {
   const GrammarModel grammar = loadGrammarModel(model);
   const Clip source = loadBvh(record.sourcePath);
 
-  for (const SmoothingMode mode : {SmoothingMode::KeepLength, SmoothingMode::Insert}) {
-    const std::string modeName(smoothingModeName(mode));
+  // The editor's exemplar corpus: the open clips the model was trained on (here the source).
+  const Clip* open[] = {&source};
+  const ExemplarCorpus exemplarCorpus = chooseExemplarCorpus(grammar, open, source);
+  ASSERT_FALSE(exemplarCorpus.sourceOnly);
+  const auto exemplars = makeExemplarLibrary(grammar, exemplarCorpus);
+
+  for (const auto [mode, method] : {std::pair{SmoothingMode::KeepLength, FillMethod::Exemplar},
+                                    std::pair{SmoothingMode::Insert, FillMethod::Exemplar},
+                                    std::pair{SmoothingMode::KeepLength, FillMethod::StatePath},
+                                    std::pair{SmoothingMode::Insert, FillMethod::StatePath}}) {
+    const std::string modeName =
+        std::string(smoothingModeName(mode)) + " " + std::string(fillMethodName(method));
     r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +
                    shellQuote(model.string()) + " --transitions " + std::to_string(index) +
-                   " --mode " + modeName + " --time-ms 0 --max-expansions 20000 -o " +
+                   " --mode " + std::string(smoothingModeName(mode)) + " --fill-method " +
+                   std::string(fillMethodName(method)) + " --time-ms 0 --max-expansions 20000 -o " +
                    shellQuote(smoothed.string()));
     ASSERT_EQ(r.exitCode, 0) << r.err;
     const Clip fromCli = loadBvh(smoothed);
@@ -269,9 +296,13 @@ TEST(SmoothCli, GivesTheEditorsFramesForTheSameTransitionAndMode) {
     options.rootStepLimit = largestRootStep(source.motion);
     options.search.timeLimitMs = 0;
     options.search.maxExpansions = 20000;
+    options.method = method;
+    options.exemplars = exemplars;
     auto results = smoothTransitions(grammar, played, {index}, options, {}, {}, v.fills);
     ASSERT_EQ(results.size(), 1u);
     ASSERT_TRUE(results[0].result.has_value()) << results[0].problem;
+    EXPECT_EQ(results[0].result->fill.method,
+              method == FillMethod::Exemplar ? "exemplar" : "search");
     insertFill(v, results[0].result->fill);
     const Clip fromEditor = playVariation(source, v);
 

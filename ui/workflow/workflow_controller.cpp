@@ -10,6 +10,7 @@
 #include "core/grammar/corpus.h"
 #include "core/grammar/model_file.h"
 #include "core/io/file_error.h"
+#include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "ui/app/app_icon.h"
 #include "ui/commands/accept_fill_command.h"
@@ -356,13 +357,25 @@ bool WorkflowController::startSmoothing() {
   // fill length but at least 1/3 s).
   SmoothingOptions options;
   options.carryFloor = variation.parameters.placement == "travel";
-  if (const auto source = document_->sourceClip(variation.sourceClip)) {
-    options.rootStepLimit = largestRootStep(source->motion);
+  const std::shared_ptr<const Clip> source = document_->sourceClip(variation.sourceClip);
+  if (source) options.rootStepLimit = largestRootStep(source->motion);
+  // The exemplar fill reads the clips the grammar was trained on, as chaoreo-cli smooth does
+  // (smoothing_exemplars.h); the open capture clips are the candidates.
+  std::vector<std::shared_ptr<const Clip>> capture;
+  for (int c = 0; c < document_->clipCount(); ++c) {
+    if (!document_->isDerived(c) && document_->clip(c).clip)
+      capture.push_back(document_->clip(c).clip);
   }
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Smoothing %n transition(s)", nullptr, static_cast<int>(transitions.size())),
-      [model, played, transitions, options, accepted = variation.fills,
-       outcome](const Progress& progress) {
+      [model, played, transitions, options, source, capture, accepted = variation.fills,
+       outcome](const Progress& progress) mutable {
+        if (source) {
+          std::vector<const Clip*> candidates;
+          for (const auto& clip : capture) candidates.push_back(clip.get());
+          options.exemplars =
+              makeExemplarLibrary(*model, chooseExemplarCorpus(*model, candidates, *source));
+        }
         for (SmoothedTransition& s :
              smoothTransitions(*model, *played, transitions, options, {}, progress, accepted)) {
           if (s.result) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/grammar/training_job.h"
+#include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "core/project/variation_generation.h"
 #include "tests/support/genre_corpus.h"
@@ -68,10 +69,18 @@ TEST_P(SmoothedVariationTest, NoRootStepExceedsTheSourcesLargestAndNoCutTeleport
   options.rootStepLimit = largestRootStep(source->motion);
   options.search.timeLimitMs = 0;  // the result must not depend on the machine's load
   options.search.maxExpansions = 20000;
+  // The exemplar fill (the default) reads the clips the grammar was trained on.
+  std::vector<const Clip*> candidates;
+  for (const Clip& c : corpus.clips()) candidates.push_back(&c);
+  const ExemplarCorpus exemplarCorpus = chooseExemplarCorpus(model, candidates, *source);
+  ASSERT_FALSE(exemplarCorpus.sourceOnly);
+  ASSERT_EQ(exemplarCorpus.clips.size(), corpus.clips().size());
+  options.exemplars = makeExemplarLibrary(model, exemplarCorpus);
   std::vector<ProjectFill> fills;
   int covered = 0;
   for (const SmoothedTransition& s : smoothTransitions(model, played, every, options)) {
     if (s.result) {
+      EXPECT_EQ(s.result->fill.method, "exemplar");
       fills.push_back(s.result->fill);
     } else {
       EXPECT_NE(s.problem.find("inside the fill"), std::string::npos) << s.problem;

@@ -36,6 +36,7 @@ TEST(TransitionSmoothingTest, FillReplacesTheWindowAndEndsMatchTheNeighbours) {
   job.played = &played;
   job.options.search.timeLimitMs = 300;  // keeps the test quick; a failure still returns a fill
   job.options.length = FillLength::frames(12);
+  job.options.method = FillMethod::StatePath;  // the exemplar fill: below
   // The first seam away from both ends that the grammar can bridge.
   std::optional<TransitionSmoothingResult> found;
   ProjectTransition seam;
