@@ -11,6 +11,7 @@
 
 #include "core/inbetween/baseline_fill.h"
 #include "core/inbetween/gap.h"
+#include "core/project/variation_generation.h"
 #include "core/search/body_state_search.h"
 
 namespace chaoreo {
@@ -263,10 +264,16 @@ std::vector<SmoothedTransition> smoothTransitions(
   transitions.erase(std::unique(transitions.begin(), transitions.end()), transitions.end());
   const std::map<int, FillLength> lengthOf(lengths.begin(), lengths.end());
   Clip working = played;
-  const bool rootMoves = working.motion.hasTranslation(0);
   std::vector<SmoothedTransition> out;
   int earliest = 0;       // the end of the last keep-length fill
   int coveringFill = -1;  // its transition
+  // Insert mode: `working` is `played` with the inserts made so far spliced in, so that the
+  // next fill's context frames are what plays (an earlier fill and its shift, not a cut across
+  // them: seams a frame apart otherwise read the jump as the dancer's speed). `inserted`
+  // frames come before the current transition; `cuts` are the transitions in `working`.
+  std::vector<ProjectFill> inserts;
+  int inserted = 0;
+  std::vector<int> cuts = transitions;
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     const int t = transitions[i];
     progress.check();
@@ -298,21 +305,24 @@ std::vector<SmoothedTransition> smoothTransitions(
     TransitionSmoothingJob job;
     job.model = &model;
     job.played = &working;
-    job.transitionIndex = t;
+    job.transitionIndex = t + inserted;
     job.options = options;
     if (auto it = lengthOf.find(t); it != lengthOf.end()) job.options.length = it->second;
     job.earliestFrame = std::max(earliest, acceptedBefore);
     job.latestFrame = acceptedAfter;
-    job.cuts = transitions;
+    job.cuts = cuts;
     job.progress = progress;
     try {
       TransitionSmoothingResult result = job.run();
-      const ProjectFill& fill = result.fill;
+      ProjectFill& fill = result.fill;
       if (fill.inserts()) {
-        if (rootMoves) {
-          auto root = working.motion.translations(0);
-          for (int f = t; f < working.motion.frameCount(); ++f) root[f] += fill.shift;
-        }
+        // Back to the unfilled order's frames, which spliceFills and the project use.
+        fill.transitionIndex = fill.begin = fill.end = t;
+        const int at = t + inserted;
+        for (int& c : cuts) c += c >= at ? fill.frameCount() : 0;
+        inserted += fill.frameCount();
+        inserts.push_back(fill);
+        working = spliceFills(played, inserts);
       } else {
         for (int f = fill.begin; f < fill.end; ++f) {
           working.motion.setPosture(

@@ -270,10 +270,10 @@ TEST(SmoothCli, GivesTheEditorsFramesForTheSameTransitionAndMode) {
   ASSERT_FALSE(exemplarCorpus.sourceOnly);
   const auto exemplars = makeExemplarLibrary(grammar, exemplarCorpus);
 
-  for (const auto [mode, method] : {std::pair{SmoothingMode::KeepLength, FillMethod::Exemplar},
-                                    std::pair{SmoothingMode::Insert, FillMethod::Exemplar},
-                                    std::pair{SmoothingMode::KeepLength, FillMethod::StatePath},
-                                    std::pair{SmoothingMode::Insert, FillMethod::StatePath}}) {
+  for (const auto& [mode, method] : {std::pair{SmoothingMode::KeepLength, FillMethod::Exemplar},
+                                     std::pair{SmoothingMode::Insert, FillMethod::Exemplar},
+                                     std::pair{SmoothingMode::KeepLength, FillMethod::StatePath},
+                                     std::pair{SmoothingMode::Insert, FillMethod::StatePath}}) {
     const std::string modeName =
         std::string(smoothingModeName(mode)) + " " + std::string(fillMethodName(method));
     r = runCommand(cli() + " smooth " + shellQuote(varied.string()) + " --model " +

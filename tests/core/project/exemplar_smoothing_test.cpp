@@ -128,7 +128,9 @@ TEST(ExemplarSmoothingTest, InsertFillsAtCloseSeamsKeepTheSourcesPace) {
   const Clip& source = t.corpus.clips().front();
   ASSERT_GT(source.motion.frameCount(), 500);
   const double sourceLargest = largestRootStep(source.motion);
-  for (const int apart : {1, 2}) {
+  for (const auto& [apart, length] :
+       {std::pair{1, FillLength::frames(20)}, std::pair{2, FillLength::frames(20)},
+        std::pair{1, FillLength::natural()}, std::pair{2, FillLength::natural()}}) {
     ProjectVariation v;
     v.parameters.placement = "travel";
     // Runs: 100 frames, `apart` frames from elsewhere, 100 frames from elsewhere again.
@@ -138,7 +140,9 @@ TEST(ExemplarSmoothingTest, InsertFillsAtCloseSeamsKeepTheSourcesPace) {
     const Clip played = playVariation(source, v);
     SmoothingOptions options;
     options.mode = SmoothingMode::Insert;
-    options.length = FillLength::frames(20);
+    options.length = length;
+    // The natural length grows until no step is over the source's largest (as the CLI sets it).
+    options.rootStepLimit = sourceLargest;
     options.exemplars = libraryOf(t);
     std::vector<ProjectFill> fills;
     for (const SmoothedTransition& s :
@@ -148,7 +152,14 @@ TEST(ExemplarSmoothingTest, InsertFillsAtCloseSeamsKeepTheSourcesPace) {
     }
     ASSERT_EQ(fills.size(), 2u);
     const Clip smoothed = spliceFills(played, fills);
-    EXPECT_EQ(smoothed.motion.frameCount(), played.motion.frameCount() + 40);
+    const int added = fills[0].frameCount() + fills[1].frameCount();
+    EXPECT_EQ(smoothed.motion.frameCount(), played.motion.frameCount() + added);
+    for (const ProjectFill& fill : fills) {
+      EXPECT_EQ(fill.method, "exemplar");
+      EXPECT_TRUE(fill.reachedGoal) << "every moving joint found a walk";
+      // Natural: at least 1/3 s, and not the many seconds a runaway lengthening gives.
+      EXPECT_LE(fill.frameCount(), 60) << length.describe() << ", " << apart << " apart";
+    }
     EXPECT_LE(largestRootStep(smoothed.motion), 1.05 * sourceLargest)
         << apart << " frame(s) apart; source " << sourceLargest << ", first shift "
         << fills[0].shift.transpose() << ", second " << fills[1].shift.transpose();

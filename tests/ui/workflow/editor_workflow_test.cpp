@@ -177,6 +177,8 @@ class EditorWorkflowTest : public QObject {
       window.workflow()->waitForTask();
       QVERIFY2(session->previews().size() == 2,
                qPrintable(window.document()->smoothingFailures().join("; ")));
+      // Made as chaoreo-cli smooth makes them: observed walks of the open training clips.
+      for (const ProjectFill& fill : session->previews()) QCOMPARE(fill.method, "exemplar");
       // The preview plays in the viewer's variation clip, not yet in the variation.
       QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{0});
       const int undoBefore = window.document()->undoStack()->count();
