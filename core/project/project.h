@@ -91,13 +91,10 @@ struct ProjectFill {
   double cost = 0.0;
   long long expansions = 0;
   double milliseconds = 0.0;
-  // How the frames were made: "exemplar" (observed corpus walks per joint), "search" (the
-  // grammar's state path) or "interpolation" (no path).
+  // How the frames were made: "search" (the grammar's path) or "interpolation" (no path).
   std::string method = "search";
-  // search: path steps where every joint's move was observed in the corpus / where some joint
-  // took a kinematic bridge. exemplar: state changes along the joints' observed walks / 0.
-  int observedSteps = 0;
-  int bridgedSteps = 0;
+  int observedSteps = 0;  // path steps where every joint's move was observed in the corpus
+  int bridgedSteps = 0;   // path steps where some joint took a kinematic bridge
   // Added to the root translation of every later frame of the variation: an insert fill under
   // travel placement moves what follows along the floor so the dancer keeps its pace.
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
