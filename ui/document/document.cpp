@@ -55,6 +55,7 @@ void Document::clear() {
   emit cleared();
   // The model and variations go with the clips they were made from.
   modelPath_.clear();
+  setSoundTrack(std::nullopt);
   restoreVariations({}, -1, {});
   setModel(nullptr);
   emit compareClipChanged(-1);
@@ -62,6 +63,30 @@ void Document::clear() {
   emit playRangeChanged(FrameRange{});
   emit markersChanged();
   emit currentFrameChanged(0);
+}
+
+// --- sound track ------------------------------------------------------------------------
+
+void Document::setSoundTrack(std::optional<SoundTrack> track) {
+  if (!track && !soundTrack_) return;
+  soundTrack_ = std::move(track);
+  emit soundTrackChanged();
+}
+
+void Document::setSoundTrackTiming(double offsetSeconds, int oneBeat) {
+  if (!soundTrack_) return;
+  ProjectSoundTrack& saved = soundTrack_->saved;
+  if (saved.offsetSeconds == offsetSeconds && saved.oneBeat == oneBeat) return;
+  saved.offsetSeconds = offsetSeconds;
+  saved.oneBeat = oneBeat;
+  emit soundTrackChanged();
+}
+
+void Document::setSoundTrackWaveform(const std::filesystem::path& path,
+                                     std::shared_ptr<const WaveformSummary> waveform) {
+  if (!soundTrack_ || soundTrack_->saved.path != path) return;
+  soundTrack_->waveform = std::move(waveform);
+  emit soundTrackChanged();
 }
 
 // --- clips ------------------------------------------------------------------------------

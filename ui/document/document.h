@@ -23,6 +23,7 @@
 #include "core/project/project.h"
 #include "core/project/variation_generation.h"
 #include "ui/document/loaded_clip.h"
+#include "ui/document/sound_track.h"
 #include "ui/document/timeline_marker.h"
 
 namespace chaoreo {
@@ -100,6 +101,19 @@ class Document : public QObject {
   int insertMarker(TimelineMarker marker);
   void removeMarker(int position);
 
+  // --- sound track (one per project; docs/music.md) ---
+  // Null for a silent project.
+  const SoundTrack* soundTrack() const { return soundTrack_ ? &*soundTrack_ : nullptr; }
+  // Replaces the whole track (Open Sound Track and its undo; opening a project).
+  void setSoundTrack(std::optional<SoundTrack> track);
+  // Where the music sits against the dance: the sound time at frame 0, and the beat that is
+  // count 1. Ignored without a track.
+  void setSoundTrackTiming(double offsetSeconds, int oneBeat);
+  // The decoded file's waveform arrived (navigation, not an edit): kept only if the track
+  // still plays `path`.
+  void setSoundTrackWaveform(const std::filesystem::path& path,
+                             std::shared_ptr<const WaveformSummary> waveform);
+
   // --- grammar model and training ---
   const GrammarModel* model() const { return model_.get(); }
   std::shared_ptr<const GrammarModel> sharedModel() const { return model_; }
@@ -170,6 +184,7 @@ class Document : public QObject {
   void activeVariationChanged(int index);
   void selectionChanged();
   void previewChanged();
+  void soundTrackChanged();  // added, removed, moved, or its waveform arrived
 
  private:
   struct Entry {
@@ -190,6 +205,7 @@ class Document : public QObject {
   int active_ = -1;
   int compare_ = -1;
   int frame_ = 0;
+  std::optional<SoundTrack> soundTrack_;
   // Grammar and parameters.
   std::shared_ptr<const GrammarModel> model_;
   QString modelPath_;

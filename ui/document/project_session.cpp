@@ -6,10 +6,12 @@
 #include <QWidget>
 #include <map>
 
+#include "core/audio/audio_decoder.h"
 #include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/file_error.h"
 #include "core/project/project_file.h"
+#include "core/project/sound_track_relocation.h"
 #include "ui/document/document.h"
 
 namespace chaoreo {
@@ -33,6 +35,19 @@ ProjectSession::ProjectSession(Document* document, QWidget* window)
                                  .arg(name, QString::fromStdString(missing.path.string())));
     return QFileDialog::getOpenFileName(window_, tr("Where is %1?").arg(name), {},
                                         tr("BVH motion capture (*.bvh);;All files (*)"));
+  };
+  prompts_.locateSoundTrack = [this](const fs::path& missing) {
+    const QString name = QString::fromStdString(missing.filename().string());
+    const auto answer = QMessageBox::question(
+        window_, tr("Sound Track Missing"),
+        tr("The project's sound track %1 is not at\n%2\nShow where it is now? Without it the "
+           "project opens silent; its beats and counts are kept.")
+            .arg(name, QString::fromStdString(missing.string())),
+        QMessageBox::Open | QMessageBox::Ignore, QMessageBox::Open);
+    if (answer != QMessageBox::Open) return QString();
+    return QFileDialog::getOpenFileName(
+        window_, tr("Where is %1?").arg(name), {},
+        tr("Sound (*.wav *.flac *.ogg *.oga *.opus *.mp3 *.aif *.aiff);;All files (*)"));
   };
   prompts_.offerRecovery = [this](const RecoveryCandidate& candidate) {
     const QString project = candidate.projectPath.empty()
@@ -74,6 +89,7 @@ Project ProjectSession::capture() const {
   project.training.maxStates = training.vocabulary.maxStates;
   project.training.seed = static_cast<unsigned>(training.vocabulary.seed);
   project.training.maskedJoints = training.maskedJoints;
+  if (const SoundTrack* sound = document_->soundTrack()) project.soundTrack = sound->saved;
   project.variations = document_->projectVariations();
   for (ProjectVariation& v : project.variations) v.sourceClip = projectIndex.at(v.sourceClip);
   ViewState& view = project.view;
@@ -137,6 +153,7 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
     const int index = document_->addClip(std::move(clips[i]));
     document_->setTraining(index, project.clips[i].inCorpus);
   }
+  if (project.soundTrack) document_->setSoundTrack(SoundTrack{*project.soundTrack, nullptr});
   document_->setModel(model);
   document_->setModelPath(QString::fromStdString(project.model.path.string()));
   TrainingOptions training = document_->trainingOptions();
@@ -179,6 +196,7 @@ bool ProjectSession::open(const QString& path) {
       relocateClip(project, missing.front().clip, where.toStdString());
       relocated = true;
     }
+    const QString soundNote = locateSoundTrack(project, relocated);
     bool modified = relocated;  // the new clip paths are not saved yet
     if (auto recovery = findRecovery(absolute.toStdString())) {
       if (prompts_.offerRecovery && prompts_.offerRecovery(*recovery)) {
@@ -187,11 +205,36 @@ bool ProjectSession::open(const QString& path) {
       }
     }
     apply(project, absolute, modified);
-    emit statusMessage(tr("Opened %1").arg(absolute));
+    emit statusMessage(soundNote.isEmpty() ? tr("Opened %1").arg(absolute)
+                                           : tr("Opened %1. %2").arg(absolute, soundNote));
     return true;
   } catch (const std::exception& e) {
     error(tr("Could Not Open the Project"), text(e));
     return false;
+  }
+}
+
+QString ProjectSession::locateSoundTrack(Project& project, bool& relocated) {
+  const auto missing = missingSoundTrack(project);
+  if (!missing) return {};
+  const QString file = QString::fromStdString(missing->string());
+  const QString where = prompts_.locateSoundTrack ? prompts_.locateSoundTrack(*missing) : QString();
+  if (where.isEmpty()) {
+    return tr("Its sound track %1 is missing; the counts are kept (File > Open Sound Track "
+              "points to the file).")
+        .arg(file);
+  }
+  try {
+    const double seconds = probeAudioFile(where.toStdString()).durationSeconds();
+    const ProjectSoundTrack expected = *project.soundTrack;
+    relocateSoundTrack(project, where.toStdString());
+    relocated = true;
+    if (auto mismatch = relocatedSoundTrackMismatch(expected, seconds)) {
+      return tr("Sound track now %1, but %2.").arg(where, QString::fromStdString(*mismatch));
+    }
+    return tr("Sound track now %1.").arg(where);
+  } catch (const std::exception& e) {
+    return tr("Its sound track %1 is missing (%2).").arg(file, text(e));
   }
 }
 

@@ -31,6 +31,9 @@ class ProjectSession : public QObject {
   struct Prompts {
     // Where the missing clip is now; "" gives up opening the project.
     std::function<QString(const MissingClip& missing)> locateClip;
+    // Where the missing sound track is now; "" opens the project without its sound (the
+    // beats and counts stay, the file name is kept for a later save).
+    std::function<QString(const std::filesystem::path& missing)> locateSoundTrack;
     // Whether to restore this autosave.
     std::function<bool(const RecoveryCandidate& candidate)> offerRecovery;
     std::function<void(const QString& title, const QString& message)> showError;
@@ -64,6 +67,9 @@ class ProjectSession : public QObject {
   // FileError/std::exception, leaving the editor as it was.
   void apply(const Project& project, const QString& path, bool modified);
   void error(const QString& title, const QString& message);
+  // Asks where a missing sound track went and points the project there (relocated = true);
+  // returns a sentence for the status bar ("" when the track is where it was).
+  QString locateSoundTrack(Project& project, bool& relocated);
 
   Document* document_;
   QWidget* window_;
