@@ -20,8 +20,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The OpenGL driver and the demo's BVH captures are not linked libraries. FFmpeg's libraries
 # are linked (shlibdeps finds them too) but named as well: Export Video and render-video need
-# libavcodec59's libx264 encoder at run time, which Debian's build of it brings.
+# libavcodec59's libx264 encoder at run time, which Debian's build of it brings. The editor
+# plays its sound track with Qt Multimedia, whose FFmpeg backend is a plugin loaded at run time
+# from libqt6multimedia6 (linked too, named for the plugin).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libgl1-mesa-dri, qt6-qpa-plugins, libavcodec59, libavformat59, libswscale6, libswresample4")
+    "libgl1-mesa-dri, qt6-qpa-plugins, libavcodec59, libavformat59, libswscale6, libswresample4, libqt6multimedia6")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "assimp-testmodels")
 include(CPack)

@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-svg-dev libgl-dev
+  qt6-multimedia-dev  # the editor plays the sound track (QMediaPlayer, FFmpeg backend)
   libeigen3-dev libglm-dev libnanoflann-dev nlohmann-json3-dev libboost-dev
   libcli11-dev libfmt-dev libfast-float-dev libassimp-dev libtinygltf-dev
   libsndfile1-dev libaubio-dev  # core/audio: decoding (WAV/FLAC/Ogg/MP3), beat tracking

@@ -5,7 +5,7 @@ file(GLOB_RECURSE chaoreo_ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 add_library(chaoreo_ui STATIC ${chaoreo_ui_sources})
 target_include_directories(chaoreo_ui PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(chaoreo_ui
-  PUBLIC chaoreo_render Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg
+  PUBLIC chaoreo_render Qt6::Widgets Qt6::OpenGLWidgets Qt6::Concurrent Qt6::Svg Qt6::Multimedia
   PRIVATE chaoreo_warnings)
 
 set(icon_dir ${PROJECT_SOURCE_DIR}/resources/icons)

@@ -25,6 +25,7 @@
 #include "ui/app/demo_files.h"
 #include "ui/app/dock_scrolling.h"
 #include "ui/app/wheel_needs_focus.h"
+#include "ui/audio/sound_track_loader.h"
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
 #include "ui/corpus/corpus_browser_dock.h"
@@ -34,6 +35,7 @@
 #include "ui/export/video_export_action.h"
 #include "ui/graph/transition_graph_dock.h"
 #include "ui/inspector/inspector_dock.h"
+#include "ui/playback/sound_track_clock.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
 #include "ui/vocabulary/vocabulary_dock.h"
@@ -73,6 +75,9 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   setCentralWidget(viewer_);
   workflow_ = new WorkflowController(&document_, this);
   project_ = new ProjectSession(&document_, this);
+  soundLoader_ = new SoundTrackLoader(&document_, this);
+  soundClock_ = new SoundTrackClock(&document_, this);
+  playback_.setClock(soundClock_);
   createActions();
   createDocks();
   createMenus();
@@ -115,6 +120,8 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   auto showMessage = [this](const QString& message) { statusBar()->showMessage(message, 8000); };
   connect(workflow_, &WorkflowController::statusMessage, this, showMessage);
   connect(project_, &ProjectSession::statusMessage, this, showMessage);
+  connect(soundLoader_, &SoundTrackLoader::statusMessage, this, showMessage);
+  connect(soundClock_, &SoundTrackClock::statusMessage, this, showMessage);
   connect(&document_, &Document::fileNameChanged, this, &MainWindow::updateTitle);
   connect(&document_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
   // A picked joint's label in the viewer names its grammar state.
@@ -211,7 +218,7 @@ void MainWindow::createActions() {
   connect(a.quit, &QAction::triggered, this, &QWidget::close);
   connect(a.addMarker, &QAction::triggered, this, [this] {
     if (document_.frameCount() == 0) return;
-    const int frame = document_.currentFrame();
+    const int frame = timeline_->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(new AddRemoveMarkerCommand(
         &document_, {frame, tr("M%1").arg(document_.markers().size() + 1)}));
   });
@@ -325,6 +332,11 @@ void MainWindow::createMenus() {
   file->addAction(actions_.open);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addAction(actions_.openDemo);
+  QAction* openSound =
+      file->addAction(tr("Open &Sound Track…"), soundLoader_, &SoundTrackLoader::openDialog);
+  openSound->setObjectName("openSoundTrack");
+  openSound->setStatusTip(
+      tr("Music for the project: its waveform, beats and counts on the timeline"));
   file->addSeparator();
   file->addAction(actions_.saveClipAs);
   file->addAction(actions_.exportClip);
@@ -509,6 +521,16 @@ void MainWindow::openFiles(const QStringList& paths) {
     }
     return openFiles(motion);
   }
+  // A sound file among them becomes the project's sound track.
+  QStringList motion;
+  for (const QString& path : paths) {
+    if (SoundTrackLoader::isSoundFile(path)) {
+      soundLoader_->open(path);
+    } else {
+      motion << path;
+    }
+  }
+  if (motion.size() != paths.size()) return openFiles(motion);
   if (paths.isEmpty()) return;
   if (loader_.isBusy()) {
     statusBar()->showMessage(tr("Still reading the previous files; try again in a moment"), 4000);

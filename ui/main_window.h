@@ -23,6 +23,8 @@ class CorpusBrowserDock;
 class GrammarDock;
 class InspectorDock;
 class ProjectSession;
+class SoundTrackClock;
+class SoundTrackLoader;
 class TimelineDock;
 class TransitionGraphDock;
 class VariationInspectorDock;
@@ -57,6 +59,7 @@ class MainWindow : public QMainWindow {
   const EditorActions& actions() const { return actions_; }
   WorkflowController* workflow() { return workflow_; }
   ProjectSession* project() { return project_; }
+  SoundTrackLoader* soundLoader() { return soundLoader_; }
   GrammarDock* grammarDock() { return grammarDock_; }
   VariationInspectorDock* variationInspector() { return variationInspector_; }
   AttractorDock* attractorDock() { return attractorDock_; }
@@ -119,6 +122,8 @@ class MainWindow : public QMainWindow {
   TimelineDock* timeline_ = nullptr;
   WorkflowController* workflow_ = nullptr;
   ProjectSession* project_ = nullptr;
+  SoundTrackLoader* soundLoader_ = nullptr;
+  SoundTrackClock* soundClock_ = nullptr;  // playback's clock: the music's, or the timer's
   GrammarDock* grammarDock_ = nullptr;
   VariationInspectorDock* variationInspector_ = nullptr;
   AttractorDock* attractorDock_ = nullptr;

@@ -7,6 +7,7 @@
 #include "ui/app/scripted_run.h"
 #include "ui/app/software_rendering.h"
 #include "ui/app/surface_format.h"
+#include "ui/audio/sound_track_loader.h"
 #include "ui/document/project_session.h"
 #include "ui/main_window.h"
 
@@ -50,6 +51,7 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption selectHead("select-head", "Screenshot: pick the head joint.");
   const QCommandLineOption frames("frames", "Frames to play (smoke test) or time (benchmark).", "N", "0");
   const QCommandLineOption project("project", "Open a Chaoreo project.", "FILE.chaoreo");
+  const QCommandLineOption audio("audio", "Open a sound track (WAV, FLAC, Ogg, MP3) with the files.", "FILE");
   const QCommandLineOption workflow(
       "workflow", "Screenshot: train, generate a variation, select its jarring transitions and "
                   "smooth N of them first.", "N");
@@ -57,7 +59,7 @@ int main(int argc, char* argv[]) {
                                  "NAME");
   const QCommandLineOption viewOnly("view-only", "Screenshot: the 3D view alone, --size pixels.");
   parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail, compare,
-                     sameSpace, selectHead, frames, project, workflow, panel, viewOnly});
+                     sameSpace, selectHead, frames, project, workflow, panel, viewOnly, audio});
   parser.addPositionalArgument("files", "BVH files to open.", "[FILE...]");
   parser.process(app);
 
@@ -73,6 +75,7 @@ int main(int argc, char* argv[]) {
   options.selectJoint = parser.isSet(selectHead);
   options.frames = parser.value(frames).toInt();
   options.project = parser.value(project);
+  options.audio = parser.value(audio);
   options.workflowSmooth = parser.isSet(workflow) ? parser.value(workflow).toInt() : -1;
   options.panel = parser.value(panel);
   options.viewOnly = parser.isSet(viewOnly);
@@ -103,5 +106,6 @@ int main(int argc, char* argv[]) {
   } else if (parser.isSet(demo)) {
     window.openDemo();
   }
+  if (!options.audio.isEmpty()) window.soundLoader()->open(options.audio);
   return app.exec();
 }

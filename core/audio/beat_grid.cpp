@@ -24,6 +24,13 @@ std::optional<int> BeatGrid::nearestBeat(double danceSeconds, double maxDistance
   return best;
 }
 
+std::optional<int> BeatGrid::nearestBeatFrame(int frame, double frameTime,
+                                              double maxDistance) const {
+  const auto beat = nearestBeat(frame * frameTime, maxDistance);
+  if (!beat) return std::nullopt;
+  return static_cast<int>(std::lround(danceTime(*beat) / frameTime));
+}
+
 std::optional<CutOn> CutOn::parse(const std::string& text) {
   if (text == "beat") return CutOn{Kind::Beat, 1};
   if (text == "count1") return CutOn{Kind::CountOne, 8};

@@ -28,6 +28,9 @@ struct BeatGrid {
   // Index of the beat nearest dance time t, or nullopt when there are no beats or the nearest is
   // further than maxDistance seconds.
   std::optional<int> nearestBeat(double danceSeconds, double maxDistance) const;
+  // The frame of the beat nearest `frame` (markers and points snapped to the music), or
+  // nullopt when no beat is within maxDistance seconds.
+  std::optional<int> nearestBeatFrame(int frame, double frameTime, double maxDistance) const;
 };
 
 // Which beats a beat-aligned variation may cut on.

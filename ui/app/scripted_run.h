@@ -21,6 +21,7 @@ struct ScriptedRunOptions {
   bool selectJoint = false;   // screenshot: pick the head joint, to show its label
   int frames = 0;             // smoke test: frames to play; benchmark: frames to time (0: default)
   QString project;            // a project to open instead of files
+  QString audio;              // a sound track to open with them (--audio)
   int workflowSmooth = -1;    // >= 0: train, generate, select jarring, smooth and accept this many
   QString panel;              // screenshot: dock to bring forward ("attractor", "variation"...)
   bool viewOnly = false;      // screenshot: only the 3D view, `size` pixels (docks hidden)

@@ -7,11 +7,34 @@
 #include <QThread>
 
 #include "ui/app/demo_files.h"
+#include "ui/audio/sound_track_loader.h"
 #include "ui/document/project_session.h"
 #include "ui/viewer/viewer_widget.h"
 #include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
+namespace {
+
+// --audio, or the project's own sound track: opened, and its waveform decoded, before the
+// script goes on.
+bool openSoundForScript(MainWindow& window, const QString& audio) {
+  QTextStream err(stderr);
+  SoundTrackLoader* loader = window.soundLoader();
+  bool failed = false;
+  loader->showError = [&err, &failed](const QString& title, const QString& m) {
+    err << "chaoreo: " << title << ": " << m << "\n";
+    failed = true;
+  };
+  if (!audio.isEmpty()) {
+    loader->open(audio);
+    QCoreApplication::processEvents();
+  }
+  loader->waitUntilIdle();
+  QCoreApplication::processEvents();
+  return !failed;
+}
+
+}  // namespace
 
 bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
   QTextStream err(stderr);
@@ -19,7 +42,10 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
     window.project()->prompts().showError = [&err](const QString& title, const QString& m) {
       err << "chaoreo: " << title << ": " << m << "\n";
     };
-    return window.project()->open(options.project);
+    window.project()->prompts().locateSoundTrack = [](const std::filesystem::path&) {
+      return QString();
+    };
+    return window.project()->open(options.project) && openSoundForScript(window, options.audio);
   }
   QStringList files = options.files;
   if (files.isEmpty()) {
@@ -47,7 +73,7 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
   view.showTrail = options.trail;
   view.sideBySide = !options.sameSpace;
   window.viewer()->setOptions(view);
-  return errors.isEmpty();
+  return openSoundForScript(window, options.audio) && errors.isEmpty();
 }
 
 bool runWorkflowForScript(MainWindow& window, int smoothCount) {

@@ -8,6 +8,7 @@ namespace chaoreo {
 enum class CommandId : int {
   ChangePlayRange = 1,          // a play-range handle being dragged
   EditVariationParameters = 2,  // one Variation-panel field being spun
+  SetSoundTrackTiming = 3,      // the count "1" being dragged along the timeline
 };
 
 }  // namespace chaoreo

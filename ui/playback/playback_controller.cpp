@@ -10,9 +10,11 @@ PlaybackController::PlaybackController(Document* document, QObject* parent)
   // 60 Hz ticks: the tick only decides which frame is due, it does not pace the motion.
   timer_.setInterval(16);
   timer_.setTimerType(Qt::PreciseTimer);
-  connect(&timer_, &QTimer::timeout, this, &PlaybackController::tick);
+  connect(&timer_, &QTimer::timeout, this, &PlaybackController::advance);
   connect(document_, &Document::currentFrameChanged, this, &PlaybackController::onFrameChanged);
-  connect(document_, &Document::activeClipChanged, this, [this] { anchor(); });
+  connect(document_, &Document::activeClipChanged, this, [this] {
+    if (isPlaying()) anchor();
+  });
 }
 
 void PlaybackController::play() {
@@ -30,6 +32,7 @@ void PlaybackController::play() {
 void PlaybackController::pause() {
   if (!isPlaying()) return;
   timer_.stop();
+  clock_->stop();
   emit playingChanged(false);
 }
 
@@ -40,8 +43,8 @@ void PlaybackController::togglePlay() {
 void PlaybackController::setSpeed(double speed) {
   speed = std::clamp(speed, kMinSpeed, kMaxSpeed);
   if (speed == speed_) return;
-  anchor();
   speed_ = speed;
+  if (isPlaying()) anchor();
   emit speedChanged(speed);
 }
 
@@ -68,9 +71,20 @@ void PlaybackController::goToEnd() {
   document_->setCurrentFrame(document_->playRange().out);
 }
 
+double PlaybackController::playheadSeconds() const {
+  return isPlaying() ? clock_->seconds() : document_->currentFrame() * document_->frameTime();
+}
+
+void PlaybackController::setClock(PlaybackClock* clock) {
+  if (!clock) clock = &wallClock_;
+  if (clock == clock_) return;
+  if (isPlaying()) clock_->stop();
+  clock_ = clock;
+  if (isPlaying()) anchor();
+}
+
 void PlaybackController::anchor() {
-  anchorFrame_ = document_->currentFrame();
-  clock_.start();
+  clock_->start(document_->currentFrame() * document_->frameTime(), speed_);
 }
 
 void PlaybackController::onFrameChanged(int frame) {
@@ -78,24 +92,29 @@ void PlaybackController::onFrameChanged(int frame) {
   if (frame != lastSetFrame_ && isPlaying()) anchor();
 }
 
-void PlaybackController::tick() {
+void PlaybackController::advance() {
+  if (!isPlaying() || document_->frameCount() == 0) return;
   const FrameRange range = document_->playRange();
-  const double seconds = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
-  const long long advanced =
-      static_cast<long long>(std::floor(seconds * speed_ / document_->frameTime()));
-  long long frame = anchorFrame_ + advanced;
+  const double frameTime = document_->frameTime();
+  double seconds = clock_->seconds();
+  // The frame whose time has come (a hair of tolerance: a clock started at frame f reads f).
+  long long frame = static_cast<long long>(std::floor(seconds / frameTime + 1e-6));
   if (frame > range.out) {
     if (loop_) {
-      frame = range.in + (frame - range.in) % range.length();
+      // Back to the in point, keeping the time past the end, and the clock (the sound) with it.
+      const double in = range.in * frameTime;
+      seconds = in + std::fmod(seconds - in, range.length() * frameTime);
+      frame = std::clamp(static_cast<long long>(std::floor(seconds / frameTime + 1e-6)),
+                         static_cast<long long>(range.in), static_cast<long long>(range.out));
+      clock_->start(seconds, speed_);
     } else {
-      frame = range.out;
-      lastSetFrame_ = static_cast<int>(frame);
+      lastSetFrame_ = range.out;
       document_->setCurrentFrame(lastSetFrame_);
       pause();
       return;
     }
   }
-  lastSetFrame_ = static_cast<int>(frame);
+  lastSetFrame_ = static_cast<int>(std::max<long long>(frame, 0));
   document_->setCurrentFrame(lastSetFrame_);
 }
 

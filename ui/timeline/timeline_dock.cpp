@@ -96,14 +96,25 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
     if (index >= 0) speed_->setCurrentIndex(index);
   });
   connect(counts_, &QCheckBox::toggled, ruler_, &TimelineRuler::setShowCounts);
-  connect(counts_, &QCheckBox::toggled, tempo_, &QWidget::setEnabled);
+  // With a sound track the counts are its beats: the typed tempo does not apply.
+  auto enableTempo = [this] {
+    tempo_->setEnabled(counts_->isChecked() && !document_->soundTrack());
+  };
+  connect(counts_, &QCheckBox::toggled, this, enableTempo);
+  connect(document_, &Document::soundTrackChanged, this, [this, enableTempo] {
+    if (const SoundTrack* track = document_->soundTrack(); track && track->saved.tempoBpm > 0) {
+      QSignalBlocker block(tempo_);
+      tempo_->setValue(track->saved.tempoBpm);
+    }
+    enableTempo();
+  });
   connect(tempo_, &QDoubleSpinBox::valueChanged, ruler_, &TimelineRuler::setTempo);
   connect(ruler_, &TimelineRuler::countsChanged, this, [this](bool shown, double bpm) {
     QSignalBlocker blockCounts(counts_);
     QSignalBlocker blockTempo(tempo_);
     counts_->setChecked(shown);
-    tempo_->setValue(bpm);
-    tempo_->setEnabled(shown);
+    if (!document_->soundTrack()) tempo_->setValue(bpm);
+    tempo_->setEnabled(shown && !document_->soundTrack());
   });
   tempo_->setEnabled(false);
   showFrame(0);

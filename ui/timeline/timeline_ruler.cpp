@@ -8,16 +8,20 @@
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
+#include "ui/commands/set_sound_track_timing_command.h"
 
 namespace chaoreo {
 namespace {
 
-constexpr int kMargin = 14;     // the first and last frame sit this far from the edges
-constexpr int kHandleRow = 12;  // top strip where the in/out handles are grabbed
-constexpr int kCountRow = 20;   // height of the dance-count row
+constexpr int kMargin = 14;            // the first and last frame sit this far from the edges
+constexpr int kHandleRow = 12;         // top strip where the in/out handles are grabbed
+constexpr int kCountRow = 20;          // height of the dance-count row
+constexpr int kWaveRow = 40;           // height of the waveform, when there is a sound track
+constexpr double kSnapSeconds = 0.25;  // a marker this close to a beat lands on it
 const QColor kBackground(38, 40, 44);
 const QColor kRangeFill(70, 110, 160, 70);
 const QColor kTick(120, 124, 132);
@@ -47,6 +51,12 @@ TimelineRuler::TimelineRuler(Document* document, QWidget* parent)
   connect(document_, &Document::playRangeChanged, this, repaint);
   connect(document_, &Document::markersChanged, this, repaint);
   connect(document_, &Document::activeClipChanged, this, repaint);
+  connect(document_, &Document::soundTrackChanged, this, [this] {
+    // Music brings its counts: shown as soon as a track is there.
+    if (document_->soundTrack()) setShowCounts(true);
+    setFixedHeight(minimumSizeHint().height());
+    update();
+  });
   setToolTip(
       tr("Drag to scrub. Drag the triangles to set the in/out range.\n"
          "Right-click to add markers or set the range."));
@@ -57,7 +67,30 @@ QSize TimelineRuler::sizeHint() const {
 }
 
 QSize TimelineRuler::minimumSizeHint() const {
-  return {200, kHandleRow + 46 + (showCounts_ ? kCountRow : 0)};
+  return {200, kHandleRow + 46 + waveHeight() + (showCounts_ ? kCountRow : 0)};
+}
+
+int TimelineRuler::waveHeight() const {
+  return document_->soundTrack() ? kWaveRow : 0;
+}
+
+TimelineScale TimelineRuler::scale() const {
+  const double end = std::max(document_->frameCount() - 1, 1) * document_->frameTime();
+  return {static_cast<double>(kMargin), (width() - 2.0 * kMargin) / end};
+}
+
+double TimelineRuler::xForBeat(int beat) const {
+  const SoundTrack* track = document_->soundTrack();
+  return track ? scale().xFor(track->beatGrid().danceTime(beat)) : 0.0;
+}
+
+int TimelineRuler::snappedFrame(int frame) const {
+  const SoundTrack* track = document_->soundTrack();
+  if (!snapToBeats_ || !track) return frame;
+  const auto snapped =
+      track->beatGrid().nearestBeatFrame(frame, document_->frameTime(), kSnapSeconds);
+  if (!snapped || *snapped < 0 || *snapped >= document_->frameCount()) return frame;
+  return *snapped;
 }
 
 void TimelineRuler::setShowCounts(bool show) {
@@ -98,7 +131,8 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
   }
   painter.setRenderHint(QPainter::Antialiasing);
   const int countHeight = showCounts_ ? kCountRow : 0;
-  const QRect ticks(0, kHandleRow, width(), height() - kHandleRow - countHeight);
+  const int wave = waveHeight();
+  const QRect ticks(0, kHandleRow, width(), height() - kHandleRow - countHeight - wave);
 
   // The in/out range: shaded, with triangular handles in the top strip.
   const FrameRange range = document_->playRange();
@@ -122,6 +156,17 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
   const QFontMetrics metrics(font());
   const QRectF tab = playheadTab(metrics);
   paintTicks(painter, ticks, tab);
+  if (const SoundTrack* track = document_->soundTrack()) {
+    const bool missing = !track->waveform && !std::filesystem::is_regular_file(track->saved.path);
+    const QString note =
+        missing
+            ? tr("%1 is missing: counts kept, no sound")
+                  .arg(QString::fromStdString(track->saved.path.string()))
+            : tr("reading %1…").arg(QString::fromStdString(track->saved.path.filename().string()));
+    paintWaveform(painter, QRect(0, ticks.bottom() + 1, width(), wave), track->waveform.get(),
+                  track->beatGrid(), scale(),
+                  (document_->frameCount() - 1) * document_->frameTime(), note);
+  }
   if (showCounts_) paintCounts(painter, QRect(0, height() - kCountRow, width(), kCountRow));
   paintMarkers(painter, ticks);
 
@@ -177,6 +222,11 @@ void TimelineRuler::paintTicks(QPainter& painter, const QRect& area, const QRect
 }
 
 void TimelineRuler::paintCounts(QPainter& painter, const QRect& area) {
+  if (const SoundTrack* track = document_->soundTrack(); track && !track->saved.beats.empty()) {
+    paintBeatCounts(painter, area, track->beatGrid(), scale(),
+                    (document_->frameCount() - 1) * document_->frameTime());
+    return;
+  }
   painter.fillRect(area, QColor(30, 32, 36));
   const double beatSeconds = 60.0 / tempo_;
   const double originSeconds = document_->playRange().in * document_->frameTime();
@@ -235,11 +285,26 @@ void TimelineRuler::dragRangeTo(double x, bool open) {
   document_->undoStack()->push(new ChangePlayRangeCommand(document_, range, open));
 }
 
+void TimelineRuler::dragCountOneTo(double x, bool open) {
+  const SoundTrack* track = document_->soundTrack();
+  if (!track || grabbedBeat_ < 0 || grabbedBeat_ >= static_cast<int>(track->saved.beats.size()))
+    return;
+  // The grabbed beat lands on the frame under the mouse: the music slides, the dance stays.
+  const double danceSeconds = frameAtX(x) * document_->frameTime();
+  const double offset = track->saved.beats[static_cast<std::size_t>(grabbedBeat_)] - danceSeconds;
+  document_->undoStack()->push(
+      new SetSoundTrackTimingCommand(document_, offset, track->saved.oneBeat, open));
+}
+
 void TimelineRuler::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || document_->frameCount() == 0) return;
   const double x = event->position().x();
   const FrameRange range = document_->playRange();
-  if (event->position().y() <= kHandleRow + 2 && std::abs(x - xForFrame(range.in)) <= 10) {
+  const SoundTrack* track = document_->soundTrack();
+  if (track && showCounts_ && event->position().y() >= height() - kCountRow &&
+      (grabbedBeat_ = countOneNear(track->beatGrid(), scale(), x, 6.0)) >= 0) {
+    drag_ = Drag::CountOne;
+  } else if (event->position().y() <= kHandleRow + 2 && std::abs(x - xForFrame(range.in)) <= 10) {
     drag_ = Drag::InPoint;
   } else if (event->position().y() <= kHandleRow + 2 && std::abs(x - xForFrame(range.out)) <= 10) {
     drag_ = Drag::OutPoint;
@@ -253,23 +318,28 @@ void TimelineRuler::mouseMoveEvent(QMouseEvent* event) {
   const double x = event->position().x();
   if (drag_ == Drag::Scrub) document_->setCurrentFrame(frameAtX(x));
   if (drag_ == Drag::InPoint || drag_ == Drag::OutPoint) dragRangeTo(x, true);
+  if (drag_ == Drag::CountOne) dragCountOneTo(x, true);
 }
 
 void TimelineRuler::mouseReleaseEvent(QMouseEvent* event) {
   if (drag_ == Drag::InPoint || drag_ == Drag::OutPoint) dragRangeTo(event->position().x(), false);
+  if (drag_ == Drag::CountOne) dragCountOneTo(event->position().x(), false);
   drag_ = Drag::None;
+  grabbedBeat_ = -1;
 }
 
 void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
   if (document_->frameCount() == 0) return;
   const int frame = frameAtX(event->pos().x());
   const int marker = markerNear(event->pos().x());
+  const int markerFrame = snappedFrame(frame);
   QMenu menu(this);
-  menu.addAction(tr("Add Marker at Frame %1…").arg(frame), this, [this, frame] {
+  menu.addAction(tr("Add Marker at Frame %1…").arg(markerFrame), this, [this, markerFrame] {
     bool ok = false;
     const QString label = QInputDialog::getText(this, tr("Add Marker"), tr("Marker name:"),
                                                 QLineEdit::Normal, tr("Marker"), &ok);
-    if (ok) document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {frame, label}));
+    if (ok)
+      document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {markerFrame, label}));
   });
   if (marker >= 0) {
     menu.addAction(tr("Remove Marker \"%1\"")
@@ -292,6 +362,20 @@ void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
     document_->undoStack()->push(
         new ChangePlayRangeCommand(document_, {0, std::max(document_->frameCount() - 1, 0)}));
   });
+  if (const SoundTrack* track = document_->soundTrack()) {
+    menu.addSeparator();
+    const BeatGrid grid = track->beatGrid();
+    if (const auto beat = grid.nearestBeat(frame * document_->frameTime(), 1.0)) {
+      menu.addAction(tr("Make This Beat the \"1\""), this, [this, beat, grid] {
+        document_->undoStack()->push(
+            new SetSoundTrackTimingCommand(document_, grid.offsetSeconds, *beat));
+      });
+    }
+    QAction* snap =
+        menu.addAction(tr("Snap Markers to Beats"), this, [this](bool on) { snapToBeats_ = on; });
+    snap->setCheckable(true);
+    snap->setChecked(snapToBeats_);
+  }
   menu.exec(event->globalPos());
 }
 

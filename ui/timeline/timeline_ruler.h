@@ -1,12 +1,15 @@
 #pragma once
 // The timeline strip: frame numbers and seconds, the in/out range, markers, the playhead and
-// an optional row of dance counts ("1 2 3 4 5 6 7 8" at a tempo, starting at the in point).
-// Drag anywhere to scrub; drag the in/out handles to change the range (one undo step per
-// drag); right-click for markers and range.
+// an optional row of dance counts. With a sound track the music's waveform sits under the
+// ticks and the counts are its beats (counts 1-8 from the "1"); without one, "1 2 3 ... 8" at a
+// typed tempo from the in point. Drag anywhere to scrub; drag the in/out handles to change the
+// range, or a count "1" to slide the music against the dance (one undo step per drag);
+// right-click for markers (snapped to the nearest beat), the range and which beat is the "1".
 
 #include <QWidget>
 
 #include "ui/document/document.h"
+#include "ui/timeline/sound_track_lane.h"
 
 namespace chaoreo {
 
@@ -17,11 +20,17 @@ class TimelineRuler : public QWidget {
   explicit TimelineRuler(Document* document, QWidget* parent = nullptr);
 
   bool showsCounts() const { return showCounts_; }
+  bool snapsToBeats() const { return snapToBeats_; }
+  // `frame` moved to the nearest beat's frame when snapping is on and a beat is near.
+  int snappedFrame(int frame) const;
   double tempo() const { return tempo_; }
 
   // Mapping between frames and x positions in this widget (used by tests to click a frame).
   double xForFrame(int frame) const;
   int frameAtX(double x) const;
+  // The x of beat `beat`'s tick and a y inside the count row (tests drag the "1").
+  double xForBeat(int beat) const;
+  int countRowY() const { return height() - 6; }
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -30,6 +39,7 @@ class TimelineRuler : public QWidget {
   void setShowCounts(bool show);
   // Beats per minute, clamped to [40, 240].
   void setTempo(double bpm);
+  void setSnapToBeats(bool snap) { snapToBeats_ = snap; }
 
  signals:
   void countsChanged(bool shown, double tempo);
@@ -42,7 +52,7 @@ class TimelineRuler : public QWidget {
   void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
-  enum class Drag { None, Scrub, InPoint, OutPoint };
+  enum class Drag { None, Scrub, InPoint, OutPoint, CountOne };
   int markerNear(double x) const;
   // Frame-number labels that `playheadTab` would cover are left out: the tab shows the number.
   void paintTicks(QPainter& painter, const QRect& area, const QRectF& playheadTab);
@@ -50,11 +60,17 @@ class TimelineRuler : public QWidget {
   void paintCounts(QPainter& painter, const QRect& area);
   void paintMarkers(QPainter& painter, const QRect& area);
   void dragRangeTo(double x, bool open);
+  void dragCountOneTo(double x, bool open);
+  // Dance time to pixels (frame 0 at the left margin).
+  TimelineScale scale() const;
+  int waveHeight() const;
 
   Document* document_;
   Drag drag_ = Drag::None;
   bool showCounts_ = false;
+  bool snapToBeats_ = true;
   double tempo_ = 120.0;
+  int grabbedBeat_ = -1;  // the "1" being dragged
 };
 
 }  // namespace chaoreo

@@ -62,5 +62,15 @@ TEST(BeatGrid, NearestBeatSnapsWithinDistance) {
   EXPECT_FALSE(g.nearestBeat(0.5, 0.2));  // sound 0.75: 0.25 from both neighbours
 }
 
+TEST(BeatGrid, NearestBeatFrameIsTheBeatsOwnFrame) {
+  BeatGrid g = everyHalfSecond(4);  // 0.5 1.0 1.5 2.0
+  g.offsetSeconds = 0.3;            // dance times 0.2 0.7 1.2 1.7 = frames 6 21 36 51 at 30 fps
+  const double frameTime = 1.0 / 30.0;
+  EXPECT_EQ(g.nearestBeatFrame(20, frameTime, 0.2), 21);
+  EXPECT_EQ(g.nearestBeatFrame(50, frameTime, 0.2), 51);
+  EXPECT_EQ(g.nearestBeatFrame(29, frameTime, 0.3), 36);  // 0.97 s: 0.23 s from 1.2, 0.27 from 0.7
+  EXPECT_FALSE(g.nearestBeatFrame(29, frameTime, 0.1));
+}
+
 }  // namespace
 }  // namespace chaoreo

@@ -1,0 +1,101 @@
+#include "ui/playback/sound_track_clock.h"
+
+#include <QAudioDevice>
+#include <QAudioOutput>
+#include <QMediaDevices>
+#include <QMediaPlayer>
+#include <QUrl>
+#include <algorithm>
+
+#include "ui/document/document.h"
+
+namespace chaoreo {
+namespace {
+// Longest stretch the wall clock fills in between two position reports of the player.
+constexpr double kMaxInterpolation = 0.05;
+}  // namespace
+
+SoundTrackClock::SoundTrackClock(Document* document, QObject* parent)
+    : QObject(parent), document_(document) {
+  hasDevice_ = !QMediaDevices::audioOutputs().isEmpty();
+  connect(document_, &Document::soundTrackChanged, this, &SoundTrackClock::loadSource);
+}
+
+SoundTrackClock::~SoundTrackClock() = default;
+
+void SoundTrackClock::loadSource() {
+  const SoundTrack* track = document_->soundTrack();
+  const std::filesystem::path path = track ? track->saved.path : std::filesystem::path();
+  if (path == source_) return;
+  source_ = path;
+  if (!player_ || path.empty()) {
+    if (player_) player_->setSource({});
+    return;
+  }
+  player_->setSource(QUrl::fromLocalFile(QString::fromStdString(path.string())));
+}
+
+void SoundTrackClock::start(double seconds, double speed) {
+  speed_ = speed;
+  wall_.start(seconds, speed);
+  followsSound_ = false;
+  const SoundTrack* track = document_->soundTrack();
+  if (!track) {
+    if (player_) player_->pause();
+    return;
+  }
+  if (!hasDevice_) {
+    if (!saidNoDevice_) {
+      saidNoDevice_ = true;
+      emit statusMessage(tr("No audio output device: playing without sound, on the timer clock"));
+    }
+    return;
+  }
+  if (!player_) {
+    // Made on first use: an editor that never plays music never opens the audio device.
+    player_ = new QMediaPlayer(this);
+    output_ = new QAudioOutput(this);
+    player_->setAudioOutput(output_);
+    connect(player_, &QMediaPlayer::errorOccurred, this,
+            [this](QMediaPlayer::Error, const QString& message) {
+              emit statusMessage(tr("Sound track cannot play (%1): timer clock").arg(message));
+              followsSound_ = false;
+            });
+    source_.clear();
+    loadSource();
+  }
+  offset_ = track->saved.offsetSeconds;
+  const double soundSeconds = seconds + offset_;
+  const double duration = track->saved.durationSeconds;
+  if (soundSeconds < 0.0 || (duration > 0.0 && soundSeconds >= duration) ||
+      player_->error() != QMediaPlayer::NoError) {
+    player_->pause();
+    return;  // the dance plays where the music is silent: the wall clock carries it
+  }
+  player_->setPlaybackRate(speed);
+  player_->setPosition(static_cast<qint64>(soundSeconds * 1000.0));
+  player_->play();
+  lastPosition_ = -1.0;
+  followsSound_ = true;
+}
+
+void SoundTrackClock::stop() {
+  wall_.stop();
+  if (player_) player_->pause();
+  followsSound_ = false;
+}
+
+double SoundTrackClock::seconds() const {
+  if (!followsSound_ || player_->playbackState() != QMediaPlayer::PlayingState)
+    return wall_.seconds();
+  const double position = static_cast<double>(player_->position()) / 1000.0;
+  if (position != lastPosition_) {
+    lastPosition_ = position;
+    sinceReport_.start();
+  }
+  const double filled =
+      std::min(static_cast<double>(sinceReport_.nsecsElapsed()) * 1e-9 * speed_, kMaxInterpolation);
+  return lastPosition_ + filled - offset_;
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,60 @@
+#pragma once
+// Playback's clock while the project has music: the sound track plays through Qt Multimedia
+// (QMediaPlayer, FFmpeg backend, streaming the file) and the dance follows the player's
+// position, so sound and picture cannot drift apart however long it plays. Without an audio
+// output device (a headless box, CI), without a sound track, with its file missing, or while
+// the dance time falls outside the music (before it starts, after it ends), it runs on the
+// wall clock instead; the first time that happens for want of a device it says so once
+// (statusMessage).
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <filesystem>
+
+#include "ui/playback/playback_clock.h"
+
+class QAudioOutput;
+class QMediaPlayer;
+
+namespace chaoreo {
+
+class Document;
+
+class SoundTrackClock : public QObject, public PlaybackClock {
+  Q_OBJECT
+
+ public:
+  explicit SoundTrackClock(Document* document, QObject* parent = nullptr);
+  ~SoundTrackClock() override;
+
+  // An audio output device exists (checked when this clock was made).
+  bool hasAudioDevice() const { return hasDevice_; }
+  // The last start() plays the sound and follows it (not the wall clock).
+  bool followsSound() const { return followsSound_; }
+
+  void start(double seconds, double speed) override;
+  void stop() override;
+  double seconds() const override;
+
+ signals:
+  void statusMessage(const QString& message);
+
+ private:
+  void loadSource();
+
+  Document* document_;
+  bool hasDevice_ = false;
+  bool saidNoDevice_ = false;
+  bool followsSound_ = false;
+  QMediaPlayer* player_ = nullptr;
+  QAudioOutput* output_ = nullptr;
+  std::filesystem::path source_;
+  TimerClock wall_;
+  // The player reports its position every few ms; between reports the wall clock fills in.
+  mutable double lastPosition_ = -1.0;
+  mutable QElapsedTimer sinceReport_;
+  double speed_ = 1.0;
+  double offset_ = 0.0;
+};
+
+}  // namespace chaoreo
