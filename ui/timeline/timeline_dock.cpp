@@ -5,8 +5,12 @@
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
+#include <QMainWindow>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -28,6 +32,7 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
     : QDockWidget(tr("Timeline"), parent), document_(document), playback_(playback) {
   setObjectName("TimelineDock");
   auto* body = new QWidget(this);
+  body_ = body;
   auto* column = new QVBoxLayout(body);
   column->setContentsMargins(6, 4, 6, 6);
   column->setSpacing(4);
@@ -107,6 +112,7 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
       tempo_->setValue(track->saved.tempoBpm);
     }
     enableTempo();
+    QTimer::singleShot(0, this, &TimelineDock::fitContent);  // after the ruler took its height
   });
   connect(tempo_, &QDoubleSpinBox::valueChanged, ruler_, &TimelineRuler::setTempo);
   connect(ruler_, &TimelineRuler::countsChanged, this, [this](bool shown, double bpm) {
@@ -118,6 +124,15 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   });
   tempo_->setEnabled(false);
   showFrame(0);
+}
+
+void TimelineDock::fitContent() {
+  auto* window = qobject_cast<QMainWindow*>(parentWidget());
+  auto* scroll = qobject_cast<QScrollArea*>(widget());
+  if (!window || !scroll || isFloating() || !isVisible()) return;
+  body_->layout()->activate();
+  const int missing = body_->sizeHint().height() - scroll->viewport()->height();
+  if (missing > 0) window->resizeDocks({this}, {height() + missing}, Qt::Vertical);
 }
 
 void TimelineDock::showFrame(int frame) {

@@ -29,9 +29,13 @@ class TimelineDock : public QDockWidget {
 
  private:
   void showFrame(int frame);
+  // Grows the dock (inside its main window) when the ruler grew taller than the dock shows:
+  // a sound track adds the waveform and count rows, which a scrolled-away dock would hide.
+  void fitContent();
 
   Document* document_;
   PlaybackController* playback_;
+  QWidget* body_;
   TimelineRuler* ruler_;
   QSpinBox* frame_;
   QLabel* time_;
