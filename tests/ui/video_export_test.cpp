@@ -15,9 +15,13 @@
 
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
+#include "tests/support/sound_files.h"
+#include "tests/support/synthetic_music.h"
 #include "tests/ui/gui_test_main.h"
+#include "ui/document/document.h"
 #include "ui/export/video_export_dialog.h"
 #include "ui/export/video_export_task.h"
+#include "ui/export/video_sound.h"
 
 using namespace chaoreo;
 
@@ -113,6 +117,47 @@ class VideoExportTest : public QObject {
     QVERIFY2(info.contains("width=320\nheight=180\n"), qPrintable(info));
     QVERIFY2(info.contains("r_frame_rate=24/1\n"), qPrintable(info));
     QVERIFY2(info.contains("nb_read_frames=24\n"), qPrintable(info));
+  }
+
+  // The project's music goes into the video, from where the editor's playback would be at the
+  // first exported frame; without its file the video is silent.
+  void theProjectsSoundTrackIsMuxedFromWherePlaybackIs() {
+    QTemporaryDir dir;
+    const test::SynthTrack music = test::synthesizeTrack({.name = "click", .seconds = 4});
+    SoundTrack track;
+    track.saved.path = test::writeSoundFile(
+        std::filesystem::path(dir.path().toStdString()) / "song.wav",
+        SF_FORMAT_WAV | SF_FORMAT_PCM_16, music.spec.sampleRate, 1, music.samples);
+    track.saved.offsetSeconds = 0.25;
+    track.saved.beats = music.beatTimes;
+    track.saved.durationSeconds = 4.0;
+    Document document;
+    const LoadedClip clip = salsa();
+    document.addClip(clip);
+    document.setSoundTrack(track);
+    const VideoSound sound = videoSoundOf(document, FrameRange{120, 239});
+    QCOMPARE(sound.file, QString::fromStdString(track.saved.path.string()));
+    QCOMPARE(sound.startSeconds, 0.25 + 120 * document.frameTime());  // 120 fps: 1.25 s
+
+    const QString path = dir.filePath("with-sound.mp4");
+    VideoExportRequest r = request(clip, path);
+    r.soundFile = sound.file;
+    r.soundStartSeconds = sound.startSeconds;
+    VideoExportTask task(nullptr, r);
+    ExportOutcome outcome;
+    connect(&task, &VideoExportTask::finished, [&outcome](const ExportOutcome& o) { outcome = o; });
+    task.start();
+    task.waitUntilDone();
+    QVERIFY2(outcome.error.isEmpty(), qPrintable(outcome.error));
+    QProcess probe;
+    probe.start("ffprobe", {"-v", "error", "-select_streams", "a:0", "-show_entries",
+                            "stream=codec_name", "-of", "default=nw=1", path});
+    QVERIFY(probe.waitForFinished(30000));
+    const QString info = QString::fromUtf8(probe.readAllStandardOutput());
+    QVERIFY2(info.contains("codec_name=aac"), qPrintable(info));
+
+    std::filesystem::remove(track.saved.path);
+    QVERIFY(videoSoundOf(document, FrameRange{0, 10}).file.isEmpty());
   }
 
   void cancelLeavesTheOldFileAndNoTemporary() {

@@ -7,6 +7,7 @@
 #include "ui/document/document.h"
 #include "ui/export/video_export_dialog.h"
 #include "ui/export/video_export_task.h"
+#include "ui/export/video_sound.h"
 #include "ui/viewer/scene_builder.h"
 #include "ui/viewer/viewer_widget.h"
 
@@ -27,6 +28,8 @@ VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document, Vi
   facts.playRange = document.playRange();
   facts.viewSize = viewer.size();
   facts.folder = QSettings().value("export/videoFolder").toString();
+  // The project's music is muxed in when its file is there (a missing one: a silent video).
+  facts.soundName = QFileInfo(videoSoundOf(document, facts.playRange).file).fileName();
   VideoExportDialog dialog(facts, parent);
   if (dialog.exec() != QDialog::Accepted) return nullptr;
 
@@ -39,8 +42,9 @@ VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document, Vi
   request.camera = viewer.camera();
   request.choice = dialog.choice();
   request.path = dialog.path();
-  // The project's sound track goes here once the editor has one (request.soundFile and
-  // request.soundStartSeconds); Mp4Writer muxes it.
+  const VideoSound sound = videoSoundOf(document, request.choice.range);
+  request.soundFile = sound.file;
+  request.soundStartSeconds = sound.startSeconds;
   QSettings().setValue("export/videoFolder", QFileInfo(request.path).absolutePath());
   return startVideoExport(
       parent, std::move(request), [parent, status](const ExportOutcome& outcome) {
