@@ -32,6 +32,7 @@ QMenu* createMenus(QMainWindow* window, const EditorActions& a, const WorkflowAc
   file->addAction(a.open);
   QMenu* recent = file->addMenu(tr("Open &Recent"));
   file->addAction(a.openDemo);
+  file->addAction(a.openSoundTrack);
   file->addSeparator();
   file->addAction(a.saveClipAs);
   file->addAction(a.exportClip);

@@ -19,11 +19,14 @@
 #include "ui/app/demo_files.h"
 #include "ui/app/recent_files.h"
 #include "ui/app/wheel_needs_focus.h"
+#include "ui/audio/sound_track_loader.h"
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
 #include "ui/document/project_session.h"
 #include "ui/editor_menus.h"
 #include "ui/export/video_export_action.h"
+#include "ui/playback/sound_track_clock.h"
+#include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
 #include "ui/window_settings.h"
 #include "ui/workflow/background_task.h"
@@ -44,6 +47,9 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   setCentralWidget(viewer_);
   workflow_ = new WorkflowController(&document_, this);
   project_ = new ProjectSession(&document_, this);
+  soundLoader_ = new SoundTrackLoader(&document_, this);
+  soundClock_ = new SoundTrackClock(&document_, this);
+  playback_.setClock(soundClock_);
   actions_ = createEditorActions(this, document_.undoStack());
   actions_.loop->setChecked(playback_.loops());
   connectActions();
@@ -95,6 +101,8 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   auto showMessage = [this](const QString& message) { statusBar()->showMessage(message, 8000); };
   connect(workflow_, &WorkflowController::statusMessage, this, showMessage);
   connect(project_, &ProjectSession::statusMessage, this, showMessage);
+  connect(soundLoader_, &SoundTrackLoader::statusMessage, this, showMessage);
+  connect(soundClock_, &SoundTrackClock::statusMessage, this, showMessage);
   connect(&document_, &Document::fileNameChanged, this, &MainWindow::updateTitle);
   connect(&document_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
   // A picked joint's label in the viewer names its grammar state.
@@ -119,6 +127,7 @@ void MainWindow::connectActions() {
   connect(a.saveProjectAs, &QAction::triggered, this, [this] { saveProjectDialog(true); });
   connect(a.open, &QAction::triggered, this, &MainWindow::showOpenDialog);
   connect(a.openDemo, &QAction::triggered, this, &MainWindow::openDemo);
+  connect(a.openSoundTrack, &QAction::triggered, soundLoader_, &SoundTrackLoader::openDialog);
   connect(a.saveClipAs, &QAction::triggered, this,
           [this] { saveShownClipAsBvh(this, document_, statusReporter()); });
   connect(a.exportClip, &QAction::triggered, this,
@@ -132,7 +141,7 @@ void MainWindow::connectActions() {
   connect(a.quit, &QAction::triggered, this, &QWidget::close);
   connect(a.addMarker, &QAction::triggered, this, [this] {
     if (document_.frameCount() == 0) return;
-    const int frame = document_.currentFrame();
+    const int frame = docks_.timeline->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(new AddRemoveMarkerCommand(
         &document_, {frame, tr("M%1").arg(document_.markers().size() + 1)}));
   });
@@ -280,6 +289,16 @@ void MainWindow::openFiles(const QStringList& paths) {
     }
     return openFiles(motion);
   }
+  // A sound file among them becomes the project's sound track.
+  QStringList motion;
+  for (const QString& path : paths) {
+    if (SoundTrackLoader::isSoundFile(path)) {
+      soundLoader_->open(path);
+    } else {
+      motion << path;
+    }
+  }
+  if (motion.size() != paths.size()) return openFiles(motion);
   if (paths.isEmpty()) return;
   if (loader_.isBusy()) {
     statusBar()->showMessage(tr("Still reading the previous files; try again in a moment"), 4000);

@@ -23,6 +23,8 @@ namespace chaoreo {
 
 class ProjectSession;
 class RecentFiles;
+class SoundTrackClock;
+class SoundTrackLoader;
 class ViewerWidget;
 class WorkflowController;
 
@@ -52,6 +54,7 @@ class MainWindow : public QMainWindow {
   const EditorActions& actions() const { return actions_; }
   WorkflowController* workflow() { return workflow_; }
   ProjectSession* project() { return project_; }
+  SoundTrackLoader* soundLoader() { return soundLoader_; }
   GrammarDock* grammarDock() { return docks_.grammar; }
   VariationInspectorDock* variationInspector() { return docks_.variationInspector; }
   AttractorDock* attractorDock() { return docks_.attractor; }
@@ -107,6 +110,8 @@ class MainWindow : public QMainWindow {
   ProjectSession* project_ = nullptr;
   EditorDocks docks_;
   std::unique_ptr<RecentFiles> recentFiles_;
+  SoundTrackLoader* soundLoader_ = nullptr;
+  SoundTrackClock* soundClock_ = nullptr;  // playback's clock: the music's, or the timer's
   QLabel* frameStatus_ = nullptr;
   QLabel* clipStatus_ = nullptr;
   QProgressDialog* progress_ = nullptr;

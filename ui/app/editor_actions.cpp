@@ -25,6 +25,10 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.open =
       makeAction(parent, tr("&Open…"), "open", QKeySequence::Open, tr("Open BVH motion files"));
   a.openDemo = makeAction(parent, tr("Open &Demo Clips"), "demo", {});
+  a.openSoundTrack =
+      makeAction(parent, tr("Open &Sound Track…"), "", {},
+                 tr("Music for the project: its waveform, beats and counts on the timeline"));
+  a.openSoundTrack->setObjectName("openSoundTrack");
   a.saveClipAs =
       makeAction(parent, tr("Save Clip As &BVH…"), "", {}, tr("Save the shown clip as a BVH file"));
   a.exportClip = makeAction(parent, tr("&Export Clip…"), "", Qt::CTRL | Qt::Key_E,

@@ -17,6 +17,7 @@ struct EditorActions {
   QAction* saveProjectAs = nullptr;
   QAction* open = nullptr;
   QAction* openDemo = nullptr;
+  QAction* openSoundTrack = nullptr;  // File -> Open Sound Track: the project's music
   QAction* saveClipAs = nullptr;
   QAction* exportClip = nullptr;       // File -> Export: the shown clip
   QAction* exportVariation = nullptr;  // the active variation with its accepted fills

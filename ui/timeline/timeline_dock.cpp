@@ -5,8 +5,12 @@
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLayout>
+#include <QMainWindow>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -30,6 +34,7 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
     : QDockWidget(tr("Timeline"), parent), document_(document), playback_(playback) {
   QVBoxLayout* column = makeDockBody(this, "TimelineDock", QMargins(6, 4, 6, 6));
   QWidget* body = column->parentWidget();
+  body_ = body;
   column->setSpacing(4);
 
   auto* bar = new QHBoxLayout;
@@ -95,17 +100,38 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
     if (index >= 0) speed_->setCurrentIndex(index);
   });
   connect(counts_, &QCheckBox::toggled, ruler_, &TimelineRuler::setShowCounts);
-  connect(counts_, &QCheckBox::toggled, tempo_, &QWidget::setEnabled);
+  // With a sound track the counts are its beats: the typed tempo does not apply.
+  auto enableTempo = [this] {
+    tempo_->setEnabled(counts_->isChecked() && !document_->soundTrack());
+  };
+  connect(counts_, &QCheckBox::toggled, this, enableTempo);
+  connect(document_, &Document::soundTrackChanged, this, [this, enableTempo] {
+    if (const SoundTrack* track = document_->soundTrack(); track && track->saved.tempoBpm > 0) {
+      QSignalBlocker block(tempo_);
+      tempo_->setValue(track->saved.tempoBpm);
+    }
+    enableTempo();
+    QTimer::singleShot(0, this, &TimelineDock::fitContent);  // after the ruler took its height
+  });
   connect(tempo_, &QDoubleSpinBox::valueChanged, ruler_, &TimelineRuler::setTempo);
   connect(ruler_, &TimelineRuler::countsChanged, this, [this](bool shown, double bpm) {
     QSignalBlocker blockCounts(counts_);
     QSignalBlocker blockTempo(tempo_);
     counts_->setChecked(shown);
-    tempo_->setValue(bpm);
-    tempo_->setEnabled(shown);
+    if (!document_->soundTrack()) tempo_->setValue(bpm);
+    tempo_->setEnabled(shown && !document_->soundTrack());
   });
   tempo_->setEnabled(false);
   showFrame(0);
+}
+
+void TimelineDock::fitContent() {
+  auto* window = qobject_cast<QMainWindow*>(parentWidget());
+  auto* scroll = qobject_cast<QScrollArea*>(widget());
+  if (!window || !scroll || isFloating() || !isVisible()) return;
+  body_->layout()->activate();
+  const int missing = body_->sizeHint().height() - scroll->viewport()->height();
+  if (missing > 0) window->resizeDocks({this}, {height() + missing}, Qt::Vertical);
 }
 
 void TimelineDock::showFrame(int frame) {
