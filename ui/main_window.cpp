@@ -224,13 +224,13 @@ void MainWindow::createActions() {
   });
   connect(a.setInPoint, &QAction::triggered, this, [this] {
     const FrameRange range = document_.playRange();
-    const int frame = document_.currentFrame();
+    const int frame = timeline_->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(
         new ChangePlayRangeCommand(&document_, {frame, std::max(frame, range.out)}));
   });
   connect(a.setOutPoint, &QAction::triggered, this, [this] {
     const FrameRange range = document_.playRange();
-    const int frame = document_.currentFrame();
+    const int frame = timeline_->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(
         new ChangePlayRangeCommand(&document_, {std::min(frame, range.in), frame}));
   });

@@ -1,13 +1,15 @@
 // A sound track in the editor as a user meets it: open the music with a clip, see its
 // waveform and counts, play, scrub, drag the "1", snap a marker to a beat, undo, save and
 // reopen.
-#include <QFile>
 #include <QAudioDevice>
+#include <QDoubleSpinBox>
+#include <QFile>
 #include <QMediaDevices>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <cmath>
 
 #include "core/project/project_file.h"
@@ -137,6 +139,40 @@ class SoundTrackEditorTest : public QObject {
     window.actions().addMarker->trigger();
     QCOMPARE(document->markers().size(), std::size_t{1});
     QCOMPARE(document->markers().front().frame, beatFrame);
+
+    // So does the in point.
+    window.actions().setInPoint->trigger();
+    QCOMPARE(document->playRange().in, beatFrame);
+    document->undoStack()->undo();
+
+    // A typed tempo replaces the beats by a steady grid; the "1" stays; undo brings them back.
+    auto* tempo = window.timeline()->findChild<QDoubleSpinBox*>("TempoField");
+    QVERIFY(tempo && tempo->isEnabled());
+    const double oneAt = document->soundTrack()->saved.beats[static_cast<std::size_t>(one)];
+    tempo->setValue(100.0);
+    const ProjectSoundTrack& typed = document->soundTrack()->saved;
+    QCOMPARE(typed.beatSource, std::string("typed"));
+    QCOMPARE(typed.tempoBpm, 100.0);
+    QVERIFY(std::abs(typed.beats[static_cast<std::size_t>(typed.oneBeat)] - oneAt) < 1e-9);
+    QVERIFY(std::abs(typed.beats[1] - typed.beats[0] - 0.6) < 1e-9);
+    document->undoStack()->undo();
+    QCOMPARE(document->soundTrack()->saved.beats, opened.saved.beats);
+
+    // Tapping five beats 0.4 s apart sets 150 bpm once the taps stop: one undo step.
+    auto* tap = window.timeline()->findChild<QToolButton*>("TapTempo");
+    QVERIFY(tap);
+    const int stepsBeforeTaps = document->undoStack()->index();
+    for (int i = 0; i < 5; ++i) {
+      if (i > 0) QTest::qWait(400);
+      tap->click();
+    }
+    QTRY_COMPARE_WITH_TIMEOUT(document->soundTrack()->saved.beatSource, std::string("tapped"),
+                              4000);
+    QVERIFY2(std::abs(document->soundTrack()->saved.tempoBpm - 150.0) < 15.0,  // a busy machine
+             qPrintable(QString("tapped %1 bpm").arg(document->soundTrack()->saved.tempoBpm)));
+    QCOMPARE(document->undoStack()->index(), stepsBeforeTaps + 1);
+    document->undoStack()->undo();
+    QCOMPARE(document->soundTrack()->saved.beats, opened.saved.beats);
 
     // Saved and reopened: the music, where it was moved to, and its waveform again.
     const QString projectPath = dir_.filePath("with-music.chaoreo");

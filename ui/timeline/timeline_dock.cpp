@@ -14,6 +14,9 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "core/audio/steady_beats.h"
+#include "ui/timeline/steady_tempo_edit.h"
+
 namespace chaoreo {
 namespace {
 
@@ -73,8 +76,17 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   tempo_->setDecimals(0);
   tempo_->setSuffix(tr(" bpm"));
   tempo_->setValue(120);
-  tempo_->setToolTip(tr("Tempo of the counts, in beats per minute"));
+  tempo_->setToolTip(
+      tr("Tempo of the counts, in beats per minute. With a sound track: typing one replaces "
+         "its beats by a steady grid at that tempo, keeping the \"1\""));
+  tempo_->setKeyboardTracking(false);  // a typed tempo applies when typed, not per digit
+  tempo_->setObjectName("TempoField");
   bar->addWidget(tempo_);
+  tap_ = new QToolButton(body);
+  tap_->setText(tr("Tap"));
+  tap_->setObjectName("TapTempo");
+  tap_->setToolTip(tr("Tap the beat, four times or more, to set the tempo"));
+  bar->addWidget(tap_);
   bar->addSpacing(12);
   bar->addWidget(buttonFor(actions.addMarker, body));
   bar->addWidget(buttonFor(actions.setInPoint, body));
@@ -103,7 +115,7 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   connect(counts_, &QCheckBox::toggled, ruler_, &TimelineRuler::setShowCounts);
   // With a sound track the counts are its beats: the typed tempo does not apply.
   auto enableTempo = [this] {
-    tempo_->setEnabled(counts_->isChecked() && !document_->soundTrack());
+    tempo_->setEnabled(counts_->isChecked() || document_->soundTrack());
   };
   connect(counts_, &QCheckBox::toggled, this, enableTempo);
   connect(document_, &Document::soundTrackChanged, this, [this, enableTempo] {
@@ -114,16 +126,42 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
     enableTempo();
     QTimer::singleShot(0, this, &TimelineDock::fitContent);  // after the ruler took its height
   });
-  connect(tempo_, &QDoubleSpinBox::valueChanged, ruler_, &TimelineRuler::setTempo);
+  connect(tempo_, &QDoubleSpinBox::valueChanged, this, [this](double bpm) {
+    if (document_->soundTrack()) {
+      setSteadyTempo(document_, bpm, "typed");
+    } else {
+      ruler_->setTempo(bpm);
+    }
+  });
+  connect(tap_, &QToolButton::clicked, this, &TimelineDock::tap);
+  tapsEnded_.setSingleShot(true);
+  tapsEnded_.setInterval(1500);
+  connect(&tapsEnded_, &QTimer::timeout, this, [this] {
+    const double bpm = tappedTempo(taps_);
+    taps_.clear();
+    if (bpm > 0.0 && document_->soundTrack()) setSteadyTempo(document_, bpm, "tapped");
+  });
   connect(ruler_, &TimelineRuler::countsChanged, this, [this](bool shown, double bpm) {
     QSignalBlocker blockCounts(counts_);
     QSignalBlocker blockTempo(tempo_);
     counts_->setChecked(shown);
     if (!document_->soundTrack()) tempo_->setValue(bpm);
-    tempo_->setEnabled(shown && !document_->soundTrack());
+    tempo_->setEnabled(shown || document_->soundTrack());
   });
   tempo_->setEnabled(false);
   showFrame(0);
+}
+
+void TimelineDock::tap() {
+  if (!tapClock_.isValid()) tapClock_.start();
+  taps_.push_back(static_cast<double>(tapClock_.nsecsElapsed()) * 1e-9);
+  const double bpm = tappedTempo(taps_);
+  if (bpm > 0.0) {
+    QSignalBlocker block(tempo_);
+    tempo_->setValue(bpm);
+    if (!document_->soundTrack()) ruler_->setTempo(bpm);
+  }
+  tapsEnded_.start();
 }
 
 void TimelineDock::fitContent() {

@@ -3,6 +3,9 @@
 // switch and tempo, above the ruler.
 
 #include <QDockWidget>
+#include <QElapsedTimer>
+#include <QTimer>
+#include <vector>
 
 #include "ui/app/editor_actions.h"
 #include "ui/document/document.h"
@@ -14,6 +17,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
 class QCheckBox;
+class QToolButton;
 
 namespace chaoreo {
 
@@ -32,6 +36,9 @@ class TimelineDock : public QDockWidget {
   // Grows the dock (inside its main window) when the ruler grew taller than the dock shows:
   // a sound track adds the waveform and count rows, which a scrolled-away dock would hide.
   void fitContent();
+  // One tap of the Tap button: the tempo of the taps so far (4 or more) shows in the tempo
+  // field; with a sound track it is applied once the taps stop (one undo step).
+  void tap();
 
   Document* document_;
   PlaybackController* playback_;
@@ -42,6 +49,10 @@ class TimelineDock : public QDockWidget {
   QComboBox* speed_;
   QCheckBox* counts_;
   QDoubleSpinBox* tempo_;
+  QToolButton* tap_;
+  QElapsedTimer tapClock_;
+  std::vector<double> taps_;
+  QTimer tapsEnded_;
 };
 
 }  // namespace chaoreo

@@ -332,14 +332,13 @@ void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
   if (document_->frameCount() == 0) return;
   const int frame = frameAtX(event->pos().x());
   const int marker = markerNear(event->pos().x());
-  const int markerFrame = snappedFrame(frame);
+  const int snapped = snappedFrame(frame);
   QMenu menu(this);
-  menu.addAction(tr("Add Marker at Frame %1…").arg(markerFrame), this, [this, markerFrame] {
+  menu.addAction(tr("Add Marker at Frame %1…").arg(snapped), this, [this, snapped] {
     bool ok = false;
     const QString label = QInputDialog::getText(this, tr("Add Marker"), tr("Marker name:"),
                                                 QLineEdit::Normal, tr("Marker"), &ok);
-    if (ok)
-      document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {markerFrame, label}));
+    if (ok) document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {snapped, label}));
   });
   if (marker >= 0) {
     menu.addAction(tr("Remove Marker \"%1\"")
@@ -350,13 +349,13 @@ void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
   }
   menu.addSeparator();
   const FrameRange range = document_->playRange();
-  menu.addAction(tr("Set In Point Here"), this, [this, frame, range] {
+  menu.addAction(tr("Set In Point Here"), this, [this, snapped, range] {
     document_->undoStack()->push(
-        new ChangePlayRangeCommand(document_, {frame, std::max(frame, range.out)}));
+        new ChangePlayRangeCommand(document_, {snapped, std::max(snapped, range.out)}));
   });
-  menu.addAction(tr("Set Out Point Here"), this, [this, frame, range] {
+  menu.addAction(tr("Set Out Point Here"), this, [this, snapped, range] {
     document_->undoStack()->push(
-        new ChangePlayRangeCommand(document_, {std::min(frame, range.in), frame}));
+        new ChangePlayRangeCommand(document_, {std::min(snapped, range.in), snapped}));
   });
   menu.addAction(tr("Clear In/Out Range"), this, [this] {
     document_->undoStack()->push(
