@@ -61,7 +61,10 @@ void SoundTrackLoader::openDialog() {
 }
 
 void SoundTrackLoader::open(const QString& path) {
-  if (task_ && task_->isRunning()) return;
+  if (task_ && task_->isRunning()) {
+    emit statusMessage(tr("Still reading the previous sound track; try again in a moment"));
+    return;
+  }
   const fs::path file = fs::absolute(path.toStdString());
   auto track = std::make_shared<SoundTrack>();
   task_ = std::make_unique<BackgroundTask>(

@@ -17,11 +17,18 @@ constexpr double kMaxInterpolation = 0.05;
 
 SoundTrackClock::SoundTrackClock(Document* document, QObject* parent)
     : QObject(parent), document_(document) {
-  hasDevice_ = !QMediaDevices::audioOutputs().isEmpty();
   connect(document_, &Document::soundTrackChanged, this, &SoundTrackClock::loadSource);
 }
 
 SoundTrackClock::~SoundTrackClock() = default;
+
+bool SoundTrackClock::hasAudioDevice() const {
+  if (!deviceChecked_) {
+    hasDevice_ = !QMediaDevices::audioOutputs().isEmpty();
+    deviceChecked_ = true;
+  }
+  return hasDevice_;
+}
 
 void SoundTrackClock::loadSource() {
   const SoundTrack* track = document_->soundTrack();
@@ -44,7 +51,7 @@ void SoundTrackClock::start(double seconds, double speed) {
     if (player_) player_->pause();
     return;
   }
-  if (!hasDevice_) {
+  if (!hasAudioDevice()) {
     if (!saidNoDevice_) {
       saidNoDevice_ = true;
       emit statusMessage(tr("No audio output device: playing without sound, on the timer clock"));

@@ -27,8 +27,9 @@ class SoundTrackClock : public QObject, public PlaybackClock {
   explicit SoundTrackClock(Document* document, QObject* parent = nullptr);
   ~SoundTrackClock() override;
 
-  // An audio output device exists (checked when this clock was made).
-  bool hasAudioDevice() const { return hasDevice_; }
+  // An audio output device exists (asked on first need: an editor that never plays music
+  // never talks to the sound system).
+  bool hasAudioDevice() const;
   // The last start() plays the sound and follows it (not the wall clock).
   bool followsSound() const { return followsSound_; }
 
@@ -43,7 +44,8 @@ class SoundTrackClock : public QObject, public PlaybackClock {
   void loadSource();
 
   Document* document_;
-  bool hasDevice_ = false;
+  mutable bool deviceChecked_ = false;
+  mutable bool hasDevice_ = false;
   bool saidNoDevice_ = false;
   bool followsSound_ = false;
   QMediaPlayer* player_ = nullptr;

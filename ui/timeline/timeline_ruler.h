@@ -4,7 +4,8 @@
 // ticks and the counts are its beats (counts 1-8 from the "1"); without one, "1 2 3 ... 8" at a
 // typed tempo from the in point. Drag anywhere to scrub; drag the in/out handles to change the
 // range, or a count "1" to slide the music against the dance (one undo step per drag);
-// right-click for markers (snapped to the nearest beat), the range and which beat is the "1".
+// right-click for markers and in/out points (snapped to the nearest beat) and which beat is the
+// "1".
 
 #include <QWidget>
 
