@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Finds ../shared/corpus (or $CHAOREO_CORPUS) for tests and benchmarks alike.
 add_library(chaoreo_test_support STATIC support/corpus.cpp support/genre_corpus.cpp
-            support/run_command.cpp)
+            support/run_command.cpp
+            support/guarded_run.cpp)
 target_include_directories(chaoreo_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(chaoreo_test_support PRIVATE CHAOREO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(chaoreo_test_support PUBLIC chaoreo_core PRIVATE chaoreo_warnings)

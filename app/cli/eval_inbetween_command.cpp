@@ -5,10 +5,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "app/cli/search_options.h"
 #include "core/grammar/corpus.h"
@@ -18,6 +20,7 @@
 #include "core/inbetween/resample_clip.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
+#include "core/io/output_budget.h"
 #include "core/search/body_state_search.h"
 
 namespace chaoreo::cli {
@@ -62,6 +65,10 @@ void run(EvalArgs& args) {
     }
   }
 
+  if (!args.freeLength && !args.lengths.empty()) {
+    const int longest = *std::max_element(args.lengths.begin(), args.lengths.end());
+    checkExactSearchSize(model, longest + 1, fmt::format("--lengths {}", longest));
+  }
   PathFillOptions fillOptions;
   fillOptions.root = args.root == "linear" ? RootPath::Linear : RootPath::Hermite;
   fillOptions.plantTolerance = args.plantTolerance;
@@ -132,18 +139,15 @@ void addEvalInbetweenCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* cmd = app.add_subcommand(
       "eval-inbetween", "Score zero-velocity, SLERP and Chaoreo in-betweening (LaFAN1 protocol)");
-  cmd->add_option("--train", args->train, "Training BVH clips (one skeleton)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--test", args->test, "Test BVH clips (the same skeleton)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--train", args->train, "Training BVH clips (one skeleton)")->required();
+  cmd->add_option("--test", args->test, "Test BVH clips (the same skeleton)")->required();
   cmd->add_option("--lengths", args->lengths, "Transition lengths in frames")
       ->delimiter(',')
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxInbetweenFrames));
   cmd->add_option("--fps", args->fps, "Rate to resample every clip to")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1.0, 1000.0));
   cmd->add_option("--source-fps", args->sourceFps,
                   "True capture rate of the files when their Frame Time is wrong (0 = trust it)")
       ->capture_default_str();

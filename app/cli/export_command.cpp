@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "core/io/clip_loader.h"
 #include "core/io/export_clip.h"
@@ -27,6 +28,7 @@ struct ExportArgs {
   std::optional<std::string> rotationOrder;
   std::string up = "y";
   bool json = false;
+  bool force = false;
   PositionOption positions;
 };
 
@@ -55,8 +57,10 @@ ExportFrameRange parseRange(const std::string& text, int frames) {
 }
 
 void run(const ExportArgs& args) {
+  refuseOverwritingInputs({args.output}, {args.input}, args.force);
   const Clip clip = loadClip(args.input, {.positionConvention = args.positions.convention(),
                                           .framesPerSecond = std::nullopt});
+  printWarnings(clip);
   ExportOptions options;
   if (!args.range.empty()) options.range = parseRange(args.range, clip.motion.frameCount());
   options.framesPerSecond = args.fps;
@@ -90,9 +94,7 @@ void addExportCommand(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
   CLI::App* cmd =
       app.add_subcommand("export", "Write a clip as BVH or glTF 2.0 (.gltf + .bin, .glb)");
-  cmd->add_option("input", args->input, "Clip to read: .bvh, .gltf, .glb, .fbx, .dae")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("input", args->input, "Clip to read: .bvh, .gltf, .glb, .fbx, .dae")->required();
   cmd->add_option("-o,--output", args->output, "File to write: .bvh, .gltf or .glb")->required();
   cmd->add_option("--range", args->range,
                   "Frames A:B to export, 0-based, both included (A: or :B)");
@@ -107,6 +109,7 @@ void addExportCommand(CLI::App& app) {
       ->check(CLI::IsMember({"y", "z"}))
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
+  cmd->add_flag("--force", args->force, "Write the output even when it is the input file");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });
 }

@@ -6,6 +6,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "core/io/bvh_import.h"
 #include "core/motion/forward_kinematics.h"
@@ -23,6 +24,7 @@ struct FkArgs {
 
 void run(const FkArgs& args) {
   const Clip clip = loadBvh(args.file, {.positionConvention = args.positions.convention()});
+  printWarnings(clip);
   const int frames = clip.motion.frameCount();
   if (args.frame < 0 || args.frame >= frames) {
     throw std::runtime_error(fmt::format("{}: frame {} is out of range (the clip has frames 0..{})",
@@ -68,7 +70,7 @@ void run(const FkArgs& args) {
 void addFkCommand(CLI::App& app) {
   auto args = std::make_shared<FkArgs>();
   CLI::App* cmd = app.add_subcommand("fk", "World position of every joint and end site at one frame");
-  cmd->add_option("file", args->file, "BVH file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", args->file, "BVH file")->required();
   cmd->add_option("--frame", args->frame, "Frame index, from 0")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);

@@ -88,9 +88,7 @@ void run(const GraphArgs& args) {
 void addGraphCommand(CLI::App& app) {
   auto args = std::make_shared<GraphArgs>();
   CLI::App* cmd = app.add_subcommand("graph", "Export one joint's transition graph (dot or json)");
-  cmd->add_option("model", args->model, "Model file written by train")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("model", args->model, "Model file written by train")->required();
   cmd->add_option("--joint", args->joint, "Joint name")->required();
   cmd->add_option("--format", args->format, "dot|json")
       ->check(CLI::IsMember({"dot", "json"}))

@@ -98,7 +98,7 @@ int run(const InfoArgs& args) {
 void addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand("info", "Joints, frames, frame time, channels and warnings of BVH files");
-  cmd->add_option("files", args->files, "BVH files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", args->files, "BVH files")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);
   cmd->callback([args] {

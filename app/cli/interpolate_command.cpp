@@ -10,12 +10,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "app/cli/search_options.h"
 #include "core/grammar/model_file.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/output_budget.h"
 #include "core/search/body_state_search.h"
 
 namespace chaoreo::cli {
@@ -31,6 +33,7 @@ struct InterpolateArgs {
   SearchOptions search;
   std::string output;
   bool json = false;
+  bool force = false;
   PositionOption positions;
 };
 
@@ -57,6 +60,7 @@ FrameRef parseFrameRef(const std::string& text, const char* option) {
 
 Clip loadChecked(const FrameRef& ref, const GrammarModel& model, const PositionOption& positions) {
   Clip clip = loadBvh(ref.file, {.positionConvention = positions.convention()});
+  printWarnings(clip);
   if (ref.frame >= clip.motion.frameCount()) {
     throw std::runtime_error(fmt::format("{}: frame {} is out of range (the clip has frames 0..{})",
                                          ref.file, ref.frame, clip.motion.frameCount() - 1));
@@ -69,9 +73,10 @@ Clip loadChecked(const FrameRef& ref, const GrammarModel& model, const PositionO
 }
 
 void run(InterpolateArgs& args) {
-  const GrammarModel model = loadGrammarModel(args.model);
   const FrameRef fromRef = parseFrameRef(args.from, "--from");
   const FrameRef toRef = parseFrameRef(args.to, "--to");
+  refuseOverwritingInputs({args.output}, {args.model, fromRef.file, toRef.file}, args.force);
+  const GrammarModel model = loadGrammarModel(args.model);
   const Clip from = loadChecked(fromRef, model, args.positions);
   const Clip to = loadChecked(toRef, model, args.positions);
   const Skeleton& skeleton = from.skeleton;
@@ -80,7 +85,14 @@ void run(InterpolateArgs& args) {
                          .start = model.snapPosture(from.motion.posture(skeleton, fromRef.frame)),
                          .goal = model.snapPosture(to.motion.posture(skeleton, toRef.frame)),
                          .settings = args.search.resolved()};
-  if (args.frames >= 0 && !args.freeLength) search.settings.exactSteps = args.frames + 1;
+  if (args.frames >= 0) {
+    checkClipOutputSize(skeleton, std::int64_t{args.frames} + 4,
+                        fmt::format("--frames {}", args.frames));
+  }
+  if (args.frames >= 0 && !args.freeLength) {
+    checkExactSearchSize(model, args.frames + 1, fmt::format("--frames {}", args.frames));
+    search.settings.exactSteps = args.frames + 1;
+  }
   const SearchResult result = search.run();
   const int frames = args.frames >= 0 ? args.frames : result.naturalFrames();
 
@@ -138,19 +150,18 @@ void addInterpolateCommand(CLI::App& app) {
   auto args = std::make_shared<InterpolateArgs>();
   CLI::App* cmd = app.add_subcommand(
       "interpolate", "Fill the gap between two postures by searching a trained grammar");
-  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")->required();
   cmd->add_option("--from", args->from, "Start posture, FILE:FRAME (frames from 0)")->required();
   cmd->add_option("--to", args->to, "Goal posture, FILE:FRAME")->required();
   cmd->add_option("--frames", args->frames,
                   "In-between frames to write (default: the path's natural length)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxInbetweenFrames));
   cmd->add_flag("--free-length", args->freeLength,
                 "With --frames: let the search choose the path length and resample it");
   args->search.addTo(*cmd, "per search");
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
+  cmd->add_flag("--force", args->force, "Write the output even when it is one of the inputs");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });
 }

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "app/cli/search_options.h"
 #include "core/chaos/variation.h"
@@ -22,6 +23,7 @@
 #include "core/inbetween/state_path_fill.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/output_budget.h"
 #include "core/search/body_state_search.h"
 #include "core/variation/variation_record.h"
 
@@ -38,6 +40,7 @@ struct SmoothArgs {
   SearchOptions search;
   std::string output;
   bool json = false;
+  bool force = false;
   PositionOption positions;
 };
 
@@ -133,7 +136,17 @@ Fill fillTransition(const GrammarModel& model, const Clip& varied, const AbruptT
 
 void run(SmoothArgs& args) {
   const std::filesystem::path sidecar = sidecarOf(args.variation);
+  if (args.transitions.empty())
+    throw UsageError("--transitions '': expected all, jarring or i,j,...");
   const VariationRecord record = loadVariationRecord(sidecar);
+  const std::filesystem::path variationBvh =
+      sidecar.string().ends_with(".variation.json")
+          ? sidecar.string().substr(0, sidecar.string().size() - 15)
+          : std::string();
+  refuseOverwritingInputs({args.output}, {sidecar, variationBvh, args.model, record.sourcePath},
+                          args.force);
+  if (auto mismatch = variationFilesMismatch(record, variationBvh))
+    throw std::runtime_error(*mismatch);
   const GrammarModel model = loadGrammarModel(args.model);
   const Clip source =
       loadBvh(record.sourcePath, {.positionConvention = args.positions.convention()});
@@ -148,6 +161,12 @@ void run(SmoothArgs& args) {
   }
   const std::vector<AbruptTransition> chosen = chooseTransitions(record, args.transitions);
   const Clip varied = playOrder(source, record.order);
+  if (const int most = std::max(args.frames, args.fallbackFrames); most > 0) {
+    checkClipOutputSize(source.skeleton,
+                        static_cast<std::int64_t>(record.order.size()) +
+                            static_cast<std::int64_t>(chosen.size()) * most,
+                        fmt::format("{} transitions of up to {} frames", chosen.size(), most));
+  }
 
   std::vector<Fill> fills;
   fills.reserve(chosen.size());
@@ -240,23 +259,22 @@ void addSmoothCommand(CLI::App& app) {
          "variation", args->variation,
          "The variation: its OUT.bvh.variation.json, or OUT.bvh with the sidecar beside it")
       ->required();
-  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")->required();
   cmd->add_option(
          "--transitions", args->transitions,
          "all, jarring, or the output frame indices (the JSON 'index') of transitions: i,j,...")
       ->capture_default_str();
   cmd->add_option("--frames", args->frames,
                   "In-between frames per transition (default: each path's natural length)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxInbetweenFrames));
   cmd->add_option("--fallback-frames", args->fallbackFrames,
                   "Frames for a transition the search cannot connect, filled by interpolation "
                   "(default: 0.25 s)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, kMaxInbetweenFrames));
   args->search.addTo(*cmd, "per transition");
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
+  cmd->add_flag("--force", args->force, "Write the output even when it is one of the inputs");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "core/grammar/corpus.h"
 #include "core/grammar/model_file.h"
@@ -27,6 +28,7 @@ struct TrainArgs {
   std::string vocabularyIn;
   std::string vocabularyOut;
   bool json = false;
+  bool force = false;
   PositionOption positions;
 };
 
@@ -103,6 +105,11 @@ void printHuman(const nlohmann::json& r, const std::string& output) {
 }
 
 void run(TrainArgs& args) {
+  std::vector<std::filesystem::path> inputs(args.files.begin(), args.files.end());
+  if (!args.vocabularyIn.empty()) inputs.emplace_back(args.vocabularyIn);
+  std::vector<std::filesystem::path> outputs{args.output};
+  if (!args.vocabularyOut.empty()) outputs.emplace_back(args.vocabularyOut);
+  refuseOverwritingInputs(outputs, inputs, args.force);
   const auto policy = parseSelfLoopPolicy(args.selfLoops);
   args.options.transitions.selfLoops = *policy;  // CLI11 checked membership
   if (!args.vocabularyIn.empty())
@@ -112,8 +119,11 @@ void run(TrainArgs& args) {
   import.positionConvention = args.positions.convention();
   for (const std::string& path : args.files) {
     clips.push_back(loadBvh(path, import));
-    for (const auto& w : clips.back().warnings)
-      std::cerr << "warning: " << path << ": " << w << "\n";
+    printWarnings(clips.back());
+    // As vary: a clip without frames has nothing to learn from (and would train a model
+    // whose states come from the other clips only, silently).
+    if (clips.back().motion.frameCount() < 1)
+      throw std::runtime_error(path + ": the clip has no frames");
   }
   const Corpus corpus(std::move(clips));
   TrainingJob job{&corpus, args.options, {}};
@@ -135,9 +145,7 @@ void addTrainCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "train",
       "Learn a grammar (vocabularies, transition graphs, influence diagram) from BVH clips");
-  cmd->add_option("files", args->files, "BVH clips sharing one skeleton")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("files", args->files, "BVH clips sharing one skeleton")->required();
   cmd->add_option("-o,--output", args->output, "Model file to write")->required();
   cmd->add_option("--error-deg", args->options.vocabulary.errorBoundDeg,
                   "Geodesic error bound per joint for --coverage of the samples, degrees")
@@ -176,12 +184,13 @@ void addTrainCommand(CLI::App& app) {
                   "A joint that never leaves this angle of its mean is static (one state)")
       ->capture_default_str();
   cmd->add_option("--threads", args->options.threads, "Worker threads (0 = all cores)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(0, 256));
   cmd->add_option("--vocabulary", args->vocabularyIn,
-                  "Vocabulary JSON whose joints replace the learned ones")
-      ->check(CLI::ExistingFile);
+                  "Vocabulary JSON whose joints replace the learned ones");
   cmd->add_option("--save-vocabulary", args->vocabularyOut, "Also write the vocabularies as JSON");
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
+  cmd->add_flag("--force", args->force, "Write the outputs even when one is an input file");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });
 }

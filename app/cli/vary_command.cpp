@@ -13,10 +13,17 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "core/chaos/variation.h"
+#include "core/io/bvh_document.h"
 #include "core/io/bvh_import.h"
+#include "core/io/bvh_reader.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/finite_check.h"
+#include "core/io/output_budget.h"
+#include "core/io/text_file.h"
+#include "core/util/checksum.h"
 #include "core/variation/variation_record.h"
 
 namespace chaoreo::cli {
@@ -39,6 +46,7 @@ struct VaryArgs {
   double jarringThreshold = TransitionScoring{}.jarringThreshold;
   double rotationWeight = PostureDistanceSettings{}.rotationWeight;
   bool json = false;
+  bool force = false;
   PositionOption positions;
 };
 
@@ -95,9 +103,28 @@ VariationSettings settingsFrom(const VaryArgs& args) {
 
 void run(const VaryArgs& args) {
   const VariationSettings settings = settingsFrom(args);
-  const Clip clip = loadBvh(args.file, {.positionConvention = args.positions.convention()});
+  const std::filesystem::path sidecar = variationSidecarPath(args.output);
+  refuseOverwritingInputs({args.output, sidecar}, {args.file}, args.force);
+  const std::string sourceBytes = readWholeFile(args.file);
+  Clip clip = clipFromBvh(parseBvh(sourceBytes, args.file),
+                          {.positionConvention = args.positions.convention()});
+  clip.name = std::filesystem::path(args.file).stem().string();
+  clip.sourcePath = args.file;
+  printWarnings(clip);
   if (clip.motion.frameCount() < 1)
     throw std::runtime_error(args.file + ": the clip has no frames");
+  // Sizes are checked before the trajectory or the output is allocated (docs/limits.md).
+  const std::int64_t length = settings.length.value_or(clip.motion.frameCount());
+  const std::int64_t steps =
+      settings.integration.transientSteps + length * std::int64_t{settings.integration.stride};
+  if (steps > kMaxIntegrationSteps) {
+    throw UsageError(fmt::format(
+        "--transient {} + --length {} x --stride {} is {} integration steps, over the limit "
+        "of {} (docs/limits.md)",
+        settings.integration.transientSteps, length, settings.integration.stride, steps,
+        kMaxIntegrationSteps));
+  }
+  checkClipOutputSize(clip.skeleton, length, fmt::format("--length {}", length));
   const Variation variation = makeVariation(clip, settings);
 
   VariationRecord record;
@@ -108,10 +135,11 @@ void run(const VaryArgs& args) {
   record.settings.length = static_cast<int>(variation.order.size());
   record.order = variation.order;
   record.transitions = variation.transitions;
+  record.sourceChecksum = fnv1a64(sourceBytes);
 
-  saveBvh(args.output, playOrder(clip, variation.order));
-  const std::filesystem::path sidecar = variationSidecarPath(args.output);
-  saveVariationRecord(sidecar, record);
+  const Clip varied = playOrder(clip, variation.order);
+  requireFiniteClip(varied);
+  saveVariationWithBvh(args.output, formatBvh(bvhFromClip(varied)), record);
 
   if (args.json) {
     nlohmann::json out = variationToJson(record);
@@ -139,7 +167,7 @@ void addVaryCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("vary",
                                      "Chaotic variation of a clip (Rössler/Lorenz mapping); writes "
                                      "OUT.bvh and OUT.bvh.variation.json");
-  cmd->add_option("file", args->file, "Source BVH file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", args->file, "Source BVH file")->required();
   cmd->add_option("-o,--output", args->output, "Output BVH (the sidecar goes beside it)")
       ->required();
   cmd->add_option("--system", args->system, "rossler or lorenz")
@@ -161,11 +189,13 @@ void addVaryCommand(CLI::App& app) {
       ->check(CLI::IsMember({"xy", "xz", "yz"}))
       ->capture_default_str();
   cmd->add_option("--length", args->length, "Output frames (default: the source's)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxBvhFrames));
   cmd->add_option("--step", args->step, "RK4 step (default: rossler 0.01, lorenz 0.005)");
-  cmd->add_option("--transient", args->transient, "RK4 steps discarded first (default 5000)");
+  cmd->add_option("--transient", args->transient, "RK4 steps discarded first (default 5000)")
+      ->check(CLI::Range(std::int64_t{0}, kMaxIntegrationSteps));
   cmd->add_option("--stride", args->stride,
-                  "RK4 steps between samples (default: rossler 10, lorenz 2)");
+                  "RK4 steps between samples (default: rossler 10, lorenz 2)")
+      ->check(CLI::Range(std::int64_t{1}, kMaxIntegrationSteps));
   cmd->add_option("--jarring-threshold", args->jarringThreshold,
                   "Score above which a transition is jarring")
       ->capture_default_str();
@@ -173,6 +203,7 @@ void addVaryCommand(CLI::App& app) {
                   "Weight of the joint-rotation term in the score (per radian)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (the sidecar document plus output paths)");
+  cmd->add_flag("--force", args->force, "Write the output even when it is the source file");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });
 }

@@ -10,7 +10,9 @@
 
 #include "core/grammar/kinematic_bridges.h"
 #include "core/io/file_error.h"
+#include "core/io/json_document.h"
 #include "core/io/text_file.h"
+#include "core/util/checksum.h"
 
 namespace chaoreo {
 
@@ -19,16 +21,6 @@ namespace {
 using nlohmann::json;
 
 constexpr std::string_view kMagic = "CHAOREO-GRAMMAR";
-
-// FNV-1a, 64 bits: enough to tell a damaged payload from an intact one (not a security hash).
-std::uint64_t fnv1a64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
 
 json quaternionJson(const Eigen::Quaterniond& q) {
   return json::array({q.w(), q.x(), q.y(), q.z()});
@@ -383,17 +375,14 @@ GrammarModel parseGrammarModel(std::span<const std::byte> contents, const std::s
   if (checksumPolicy == ChecksumPolicy::Verify && fnv1a64(payload) != checksum) {
     throw FileError(file, 0, "corrupt: payload checksum does not match");
   }
+  // Nesting is refused before parsing (json_document.h): a payload of nested brackets must
+  // not become a tree of millions of empty arrays before modelFrom sees it. The payload
+  // starts on line 3.
+  const json document = parseJsonDocument(
+      payload, file, {.maxBytes = kMaxGrammarModelBytes, .maxDepth = kMaxModelJsonDepth}, "model",
+      3);
   try {
-    // Nesting is refused while parsing: a payload of nested brackets must not become a
-    // tree of millions of empty arrays before modelFrom sees it.
-    const json::parser_callback_t depthLimit = [](int depth, json::parse_event_t, json&) {
-      if (depth > kMaxModelJsonDepth) {
-        throw std::invalid_argument(
-            fmt::format("JSON nested deeper than {} levels", kMaxModelJsonDepth));
-      }
-      return true;
-    };
-    return modelFrom(json::parse(payload, depthLimit));
+    return modelFrom(document);
   } catch (const std::exception& e) {
     throw FileError(file, 0, fmt::format("corrupt model: {}", e.what()));
   }

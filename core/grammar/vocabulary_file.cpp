@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/file_error.h"
+#include "core/io/json_document.h"
 #include "core/io/text_file.h"
 
 namespace chaoreo {
@@ -41,21 +42,8 @@ void saveVocabularies(const std::filesystem::path& path, const VocabularySet& vo
 
 VocabularySet loadVocabularies(const std::filesystem::path& path) {
   const std::string file = path.string();
-  const std::string text = readWholeFile(path);
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // The byte offset is all nlohmann reports; turn it into a line number.
-    const auto upTo = std::min<std::size_t>(e.byte, text.size());
-    const int line = 1 + static_cast<int>(std::count(
-                             text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
-    throw FileError(file, line, fmt::format("bad JSON: {}", e.what()));
-  } catch (const nlohmann::json::exception& e) {
-    // A number beyond a double (1e999) is out_of_range, not parse_error (fuzz finding in the
-    // project loader; the same parser is used here).
-    throw FileError(file, 0, fmt::format("bad JSON: {}", e.what()));
-  }
+  const nlohmann::json doc = readJsonFile(
+      path, {.maxBytes = kMaxInputFileBytes, .maxDepth = kMaxVocabularyJsonDepth}, "vocabulary");
   if (!doc.is_object() || doc.value("format", "") != kFormat) {
     throw FileError(file, 0,
                     fmt::format("not a vocabulary file (\"format\" must be \"{}\")", kFormat));

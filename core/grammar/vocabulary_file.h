@@ -14,6 +14,9 @@
 
 namespace chaoreo {
 
+// JSON nesting a vocabulary file may have (the format needs 4).
+inline constexpr int kMaxVocabularyJsonDepth = 16;
+
 using VocabularySet = std::map<std::string, Vocabulary>;  // joint name -> vocabulary
 
 // Every modelled joint's vocabulary of `model`.

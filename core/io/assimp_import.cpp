@@ -13,6 +13,7 @@
 
 #include "core/io/bvh_document.h"
 #include "core/io/file_error.h"
+#include "core/io/finite_check.h"
 #include "core/io/text_file.h"
 
 namespace chaoreo {
@@ -132,6 +133,12 @@ Timing timingOf(const aiAnimation& animation, const std::optional<double>& frame
     timing.step = keyStep > timing.ticksPerSecond / 24.0 ? timing.ticksPerSecond / 30.0 : keyStep;
   } else {
     timing.step = timing.ticksPerSecond / 30.0;
+  }
+  if (!frameTimeInRange(timing.step / timing.ticksPerSecond)) {
+    throw FileError(path, 0,
+                    fmt::format("the key times give a frame time of {} s, outside ({} s, {} s)",
+                                timing.step / timing.ticksPerSecond, kMinFrameTimeSeconds,
+                                kMaxFrameTimeSeconds));
   }
   const double frames = std::floor((end - start) / timing.step + 1e-6) + 1.0;
   if (!(frames <= kMaxImportFrames)) {

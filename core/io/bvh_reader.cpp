@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include "core/io/file_error.h"
+#include "core/io/finite_check.h"
 #include "core/io/text_file.h"
 
 namespace chaoreo {
@@ -284,6 +285,14 @@ BvhDocument parseBvh(std::string_view text, std::string_view source) {
                     fmt::format("binary data (a NUL byte at offset {}): not a BVH text file", nul));
   }
 
+  // Classic Mac OS files end lines with CR alone; the lexer counts LF. Read them as LF (a
+  // copy, only for such files) so that names end at the line's end and errors have lines.
+  std::string lfText;
+  if (text.find('\n') == std::string_view::npos && text.find('\r') != std::string_view::npos) {
+    lfText.assign(text);
+    std::replace(lfText.begin(), lfText.end(), '\r', '\n');
+    text = lfText;
+  }
   Lexer lex(text, source);
   BvhDocument doc;
   const std::string_view first = lex.token();
@@ -313,8 +322,16 @@ BvhDocument parseBvh(std::string_view text, std::string_view source) {
   doc.frameCount = lex.count("Frames", kMaxBvhFrames);
   lex.expect("Frame");
   lex.expect("Time:");
+  const int frameTimeLine = lex.line();
   doc.frameTime = lex.number("Frame Time");
-  if (doc.frameTime <= 0.0) {
+  // 0 (or negative) is a common placeholder in single-pose files: warned, read as 1/30 s. A
+  // positive time outside (1 µs, 10 s) is a broken file: its times would collapse to 0 or
+  // overflow in every format we write.
+  if (doc.frameTime > 0.0 && !frameTimeInRange(doc.frameTime)) {
+    lex.failAt(frameTimeLine, fmt::format("Frame Time {} s is outside ({} s, {} s)", doc.frameTime,
+                                          kMinFrameTimeSeconds, kMaxFrameTimeSeconds));
+  }
+  if (!(doc.frameTime > 0.0)) {
     doc.warnings.push_back(fmt::format("{}:{}: Frame Time {} is not positive; using 1/30 s",
                                        source, lex.line(), doc.frameTime));
     doc.frameTime = 1.0 / 30.0;

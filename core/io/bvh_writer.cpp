@@ -5,10 +5,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <stdexcept>
 #include <system_error>
 #include <vector>
-#include <stdexcept>
 
+#include "core/io/finite_check.h"
 #include "core/io/text_file.h"
 #include "core/motion/euler.h"
 
@@ -189,6 +190,7 @@ BvhDocument bvhFromClip(const Clip& clip, const BvhExportOptions& options,
 }
 
 void saveBvh(const std::filesystem::path& path, const Clip& clip, const BvhExportOptions& options) {
+  requireFiniteClip(clip);
   writeFileAtomically(path, formatBvh(bvhFromClip(clip, options)));
 }
 

@@ -1,11 +1,15 @@
 #include "core/io/export_clip.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/io/bvh_writer.h"
 #include "core/io/export_prepare.h"
 #include "core/io/file_error.h"
+#include "core/io/finite_check.h"
 #include "core/io/gltf_writer.h"
+#include "core/io/output_budget.h"
 #include "core/io/text_file.h"
 
 namespace chaoreo {
@@ -22,9 +26,21 @@ ExportResult exportClip(const Clip& clip, const std::filesystem::path& path,
   if (*format != ExportFormat::Bvh && options.rotationOrder) {
     throw std::invalid_argument("a rotation order applies to BVH only (glTF stores quaternions)");
   }
+  validateExportOptions(clip, options);
+  {
+    // Resampling to --fps 10000 multiplies the frames: check the size before allocating.
+    const int begin = options.range ? options.range->begin : 0;
+    const int end = options.range ? options.range->end : clip.motion.frameCount();
+    double frames = end - begin;
+    if (options.framesPerSecond)
+      frames = std::floor((frames - 1) * clip.motion.frameTime() * *options.framesPerSecond) + 1;
+    checkClipOutputSize(clip.skeleton, static_cast<std::int64_t>(std::min(frames, 1e15)),
+                        "the exported clip");
+  }
   progress.check();
   progress.report(0.0, "preparing");
   const Clip prepared = prepareClipForExport(clip, options);
+  requireFiniteClip(prepared);
   progress.check();
 
   ExportResult result;
@@ -51,9 +67,7 @@ ExportResult exportClip(const Clip& clip, const std::filesystem::path& path,
   inner.onProgress = [&progress](double fraction, std::string_view stage) {
     progress.report(0.1 + 0.9 * fraction, stage);
   };
-  saveGltf(path, prepared, gltf, inner);
-  if (*format == ExportFormat::Gltf) result.files.push_back(gltfBinPath(path));
-  result.files.push_back(path);
+  result.files = saveGltf(path, prepared, gltf, inner);
   return result;
 }
 

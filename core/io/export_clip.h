@@ -23,8 +23,8 @@ struct ExportResult {
 // Throws FileError for an unsupported extension or a file that cannot be written,
 // std::invalid_argument for options that do not fit the clip or the format (a rotation order
 // for glTF, a mesh for BVH), Cancelled when progress.cancelRequested is set. Nothing is
-// written unless the whole export succeeds (a .gltf's .bin may be left without its .gltf
-// only when the second write fails).
+// written unless the whole export succeeds; a .gltf and its .bin are published as a pair
+// (gltf_writer.h), so a failure leaves the old pair whole.
 ExportResult exportClip(const Clip& clip, const std::filesystem::path& path,
                         const ExportOptions& options = {}, const Progress& progress = {});
 

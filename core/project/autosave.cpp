@@ -116,15 +116,8 @@ void discardAutosave(const fs::path& projectPath) {
 }
 
 RecoveryCandidate readAutosave(const fs::path& autosavePath) {
-  const std::string text = readWholeFile(autosavePath);
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw FileError(autosavePath.string(), 0, std::string("corrupt autosave: ") + e.what());
-  } catch (const json::exception& e) {  // e.g. a number beyond a double: out_of_range
-    throw FileError(autosavePath.string(), 0, std::string("corrupt autosave: ") + e.what());
-  }
+  // The project reader's limits: an autosave is a project with one more member.
+  const json document = readJsonFile(autosavePath, projectJsonLimits(), "autosave");
   auto info = document.is_object() ? document.find("autosave") : document.end();
   if (info == document.end() || !info->is_object() || !info->contains("projectPath") ||
       !(*info)["projectPath"].is_string()) {
@@ -168,8 +161,7 @@ std::vector<RecoveryCandidate> findOrphanedAutosaves() {
     const std::string name = it->path().filename().string();
     if (!name.ends_with(kAutosaveSuffix)) continue;
     try {
-      const std::string text = readWholeFile(it->path());
-      const json document = json::parse(text, nullptr, /*allow_exceptions=*/false);
+      const json document = readJsonFile(it->path(), projectJsonLimits(), "autosave");
       if (!document.is_object() || !document.contains("autosave")) continue;
       const json& info = document["autosave"];
       if (!info.contains("pid") || !info["pid"].is_number_integer()) continue;

@@ -9,7 +9,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/io/atomic_file_set.h"
 #include "core/io/file_error.h"
+#include "core/io/json_document.h"
+#include "core/io/output_lock.h"
 #include "core/io/text_file.h"
 
 namespace chaoreo {
@@ -346,13 +349,6 @@ ViewState viewFromJson(const json& o, const std::string& where) {
   return view;
 }
 
-int lineOfByte(std::string_view text, std::size_t byte) {
-  byte = std::min(byte, text.size());
-  int line = 1;
-  for (std::size_t i = 0; i < byte; ++i) line += text[i] == '\n' ? 1 : 0;
-  return line;
-}
-
 }  // namespace
 
 json projectToJson(const Project& project, const fs::path& baseDir) {
@@ -473,27 +469,9 @@ Project parseProject(std::string_view text, const fs::path& baseDir, const std::
     throw FileError(fileName, 0,
                     fmt::format("{} bytes, over the limit of {}", text.size(), kMaxProjectBytes));
   }
-  // Nesting is refused while parsing (the free-form "editor" object could otherwise hold
+  // Nesting is refused before parsing (the free-form "editor" object could otherwise hold
   // brackets nested so deep that writing the project back recurses off the stack).
-  const json::parser_callback_t depthLimit = [](int depth, json::parse_event_t, json&) {
-    if (depth > kMaxProjectJsonDepth) throw FormatProblem("too deep");
-    return true;
-  };
-  json document;
-  try {
-    document = json::parse(text.begin(), text.end(), depthLimit);
-  } catch (const FormatProblem&) {
-    throw FileError(fileName, 0,
-                    fmt::format("JSON nested deeper than {} levels", kMaxProjectJsonDepth));
-  } catch (const json::parse_error& e) {
-    const bool truncated = e.byte >= text.size();
-    throw FileError(fileName, lineOfByte(text, e.byte == 0 ? 0 : e.byte - 1),
-                    truncated ? "truncated: the JSON ends before the project does"
-                              : std::string("corrupt JSON: ") + e.what());
-  } catch (const json::exception& e) {
-    // Not a syntax error: a number too large for a double ("1e999"), found by fuzzing.
-    throw FileError(fileName, 0, std::string("corrupt JSON: ") + e.what());
-  }
+  const json document = parseJsonDocument(text, fileName, projectJsonLimits(), "project");
   return projectFromJson(document, baseDir, fileName);
 }
 
@@ -506,6 +484,22 @@ void saveProject(const fs::path& path, const Project& project) {
   }
   writeFileAtomically(path, text);
   removeStaleSaveTemporaries(path);
+}
+
+void saveProjectWithModel(const fs::path& path, const Project& project,
+                          std::string_view modelText) {
+  if (modelText.empty()) return saveProject(path, project);
+  std::string text;
+  try {
+    text = formatProject(project, path.parent_path());
+  } catch (const std::invalid_argument& e) {
+    throw FileError(path.string(), 0, std::string("not saved: ") + e.what());
+  }
+  const OutputLock lock(path);
+  const PendingFile files[] = {{project.model.path, modelText}, {path, text}};
+  writeFileSetAtomically(files);
+  removeStaleSaveTemporaries(path);
+  removeStaleSaveTemporaries(project.model.path);
 }
 
 Project loadProject(const fs::path& path) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/json_document.h"
 #include "core/project/project.h"
 
 namespace chaoreo {
@@ -27,6 +28,11 @@ inline constexpr std::size_t kMaxProjectVariations = 10'000;
 inline constexpr std::size_t kMaxProjectEdits = 1'000'000;
 inline constexpr std::size_t kMaxVariationFrames = 10'000'000;  // order entries, as kMaxBvhFrames
 inline constexpr std::size_t kMaxFillJoints = 10'000;           // as kMaxBvhJoints
+
+// The limits every reader of a project document applies (the project and its autosave).
+inline JsonLimits projectJsonLimits() {
+  return {.maxBytes = kMaxProjectBytes, .maxDepth = kMaxProjectJsonDepth};
+}
 
 // The document, paths made relative to `baseDir` where possible (absolute copies kept too).
 // Throws std::invalid_argument when project.validate() fails.
@@ -48,6 +54,13 @@ Project parseProject(std::string_view text, const std::filesystem::path& baseDir
 // any moment the file on disk is the old project or the new one. Throws FileError (also for
 // an invalid project, leaving the file untouched).
 void saveProject(const std::filesystem::path& path, const Project& project);
+
+// Saves a project together with the model file it owns (project.model.path, the text of
+// formatGrammarModel) as one set (core/io/atomic_file_set.h) under the project's lock: the
+// model first, the project last, so a failure at any point leaves the old project and its old
+// model whole. An empty `modelText` is saveProject. Throws FileError.
+void saveProjectWithModel(const std::filesystem::path& path, const Project& project,
+                          std::string_view modelText);
 
 // Reads, parses and validates. Throws FileError; never returns a half-read project, so a
 // caller that keeps its current project on error changes nothing.

@@ -3,10 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
+#include <limits>
 #include <stdexcept>
 
+#include "core/io/atomic_file_set.h"
+#include "core/io/bvh_document.h"
 #include "core/io/file_error.h"
+#include "core/io/json_document.h"
+#include "core/io/output_lock.h"
 #include "core/io/text_file.h"
+#include "core/util/checksum.h"
 
 namespace chaoreo {
 
@@ -34,7 +41,9 @@ double number(const json& object, const char* name, const std::string& where) {
 
 int integer(const json& object, const char* name, const std::string& where) {
   const json& v = field(object, name, where);
-  if (!v.is_number_integer()) {
+  if (!v.is_number_integer() || v.get<long long>() < std::numeric_limits<int>::min() ||
+      v.get<long long>() > std::numeric_limits<int>::max() ||
+      (v.is_number_unsigned() && v.get<unsigned long long>() > std::numeric_limits<int>::max())) {
     throw std::invalid_argument(fmt::format("{}.{} must be an integer", where, name));
   }
   return v.get<int>();
@@ -54,6 +63,20 @@ Eigen::Vector3d vector3(const json& object, const char* name, const std::string&
     throw std::invalid_argument(fmt::format("{}.{} must be an array of 3 numbers", where, name));
   }
   return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+// An optional checksum written as 16 hex digits.
+std::optional<std::uint64_t> checksumField(const json& object, const char* name,
+                                           const std::string& where) {
+  const auto it = object.find(name);
+  if (it == object.end()) return std::nullopt;
+  const std::string hex = it->is_string() ? it->get<std::string>() : "";
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(hex.data(), hex.data() + hex.size(), value, 16);
+  if (hex.size() != 16 || ec != std::errc() || end != hex.data() + hex.size()) {
+    throw std::invalid_argument(fmt::format("{}.{} must be 16 hex digits", where, name));
+  }
+  return value;
 }
 
 }  // namespace
@@ -78,7 +101,7 @@ json variationToJson(const VariationRecord& r) {
   }
   const auto jarring = std::count_if(r.transitions.begin(), r.transitions.end(),
                                      [](const AbruptTransition& t) { return t.jarring; });
-  return json{
+  json document{
       {"format", kVariationFormat},
       {"version", kVariationFormatVersion},
       {"source", {{"path", r.sourcePath}, {"frames", r.sourceFrames}, {"frame_time", r.frameTime}}},
@@ -102,6 +125,9 @@ json variationToJson(const VariationRecord& r) {
       {"transition_count", r.transitions.size()},
       {"jarring_count", jarring},
       {"transitions", transitions}};
+  if (r.sourceChecksum) document["source"]["fnv1a64"] = fmt::format("{:016x}", *r.sourceChecksum);
+  if (r.bvhChecksum) document["bvh_fnv1a64"] = fmt::format("{:016x}", *r.bvhChecksum);
+  return document;
 }
 
 VariationRecord variationFromJson(const json& j) {
@@ -118,7 +144,8 @@ VariationRecord variationFromJson(const json& j) {
   r.sourcePath = text(source, "path", "source");
   r.sourceFrames = integer(source, "frames", "source");
   r.frameTime = number(source, "frame_time", "source");
-  if (r.sourceFrames < 1) throw std::invalid_argument("source.frames must be >= 1");
+  if (r.sourceFrames < 1 || r.sourceFrames > kMaxBvhFrames)
+    throw std::invalid_argument(fmt::format("source.frames must be 1..{}", kMaxBvhFrames));
 
   VariationSettings& s = r.settings;
   const json& system = field(j, "system", top);
@@ -152,6 +179,8 @@ VariationRecord variationFromJson(const json& j) {
 
   const json& order = field(j, "order", top);
   if (!order.is_array()) throw std::invalid_argument("order must be an array");
+  if (order.size() > static_cast<std::size_t>(kMaxBvhFrames))
+    throw std::invalid_argument(fmt::format("order has over {} entries", kMaxBvhFrames));
   r.order.reserve(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     if (!order[i].is_number_integer() || order[i].get<long long>() < 0 ||
@@ -188,8 +217,27 @@ VariationRecord variationFromJson(const json& j) {
                                   " does not match the order (from/to must be order[index-1] "
                                   "and order[index], and not consecutive)");
     }
+    if (!r.transitions.empty() && t.index <= r.transitions.back().index) {
+      throw std::invalid_argument(where + ".index is not after the previous transition's");
+    }
     r.transitions.push_back(t);
   }
+  // Every jump in the order is a transition (findAbruptTransitions): a sidecar that lists fewer
+  // would make `smooth` fill nothing and succeed.
+  std::size_t listed = 0;
+  for (std::size_t i = 1; i < r.order.size(); ++i) {
+    if (r.order[i] == r.order[i - 1] + 1) continue;
+    if (listed < r.transitions.size() && r.transitions[listed].index == static_cast<int>(i)) {
+      ++listed;
+      continue;
+    }
+    throw std::invalid_argument(fmt::format(
+        "order jumps from {} to {} at index {} but transitions has no entry for it (every jump "
+        "in the order is a transition)",
+        r.order[i - 1], r.order[i], i));
+  }
+  r.sourceChecksum = checksumField(source, "fnv1a64", "source");
+  r.bvhChecksum = checksumField(j, "bvh_fnv1a64", top);
   return r;
 }
 
@@ -197,27 +245,48 @@ void saveVariationRecord(const std::filesystem::path& path, const VariationRecor
   writeFileAtomically(path, variationToJson(record).dump(2) + "\n");
 }
 
-VariationRecord loadVariationRecord(const std::filesystem::path& path) {
-  const std::string contents = readWholeFile(path);
-  json document;
-  try {
-    document = json::parse(contents);
-  } catch (const json::parse_error& e) {
-    const auto upTo = std::min<std::size_t>(e.byte, contents.size());
-    const int line =
-        1 + static_cast<int>(std::count(
-                contents.begin(), contents.begin() + static_cast<std::ptrdiff_t>(upTo), '\n'));
-    throw FileError(path.string(), line, "not valid JSON");
-  } catch (const json::exception& e) {  // e.g. a number beyond a double: out_of_range
-    throw FileError(path.string(), 0, std::string("not valid JSON: ") + e.what());
+void saveVariationWithBvh(const std::filesystem::path& bvhPath, std::string_view bvhText,
+                          VariationRecord record) {
+  record.bvhChecksum = fnv1a64(bvhText);
+  const std::string sidecar = variationToJson(record).dump(2) + "\n";
+  const OutputLock lock(bvhPath);
+  const PendingFile files[] = {{bvhPath, bvhText}, {variationSidecarPath(bvhPath), sidecar}};
+  writeFileSetAtomically(files);
+}
+
+std::optional<std::string> variationFilesMismatch(const VariationRecord& record,
+                                                  const std::filesystem::path& bvhPath) {
+  std::error_code ec;
+  if (record.sourceChecksum && std::filesystem::exists(record.sourcePath, ec) &&
+      fnv1a64(readWholeFile(record.sourcePath)) != *record.sourceChecksum) {
+    return fmt::format("the source {} has changed since the variation was made from it",
+                       record.sourcePath);
   }
+  if (record.bvhChecksum && std::filesystem::exists(bvhPath, ec) &&
+      fnv1a64(readWholeFile(bvhPath)) != *record.bvhChecksum) {
+    return fmt::format(
+        "{} is not the BVH its sidecar was written with (another vary wrote one of them, or "
+        "one was edited)",
+        bvhPath.string());
+  }
+  return std::nullopt;
+}
+
+VariationRecord parseVariationRecord(std::string_view text, const std::string& fileName) {
+  const json document = parseJsonDocument(
+      text, fileName, {.maxBytes = kMaxInputFileBytes, .maxDepth = kMaxVariationJsonDepth},
+      "variation");
   try {
     return variationFromJson(document);
   } catch (const std::invalid_argument& e) {
-    throw FileError(path.string(), 0, e.what());
+    throw FileError(fileName, 0, e.what());
   } catch (const json::exception& e) {
-    throw FileError(path.string(), 0, e.what());
+    throw FileError(fileName, 0, e.what());
   }
+}
+
+VariationRecord loadVariationRecord(const std::filesystem::path& path) {
+  return parseVariationRecord(readWholeFile(path), path.string());
 }
 
 }  // namespace chaoreo

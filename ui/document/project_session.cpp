@@ -105,15 +105,18 @@ bool ProjectSession::save(const QString& path) {
   try {
     Project project = capture();
     const fs::path file = fs::absolute(path.toStdString());
-    // A model trained here and never saved is the project's own: it goes beside the file.
+    // A model trained here and never saved is the project's own: it goes beside the file,
+    // written with the project as one set (both old files stay whole if either write fails).
+    std::string modelText;
     if (workflow_->session()->model() && project.model.path.empty()) {
       fs::path modelFile = file;
       modelFile.replace_extension(".model");
-      saveGrammarModel(modelFile, *workflow_->session()->model());
-      workflow_->setModelPath(QString::fromStdString(modelFile.string()));
+      modelText = formatGrammarModel(*workflow_->session()->model());
       project.model = {modelFile, true};
     }
-    saveProject(file, project);
+    saveProjectWithModel(file, project, modelText);
+    if (!modelText.empty())
+      workflow_->setModelPath(QString::fromStdString(project.model.path.string()));
     if (path_.isEmpty()) discardAutosave({});  // the untitled autosave is now a real project
     path_ = QString::fromStdString(file.string());
     discardAutosave(file);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <regex>
 
 #include "core/io/assimp_import.h"
 #include "core/io/bvh_import.h"
@@ -127,11 +128,23 @@ TEST_F(GltfExportTest, RoundTripWithRangeRateScaleAndUpAxisMatchesThePreparedCli
 
 TEST_F(GltfExportTest, SeparateBufferIsReferencedByFileName) {
   const fs::path out = dir_ / "two files.gltf";
-  exportClip(salsa(3), out);
-  ASSERT_TRUE(fs::exists(dir_ / "two files.bin"));
+  const ExportResult result = exportClip(salsa(3), out);
+  // "<stem>.<16 hex digits of its checksum>.bin", so a new export never overwrites the .bin
+  // the old .gltf names (gltf_writer.h).
+  ASSERT_EQ(result.files.size(), 2u);
+  const std::string bin = result.files[0].filename().string();
+  EXPECT_TRUE(std::regex_match(bin, std::regex("two files\\.[0-9a-f]{16}\\.bin"))) << bin;
+  ASSERT_TRUE(fs::exists(dir_ / bin));
   const std::string json = readWholeFile(out);
-  EXPECT_NE(json.find("\"uri\": \"two%20files.bin\""), std::string::npos);
+  const std::string uri = "two%20files" + bin.substr(9);
+  EXPECT_NE(json.find("\"uri\": \"" + uri + "\""), std::string::npos) << json.substr(0, 400);
   EXPECT_EQ(json.find("base64"), std::string::npos);
+  // Exporting another clip over it replaces the pair: the old .bin is gone, the new one named.
+  const ExportResult again = exportClip(salsa(5), out);
+  EXPECT_NE(again.files[0], result.files[0]);
+  EXPECT_FALSE(fs::exists(result.files[0]));
+  EXPECT_TRUE(fs::exists(again.files[0]));
+  EXPECT_EQ(loadWithAssimp(out).motion.frameCount(), 5);
 }
 
 }  // namespace

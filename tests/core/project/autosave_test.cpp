@@ -1,13 +1,16 @@
 #include "core/project/autosave.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "core/io/file_error.h"
 #include "core/io/text_file.h"
@@ -92,6 +95,39 @@ TEST_F(AutosaveTest, CorruptAutosaveIsNotOffered) {
   writeFileAtomically(autosavePathBeside(projectPath_), R"({"autosave": {"savedAt": 1e999}})");
   EXPECT_FALSE(findRecovery(projectPath_).has_value());
   EXPECT_THROW(readAutosave(autosavePathBeside(projectPath_)), FileError);
+}
+
+// The autosave reader applies the project reader's limits (json_document.h): before, a
+// free-form "editor" object nested 100 deep loaded from an autosave that the project reader
+// refuses, and a corrupt autosave's error had no line.
+TEST_F(AutosaveTest, AutosaveIsReadWithTheProjectsLimitsAndLineNumbers) {
+  const fs::path written = writeAutosave(sampleProject(folder_ / "clips", 1), projectPath_);
+  nlohmann::json document = nlohmann::json::parse(readWholeFile(written));
+  nlohmann::json deep = nlohmann::json::array();
+  for (int i = 0; i < 100; ++i) deep = nlohmann::json::array({deep});
+  document["view"]["editor"]["deep"] = deep;
+  writeFileAtomically(written, document.dump(1));
+  try {
+    readAutosave(written);
+    FAIL() << "an autosave nested 100 deep loaded";
+  } catch (const FileError& e) {
+    EXPECT_THAT(e.problem(), ::testing::HasSubstr(fmt::format("nested deeper than {} levels",
+                                                              kMaxProjectJsonDepth)));
+    EXPECT_GT(e.line(), 1);
+  }
+  std::string text =
+      readWholeFile(writeAutosave(sampleProject(folder_ / "clips", 1), projectPath_));
+  const std::size_t at = text.find("\"clips\"");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at, "@@");
+  writeFileAtomically(written, text);
+  try {
+    readAutosave(written);
+    FAIL() << "a corrupt autosave loaded";
+  } catch (const FileError& e) {
+    EXPECT_EQ(e.line(), 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n')));
+    EXPECT_THAT(e.problem(), ::testing::HasSubstr("corrupt JSON"));
+  }
 }
 
 TEST_F(AutosaveTest, DiscardRemovesTheAutosave) {

@@ -30,6 +30,24 @@ bool leftNothing(const fs::path& path) {
   return true;
 }
 
+// No .bin of `gltf` ("<stem>.bin" or "<stem>.<checksum>.bin", gltf_writer.h) nor its temporary.
+bool noBinBeside(const fs::path& gltf) {
+  const std::string stem = gltf.stem().string() + ".";
+  for (const auto& entry : fs::directory_iterator(gltf.parent_path())) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(stem, 0) == 0 && name.find(".bin") != std::string::npos) return false;
+  }
+  return true;
+}
+
+void removeBinsBeside(const fs::path& gltf) {
+  const std::string stem = gltf.stem().string() + ".";
+  for (const auto& entry : fs::directory_iterator(gltf.parent_path())) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(stem, 0) == 0 && name.ends_with(".bin")) fs::remove(entry.path());
+  }
+}
+
 fs::path outputPath(const std::string& extension) {
   const fs::path dir = fs::temp_directory_path() / ("chaoreo-cancel-" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -62,7 +80,7 @@ TEST_P(ExportCancelTest, CancelledBeforeStartWritesNothing) {
   progress.cancelRequested = &cancel;
   EXPECT_THROW(exportClip(clip, out, {}, progress), Cancelled);
   EXPECT_TRUE(leftNothing(out));
-  EXPECT_TRUE(leftNothing(fs::path(out).replace_extension(".bin")));
+  EXPECT_TRUE(noBinBeside(out));
 }
 
 TEST_P(ExportCancelTest, CancelledWhileWritingWritesNothing) {
@@ -72,12 +90,13 @@ TEST_P(ExportCancelTest, CancelledWhileWritingWritesNothing) {
   EXPECT_THROW(exportClip(clip, out, {}, cancel.progress()), Cancelled);
   EXPECT_TRUE(cancel.flag.load());
   EXPECT_TRUE(leftNothing(out));
-  EXPECT_TRUE(leftNothing(fs::path(out).replace_extension(".bin")));
+  EXPECT_TRUE(noBinBeside(out));
   // The same export, not cancelled, does write: the test above is not vacuous.
   exportClip(clip, out);
   EXPECT_TRUE(fs::exists(out));
   fs::remove(out);
-  fs::remove(fs::path(out).replace_extension(".bin"));
+  if (GetParam() == ".gltf") EXPECT_FALSE(noBinBeside(out)) << "the .bin is written";
+  removeBinsBeside(out);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, ExportCancelTest, ::testing::Values(".bvh", ".gltf", ".glb"),

@@ -1,0 +1,171 @@
+// The time-and-memory guard: every size option of every chaoreo-cli command, given the largest
+// value its documented limit allows (docs/limits.md), either finishes or refuses within 10 s
+// and 2 GiB, and a refusal names the limit. Each command runs with RLIMIT_AS = 2 GiB (what
+// `prlimit --as` sets; not under AddressSanitizer, whose shadow memory needs more address
+// space) and is killed at 10 s; its peak resident memory is read from wait4's rusage. The
+// cases run in parallel, a few at a time, so the test takes about as long as the slowest.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/io/output_budget.h"
+#include "tests/support/corpus.h"
+#include "tests/support/guarded_run.h"
+#include "tests/support/run_command.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::GuardedResult;
+using testing::GuardedRun;
+
+std::string cliPath() {
+  const char* other = std::getenv("CHAOREO_CLI_UNDER_TEST");
+  return other && *other ? other : CHAOREO_CLI;
+}
+
+struct GuardCase {
+  std::string name;
+  std::vector<std::string> arguments;
+  // What a refusal must say (the limit's number, or "docs/limits.md" for the estimates);
+  // empty: the command must finish (exit 0); kEither: finish, or refuse naming docs/limits.md
+  // (whether the estimate refuses depends on the clip).
+  std::string limitNamed;
+};
+
+constexpr long long kGiB = 1LL << 30;
+const std::string kEither = "either";
+
+class ResourceGuard : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / "chaoreo-resource-guard";
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs `cases` at most `parallel` at a time and checks each.
+  void check(const std::vector<GuardCase>& cases, int parallel) {
+    // Under the sanitizers everything runs 2-3 times slower and RLIMIT_AS cannot be used;
+    // the resident-memory check still applies.
+    const bool sanitized = testing::builtWithSanitizers();
+    const testing::GuardedLimits limits{.seconds = sanitized ? 30.0 : 10.0,
+                                        .addressSpaceBytes = sanitized ? 0 : 2 * kGiB};
+    for (std::size_t first = 0; first < cases.size(); first += parallel) {
+      std::vector<std::unique_ptr<GuardedRun>> runs;
+      const std::size_t last = std::min(cases.size(), first + parallel);
+      for (std::size_t i = first; i < last; ++i) {
+        std::vector<std::string> argv{cliPath()};
+        argv.insert(argv.end(), cases[i].arguments.begin(), cases[i].arguments.end());
+        runs.push_back(std::make_unique<GuardedRun>(argv, limits));
+      }
+      for (std::size_t i = first; i < last; ++i) {
+        const GuardCase& c = cases[i];
+        const GuardedResult r = runs[i - first]->wait();
+        std::cout << "[ guard    ] " << c.name << ": exit " << r.exitCode << ", " << r.seconds
+                  << " s, " << (r.maxRssBytes >> 20) << " MiB\n";
+        EXPECT_FALSE(r.timedOut) << c.name << " ran past " << limits.seconds << " s";
+        EXPECT_EQ(r.signal, 0) << c.name << " died of signal " << r.signal << ": " << r.err;
+        EXPECT_LT(r.maxRssBytes, 2 * kGiB) << c.name;
+        EXPECT_THAT(r.err, ::testing::Not(::testing::HasSubstr("bad_alloc"))) << c.name;
+        if (c.limitNamed.empty()) {
+          EXPECT_EQ(r.exitCode, 0) << c.name << ": " << r.err;
+        } else if (c.limitNamed == kEither) {
+          if (r.exitCode != 0) EXPECT_THAT(r.err, ::testing::HasSubstr("docs/limits.md")) << c.name;
+        } else {
+          EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << c.name << ": exit " << r.exitCode;
+          EXPECT_THAT(r.err, ::testing::HasSubstr(c.limitNamed)) << c.name;
+        }
+      }
+    }
+  }
+
+  std::string out(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+  const std::string simple_ = testing::corpusFile("parser-cases/test_simple.bvh").string();
+  const std::string dance_ = testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh").string();
+  const std::string shortDance_ =
+      testing::corpusFile("cmu-modern-dance-iclone/005_11.bvh").string();
+};
+
+TEST_F(ResourceGuard, EveryCommandAtItsLargestAllowedValueFinishesOrRefusesQuickly) {
+  // A model and a variation for the commands that need them (small, quick).
+  auto prep = testing::runCommand(testing::shellQuote(cliPath()) + " train " +
+                                  testing::shellQuote(shortDance_) + " --max-states 20 -o " +
+                                  testing::shellQuote(out("m.model")));
+  ASSERT_EQ(prep.exitCode, 0) << prep.err;
+  prep = testing::runCommand(testing::shellQuote(cliPath()) + " train " +
+                             testing::shellQuote(simple_) + " -o " +
+                             testing::shellQuote(out("simple.model")));
+  ASSERT_EQ(prep.exitCode, 0) << prep.err;
+  prep = testing::runCommand(testing::shellQuote(cliPath()) + " vary " +
+                             testing::shellQuote(shortDance_) + " -o " +
+                             testing::shellQuote(out("v.bvh")));
+  ASSERT_EQ(prep.exitCode, 0) << prep.err;
+
+  const std::string frames = std::to_string(kMaxInbetweenFrames);
+  const std::string outputLimit = "docs/limits.md";
+  const std::vector<GuardCase> cases = {
+      // vary: --length up to kMaxBvhFrames, then the memory estimate; the RK4 step budget.
+      {"vary dance --length 10000000",
+       {"vary", dance_, "-o", out("a.bvh"), "--length", "10000000"},
+       outputLimit},
+      {"vary simple --length 10000000",
+       {"vary", simple_, "-o", out("b.bvh"), "--length", "10000000"},
+       outputLimit},
+      {"vary simple --transient max",
+       {"vary", simple_, "-o", out("c.bvh"), "--transient", std::to_string(kMaxIntegrationSteps)},
+       std::to_string(kMaxIntegrationSteps)},
+      // The largest run the step budget allows (transient 5000 + length x stride 10): finishes.
+      {"vary simple --length (steps limit)",
+       {"vary", simple_, "-o", out("e.bvh"), "--length",
+        std::to_string((kMaxIntegrationSteps - 5000) / 10)},
+       ""},
+      {"vary simple --stride max",
+       {"vary", simple_, "-o", out("d.bvh"), "--stride", std::to_string(kMaxIntegrationSteps)},
+       std::to_string(kMaxIntegrationSteps)},
+      // smooth, interpolate, eval-inbetween: in-between frames up to kMaxInbetweenFrames.
+      {"smooth --frames max",
+       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s.bvh"), "--frames", frames},
+       kEither},
+      {"smooth --fallback-frames max",
+       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s2.bvh"), "--fallback-frames",
+        frames},
+       kEither},
+      {"interpolate --frames max",
+       {"interpolate", "--model", out("simple.model"), "--from", simple_ + ":0", "--to",
+        simple_ + ":1", "-o", out("i.bvh"), "--frames", frames},
+       ""},
+      {"interpolate dance model --frames max",
+       {"interpolate", "--model", out("m.model"), "--from", shortDance_ + ":0", "--to",
+        shortDance_ + ":9", "-o", out("i2.bvh"), "--frames", frames},
+       kEither},
+      {"eval-inbetween --fps max --lengths max",
+       {"eval-inbetween", "--train", simple_, "--test", simple_, "--fps", "1000", "--lengths",
+        frames},
+       kEither},
+      // export: --fps up to 10000 multiplies the frames.
+      {"export dance --fps 10000", {"export", dance_, "-o", out("e.glb"), "--fps", "10000"},
+       kEither},
+      {"export simple --fps 10000", {"export", simple_, "-o", out("e.gltf"), "--fps", "10000"}, ""},
+      // train: the largest vocabulary the model file allows.
+      {"train --max-states max",
+       {"train", shortDance_, "-o", out("t.model"), "--max-states", "100000", "--threads", "2"},
+       ""},
+      // fk: the largest frame number.
+      {"fk --frame max", {"fk", simple_, "--frame", "2147483647"}, "out of range"},
+  };
+  check(cases, 2);
+}
+
+}  // namespace
+}  // namespace chaoreo

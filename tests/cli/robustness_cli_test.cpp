@@ -1,0 +1,370 @@
+// Issue 15's hostile inputs, one test per case seen: outputs that overwrite their inputs, sizes
+// that ran for a minute or took gigabytes, numbers that reached files as inf/nan, silent
+// no-ops, exit codes and unclear messages. Each fails on the build before the fix
+// (CHAOREO_CLI_UNDER_TEST=/path/to/old/chaoreo-cli runs them against another binary).
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <string>
+
+#include "core/io/bvh_import.h"
+#include "core/io/output_budget.h"
+#include "core/io/text_file.h"
+#include "core/variation/variation_record.h"
+#include "tests/support/corpus.h"
+#include "tests/support/run_command.h"
+
+namespace chaoreo {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CommandResult;
+using ::testing::HasSubstr;
+using ::testing::Not;
+using testing::shellQuote;
+
+std::string cliPath() {
+  const char* other = std::getenv("CHAOREO_CLI_UNDER_TEST");
+  return other && *other ? other : CHAOREO_CLI;
+}
+
+// Every run is bounded, so that a regression hangs no one: 20 s and 4 GiB of address space.
+CommandResult cli(const std::string& arguments) {
+  return testing::runCommand("timeout -s KILL 20 prlimit --as=4294967296 " + shellQuote(cliPath()) +
+                             " " + arguments);
+}
+
+std::string q(const fs::path& p) {
+  return shellQuote(p.string());
+}
+
+constexpr const char* kSimpleHierarchy = R"(HIERARCHY
+ROOT Base
+{
+    OFFSET 0.0 0.0 0.0
+    CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation
+    JOINT End
+    {
+        OFFSET 0.0 0.0 15.0
+        CHANNELS 3 Zrotation Xrotation Yrotation
+        End Site
+        {
+            OFFSET 0.0 0.0 30.0
+        }
+    }
+}
+MOTION
+)";
+
+// test_simple.bvh with another Frame Time (and optionally no frames).
+std::string simpleBvh(const std::string& frameTime, int frames = 2) {
+  std::string text = kSimpleHierarchy;
+  text += "Frames: " + std::to_string(frames) + "\nFrame Time: " + frameTime + "\n";
+  for (int f = 0; f < frames; ++f) text += f % 2 ? "1 1 1 1 1 1 1 1 1\n" : "0 0 0 0 0 0 0 0 0\n";
+  return text;
+}
+
+class RobustnessCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("chaoreo-robustness-" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& text) {
+    writeFileAtomically(dir_ / name, text);
+    return dir_ / name;
+  }
+  static std::string bytesOf(const fs::path& p) { return readWholeFile(p); }
+
+  fs::path dir_;
+  const fs::path simple_ = testing::corpusFile("parser-cases/test_simple.bvh");
+  const fs::path dance_ = testing::corpusFile("cmu-modern-dance-iclone/005_11.bvh");
+};
+
+// --- inputs never overwritten -------------------------------------------------------------
+
+TEST_F(RobustnessCli, VaryRefusesToOverwriteItsOwnSourceUnlessForced) {
+  const fs::path source = dir_ / "a.bvh";
+  fs::copy_file(dance_, source);
+  const std::string before = bytesOf(source);
+  CommandResult r = cli("vary " + q(source) + " -o " + q(source));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--force"));
+  EXPECT_EQ(bytesOf(source), before);
+  EXPECT_FALSE(fs::exists(variationSidecarPath(source)));
+  // Another spelling of the same file is the same file.
+  r = cli("vary " + q(source) + " -o " + q(dir_ / "." / "a.bvh"));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(bytesOf(source), before);
+  r = cli("vary " + q(source) + " -o " + q(source) + " --force");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+}
+
+TEST_F(RobustnessCli, ExportRefusesToOverwriteItsInputUnlessForced) {
+  const fs::path source = dir_ / "a.bvh";
+  fs::copy_file(simple_, source);
+  const std::string before = bytesOf(source);
+  CommandResult r = cli("export " + q(source) + " -o " + q(source) + " --scale 2");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(bytesOf(source), before);
+  fs::create_hard_link(source, dir_ / "link.bvh");
+  r = cli("export " + q(source) + " -o " + q(dir_ / "link.bvh"));
+  EXPECT_EQ(r.exitCode, 2) << "a hard link is the same file: " << r.err;
+  r = cli("export " + q(source) + " -o " + q(source) + " --scale 2 --force");
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(bytesOf(source), before);
+}
+
+TEST_F(RobustnessCli, TrainAndInterpolateRefuseToOverwriteAnInput) {
+  const fs::path source = dir_ / "a.bvh";
+  fs::copy_file(simple_, source);
+  const std::string before = bytesOf(source);
+  CommandResult r = cli("train " + q(source) + " -o " + q(source));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(bytesOf(source), before);
+  r = cli("train " + q(source) + " -o " + q(dir_ / "m.model"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const std::string model = bytesOf(dir_ / "m.model");
+  r = cli("interpolate --model " + q(dir_ / "m.model") + " --from " + q(source.string() + ":0") +
+          " --to " + q(source.string() + ":1") + " -o " + q(dir_ / "m.model"));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_EQ(bytesOf(dir_ / "m.model"), model);
+}
+
+// The sidecar records the source's checksum: a source replaced since (same frame count) is
+// an error, not a silently different smoothing.
+TEST_F(RobustnessCli, SmoothNoticesASourceChangedSinceTheVariation) {
+  const fs::path source = dir_ / "a.bvh";
+  fs::copy_file(dance_, source);
+  CommandResult r = cli("train " + q(source) + " --max-states 20 -o " + q(dir_ / "m.model"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("vary " + q(source) + " -o " + q(dir_ / "v.bvh"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
+          q(dir_ / "s.bvh"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The issue's sequence: vary over its own source (forced now), same number of frames.
+  r = cli("vary " + q(source) + " -o " + q(source) + " --force --perturb 0.3,0,0");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
+          q(dir_ / "s2.bvh"));
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_THAT(r.err, HasSubstr("changed"));
+  EXPECT_FALSE(fs::exists(dir_ / "s2.bvh"));
+}
+
+// --- sizes bounded before allocating --------------------------------------------------------
+
+TEST_F(RobustnessCli, VaryLengthIsBoundedBeforeAnythingIsAllocated) {
+  for (const char* length : {"100000000", "10000001"}) {
+    const CommandResult r =
+        cli("vary " + q(dance_) + " -o " + q(dir_ / "x.bvh") + " --length " + length);
+    EXPECT_EQ(r.exitCode, 2) << length << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("10000000")) << "names the limit";
+  }
+  // The largest length the option allows is refused by the memory estimate at once.
+  const CommandResult r =
+      cli("vary " + q(dance_) + " -o " + q(dir_ / "x.bvh") + " --length 10000000");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("limit"));
+  EXPECT_THAT(r.err, Not(HasSubstr("bad_alloc")));
+  EXPECT_FALSE(fs::exists(dir_ / "x.bvh"));
+}
+
+TEST_F(RobustnessCli, SmoothFramesAreBoundedLikeInterpolates) {
+  CommandResult r = cli("train " + q(dance_) + " --max-states 20 -o " + q(dir_ / "m.model"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("vary " + q(dance_) + " -o " + q(dir_ / "v.bvh"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
+          q(dir_ / "s.bvh") + " --frames 100000");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxInbetweenFrames)));
+  r = cli("interpolate --model " + q(dir_ / "m.model") + " --from " + q(dance_.string() + ":0") +
+          " --to " + q(dance_.string() + ":9") + " -o " + q(dir_ / "i.bvh") + " --frames 100000");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxInbetweenFrames)));
+}
+
+// --- numbers that reach a file are finite and in range --------------------------------------
+
+TEST_F(RobustnessCli, FrameTimesOutsideTheRangeAreRefusedWithFileAndLine) {
+  for (const char* frameTime : {"1e-300", "1e300", "1e-7", "10"}) {
+    const fs::path in = write("t.bvh", simpleBvh(frameTime));
+    for (const std::string extra : {"", " --fps 30"}) {
+      const CommandResult r = cli("export " + q(in) + " -o " + q(dir_ / "p.gltf") + extra);
+      EXPECT_EQ(r.exitCode, 1) << frameTime << extra << ": " << r.err;
+      EXPECT_THAT(r.err, HasSubstr(in.string() + ":18:")) << "file and line of Frame Time";
+      EXPECT_THAT(r.err, HasSubstr("Frame Time"));
+      EXPECT_THAT(r.err, Not(HasSubstr("max_size")));
+      EXPECT_FALSE(fs::exists(dir_ / "p.gltf"));
+    }
+  }
+}
+
+TEST_F(RobustnessCli, ANonFiniteScaleIsRefusedAndNothingIsWritten) {
+  for (const char* out : {"s.gltf", "s.bvh", "s.glb"}) {
+    const CommandResult r = cli("export " + q(dance_) + " -o " + q(dir_ / out) + " --scale 1e39");
+    EXPECT_EQ(r.exitCode, 1) << out << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("finite"));
+    EXPECT_FALSE(fs::exists(dir_ / out));
+  }
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(RobustnessCli, FrameTimeZeroIsWarnedByEveryCommand) {
+  const fs::path in = write("zero.bvh", simpleBvh("0"));
+  const std::vector<std::string> commands = {
+      "export " + q(in) + " -o " + q(dir_ / "z.glb"),
+      "vary " + q(in) + " -o " + q(dir_ / "z.bvh"),
+      "fk " + q(in) + " --frame 0",
+      "info " + q(in),
+  };
+  for (const auto& command : commands) {
+    const CommandResult r = cli(command);
+    EXPECT_EQ(r.exitCode, 0) << command << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr("Frame Time 0 is not positive; using 1/30 s")) << command;
+  }
+}
+
+// --- no silent no-ops -----------------------------------------------------------------------
+
+TEST_F(RobustnessCli, TrainRefusesAClipWithoutFramesAsVaryDoes) {
+  const fs::path empty = write("empty.bvh", simpleBvh("0.033333", 0));
+  CommandResult r = cli("vary " + q(empty) + " -o " + q(dir_ / "v.bvh"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("no frames"));
+  r = cli("train " + q(simple_) + " " + q(empty) + " -o " + q(dir_ / "m.model"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(empty.string() + ": the clip has no frames"));
+  EXPECT_FALSE(fs::exists(dir_ / "m.model"));
+}
+
+TEST_F(RobustnessCli, SmoothRefusesAnEmptySelectionAndASidecarMissingItsJumps) {
+  CommandResult r = cli("train " + q(dance_) + " --max-states 20 -o " + q(dir_ / "m.model"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("vary " + q(dance_) + " -o " + q(dir_ / "v.bvh"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
+          q(dir_ / "s.bvh") + " --transitions ''");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--transitions"));
+  EXPECT_FALSE(fs::exists(dir_ / "s.bvh"));
+
+  // A sidecar whose order jumps but that lists no transitions (hand-edited or damaged).
+  const fs::path sidecar = variationSidecarPath(dir_ / "v.bvh");
+  nlohmann::json doc = nlohmann::json::parse(readWholeFile(sidecar));
+  ASSERT_FALSE(doc["transitions"].empty());
+  doc["transitions"] = nlohmann::json::array();
+  doc["transition_count"] = 0;
+  doc["jarring_count"] = 0;
+  const fs::path edited = write("edited.json", doc.dump(1));
+  r = cli("smooth " + q(edited) + " --model " + q(dir_ / "m.model") + " -o " + q(dir_ / "s.bvh") +
+          " --transitions all");
+  EXPECT_EQ(r.exitCode, 1) << r.out;
+  EXPECT_THAT(r.err, HasSubstr(edited.string()));
+  EXPECT_THAT(r.err, HasSubstr("transitions"));
+  EXPECT_FALSE(fs::exists(dir_ / "s.bvh"));
+}
+
+// --- exit codes and messages ----------------------------------------------------------------
+
+TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
+  const std::string missing = q(dir_ / "missing.bvh");
+  const std::string folder = q(dir_);
+  for (const std::string& path : {missing, folder}) {
+    const std::vector<std::string> commands = {
+        "info " + path,
+        "fk " + path + " --frame 0",
+        "export " + path + " -o " + q(dir_ / "o.glb"),
+        "vary " + path + " -o " + q(dir_ / "o.bvh"),
+        "train " + path + " -o " + q(dir_ / "o.model"),
+        "graph " + path + " --joint Hips",
+        "smooth " + path + " --model " + path + " -o " + q(dir_ / "o.bvh"),
+    };
+    for (const auto& command : commands) {
+      const CommandResult r = cli(command);
+      EXPECT_EQ(r.exitCode, 1) << command << ": " << r.err;
+      EXPECT_THAT(r.err,
+                  ::testing::AnyOf(HasSubstr("no such file"), HasSubstr("not a regular file")))
+          << command;
+    }
+  }
+}
+
+TEST_F(RobustnessCli, BadUsageIsExitTwo) {
+  for (const std::string command :
+       {"export " + q(simple_), "export " + q(simple_) + " -o x.glb --no-such-option",
+        "vary " + q(simple_) + " -o x.bvh --length 0", "no-such-command", ""}) {
+    const CommandResult r = cli(command);
+    EXPECT_EQ(r.exitCode, 2) << command << ": " << r.err;
+  }
+  EXPECT_EQ(cli("--help").exitCode, 0);
+  EXPECT_EQ(cli("--version").exitCode, 0);
+}
+
+TEST_F(RobustnessCli, InfoReportsTheGoodFilesBesideAMissingOne) {
+  CommandResult r = cli("info " + q(simple_) + " " + q(dir_ / "missing.bvh"));
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_THAT(r.out, HasSubstr("test_simple.bvh"));
+  EXPECT_THAT(r.err, HasSubstr("missing.bvh"));
+  r = cli("info --json " + q(simple_) + " " + q(dir_ / "missing.bvh"));
+  EXPECT_EQ(r.exitCode, 1);
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json["files"].size(), 1u);
+  EXPECT_EQ(json["files"][0]["frames"], 2);
+}
+
+TEST_F(RobustnessCli, RangeMessagesAreReadable) {
+  CommandResult r = cli("vary " + q(simple_) + " -o " + q(dir_ / "v.bvh") + " --length 0");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_FALSE(std::regex_search(r.err, std::regex("[0-9]{20}"))) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("10000000"));
+  r = cli("train " + q(simple_) + " -o " + q(dir_ / "m.model"));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (const int frames : {65535, kMaxInbetweenFrames + 1}) {
+    r = cli("interpolate --model " + q(dir_ / "m.model") + " --from " + q(simple_.string() + ":0") +
+            " --to " + q(simple_.string() + ":1") + " -o " + q(dir_ / "i.bvh") + " --frames " +
+            std::to_string(frames));
+    EXPECT_EQ(r.exitCode, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxInbetweenFrames))) << "the real limit";
+    EXPECT_THAT(r.err, Not(HasSubstr("0..65535")));
+  }
+}
+
+TEST_F(RobustnessCli, CrOnlyLineEndingsRead) {
+  std::string text = readWholeFile(simple_);
+  std::string cr;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\r') continue;
+    cr += text[i] == '\n' ? '\r' : text[i];
+  }
+  const fs::path in = write("mac.bvh", cr);
+  const CommandResult r = cli("info --json " + q(in));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["files"][0]["frames"], 2);
+  EXPECT_EQ(json["files"][0]["joints"], 2);
+}
+
+TEST_F(RobustnessCli, AFileThatReportsSizeZeroIsReadNotCalledEmpty) {
+  if (!fs::exists("/proc/cpuinfo")) GTEST_SKIP() << "no /proc/cpuinfo";
+  const CommandResult r = cli("info /proc/cpuinfo");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_THAT(r.err, Not(HasSubstr("empty file")));
+  EXPECT_THAT(r.err, HasSubstr("HIERARCHY"));
+}
+
+}  // namespace
+}  // namespace chaoreo
