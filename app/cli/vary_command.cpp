@@ -124,7 +124,8 @@ void run(const VaryArgs& args) {
         settings.integration.transientSteps, length, settings.integration.stride, steps,
         kMaxIntegrationSteps));
   }
-  checkClipOutputSize(clip.skeleton, length, fmt::format("--length {}", length));
+  checkClipOutputSize(clip.skeleton, length, fmt::format("--length {}", length),
+                      kVariationRecordBytesPerFrame);
   const Variation variation = makeVariation(clip, settings);
 
   VariationRecord record;

@@ -34,6 +34,12 @@ bool isLoadableClip(const std::filesystem::path& path) {
 }
 
 Clip loadClip(const std::filesystem::path& path, const ClipLoadOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    // Before the extension: a folder or a typo is reported as such, not as a file type.
+    throw FileError(path.string(), 0,
+                    std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+  }
   const std::string ext = lowerExtension(path);
   if (ext == ".bvh") return loadBvh(path, {.positionConvention = options.positionConvention});
   if (!isLoadableClip(path)) {

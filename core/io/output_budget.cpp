@@ -8,7 +8,8 @@
 
 namespace chaoreo {
 
-std::uint64_t estimatedClipOutputBytes(const Skeleton& skeleton, std::int64_t frames) {
+std::uint64_t estimatedClipOutputBytes(const Skeleton& skeleton, std::int64_t frames,
+                                       std::uint64_t extraBytesPerFrame) {
   if (frames <= 0) return 0;
   std::uint64_t translated = 0;
   for (const Joint& joint : skeleton.joints) {
@@ -21,11 +22,13 @@ std::uint64_t estimatedClipOutputBytes(const Skeleton& skeleton, std::int64_t fr
   }
   const std::uint64_t perFrame = static_cast<std::uint64_t>(skeleton.jointCount()) * 32 +
                                  translated * 24 +
-                                 static_cast<std::uint64_t>(skeleton.channelCount()) * (8 + 12);
+                                 static_cast<std::uint64_t>(skeleton.channelCount()) * (8 + 12) +
+                                 extraBytesPerFrame;
   return perFrame * static_cast<std::uint64_t>(frames);
 }
 
-void checkClipOutputSize(const Skeleton& skeleton, std::int64_t frames, std::string_view what) {
+void checkClipOutputSize(const Skeleton& skeleton, std::int64_t frames, std::string_view what,
+                         std::uint64_t extraBytesPerFrame) {
   if (frames > kMaxBvhFrames) {
     throw std::invalid_argument(
         fmt::format("{}: {} frames is over the limit of {} frames per clip (docs/limits.md)", what,
@@ -38,7 +41,7 @@ void checkClipOutputSize(const Skeleton& skeleton, std::int64_t frames, std::str
                     "(docs/limits.md)",
                     what, frames, skeleton.jointCount(), kMaxBvhJointFrames));
   }
-  const std::uint64_t bytes = estimatedClipOutputBytes(skeleton, frames);
+  const std::uint64_t bytes = estimatedClipOutputBytes(skeleton, frames, extraBytesPerFrame);
   if (bytes > kMaxOutputBytes) {
     throw std::invalid_argument(fmt::format(
         "{}: {} frames of {} joints would need about {} MiB, over the output limit of {} MiB "

@@ -24,15 +24,23 @@ inline constexpr int kMaxInbetweenFrames = 2'000;
 // default stride of 10.
 inline constexpr std::int64_t kMaxIntegrationSteps = 10'000'000;
 
+// What a variation's record costs per output frame at worst, when every frame is a transition
+// (a 2-frame source): its JSON tree and text. Measured: `vary test_simple.bvh --length 200000`
+// peaked at 389 MB, 1.9 kB per frame, of which the clip is 0.27 kB.
+inline constexpr std::uint64_t kVariationRecordBytesPerFrame = 1'700;
+
 // Bytes a clip of `frames` frames of `skeleton` needs while it is built and written as BVH:
 // a quaternion per joint and frame, a translation per translated joint and frame, the BVH
-// channel values as doubles, and their text (about 12 bytes per value).
-std::uint64_t estimatedClipOutputBytes(const Skeleton& skeleton, std::int64_t frames);
+// channel values as doubles, and their text (about 12 bytes per value), plus
+// `extraBytesPerFrame` (kVariationRecordBytesPerFrame for `vary`).
+std::uint64_t estimatedClipOutputBytes(const Skeleton& skeleton, std::int64_t frames,
+                                       std::uint64_t extraBytesPerFrame = 0);
 
 // Throws std::invalid_argument when a clip of `frames` frames would be over the BVH frame
 // limits (a file that could not be read back) or kMaxOutputBytes; `what` says where the
 // number came from ("--length 100000000", "the variation's 562 frames plus 21 fills of
 // 100000").
-void checkClipOutputSize(const Skeleton& skeleton, std::int64_t frames, std::string_view what);
+void checkClipOutputSize(const Skeleton& skeleton, std::int64_t frames, std::string_view what,
+                         std::uint64_t extraBytesPerFrame = 0);
 
 }  // namespace chaoreo

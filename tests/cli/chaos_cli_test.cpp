@@ -106,7 +106,7 @@ TEST(VaryCli, BadArgumentsFailClearly) {
   EXPECT_THAT(r.err, HasSubstr("bradley-stuart, classic"));
   r = runCommand(cli() + " vary " + source + " -o " + out + " --stride 0");
   EXPECT_NE(r.exitCode, 0);
-  EXPECT_THAT(r.err, HasSubstr("stride 0"));
+  EXPECT_THAT(r.err, HasSubstr("--stride: Value 0 not in range 1"));
   r = runCommand(cli() + " vary " + source + " -o " + out +
                  " --params 0.2,0.2,-5 --transient 0 --step 0.05 --stride 100");
   EXPECT_NE(r.exitCode, 0);

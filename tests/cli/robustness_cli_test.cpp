@@ -18,6 +18,7 @@
 #include "core/io/text_file.h"
 #include "core/variation/variation_record.h"
 #include "tests/support/corpus.h"
+#include "tests/support/guarded_run.h"
 #include "tests/support/run_command.h"
 
 namespace chaoreo {
@@ -34,10 +35,12 @@ std::string cliPath() {
   return other && *other ? other : CHAOREO_CLI;
 }
 
-// Every run is bounded, so that a regression hangs no one: 20 s and 4 GiB of address space.
+// Every run is bounded, so that a regression hangs no one: 20 s, and 4 GiB of address space
+// (not under AddressSanitizer, whose shadow memory needs far more).
 CommandResult cli(const std::string& arguments) {
-  return testing::runCommand("timeout -s KILL 20 prlimit --as=4294967296 " + shellQuote(cliPath()) +
-                             " " + arguments);
+  const std::string memory = testing::builtWithSanitizers() ? "" : "prlimit --as=4294967296 ";
+  return testing::runCommand("timeout -s KILL 20 " + memory + shellQuote(cliPath()) + " " +
+                             arguments);
 }
 
 std::string q(const fs::path& p) {
@@ -173,11 +176,12 @@ TEST_F(RobustnessCli, VaryLengthIsBoundedBeforeAnythingIsAllocated) {
     EXPECT_EQ(r.exitCode, 2) << length << ": " << r.err;
     EXPECT_THAT(r.err, HasSubstr("10000000")) << "names the limit";
   }
-  // The largest length the option allows is refused by the memory estimate at once.
+  // The largest length the option allows is refused at once by the step budget or the memory
+  // estimate, which name the limit.
   const CommandResult r =
       cli("vary " + q(dance_) + " -o " + q(dir_ / "x.bvh") + " --length 10000000");
-  EXPECT_EQ(r.exitCode, 1) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("limit"));
+  EXPECT_TRUE(r.exitCode == 1 || r.exitCode == 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("docs/limits.md"));
   EXPECT_THAT(r.err, Not(HasSubstr("bad_alloc")));
   EXPECT_FALSE(fs::exists(dir_ / "x.bvh"));
 }
@@ -304,8 +308,8 @@ TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
 }
 
 TEST_F(RobustnessCli, BadUsageIsExitTwo) {
-  for (const std::string command :
-       {"export " + q(simple_), "export " + q(simple_) + " -o x.glb --no-such-option",
+  for (const std::string& command : std::vector<std::string>{
+           "export " + q(simple_), "export " + q(simple_) + " -o x.glb --no-such-option",
         "vary " + q(simple_) + " -o x.bvh --length 0", "no-such-command", ""}) {
     const CommandResult r = cli(command);
     EXPECT_EQ(r.exitCode, 2) << command << ": " << r.err;

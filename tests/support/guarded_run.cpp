@@ -102,6 +102,8 @@ GuardedResult GuardedRun::wait() {
   pid_ = -1;
   result.seconds = now() - started_;
   result.maxRssBytes = static_cast<long long>(usage.ru_maxrss) * 1024;  // KiB on Linux
+  result.cpuSeconds = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+                      1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   if (WIFEXITED(status)) result.exitCode = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   result.out = slurp(outPath_);

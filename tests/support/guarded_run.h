@@ -12,14 +12,15 @@ struct GuardedResult {
   int exitCode = -1;      // -1 when killed by a signal
   int signal = 0;         // the signal that ended it, 0 if it exited
   bool timedOut = false;  // killed by us at the time limit
-  double seconds = 0.0;
+  double seconds = 0.0;     // wall time
+  double cpuSeconds = 0.0;  // user + system time of the process
   long long maxRssBytes = 0;
   std::string out;
   std::string err;
 };
 
 struct GuardedLimits {
-  double seconds = 10.0;
+  double seconds = 10.0;  // wall time, then SIGKILL
   long long addressSpaceBytes = 0;  // RLIMIT_AS in the child; 0: none (sanitizer builds)
 };
 

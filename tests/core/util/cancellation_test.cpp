@@ -95,7 +95,9 @@ TEST_P(ExportCancelTest, CancelledWhileWritingWritesNothing) {
   exportClip(clip, out);
   EXPECT_TRUE(fs::exists(out));
   fs::remove(out);
-  if (GetParam() == ".gltf") EXPECT_FALSE(noBinBeside(out)) << "the .bin is written";
+  if (GetParam() == ".gltf") {
+    EXPECT_FALSE(noBinBeside(out)) << "the .bin is written";
+  }
   removeBinsBeside(out);
 }
 
