@@ -125,6 +125,7 @@ json variationToJson(const VariationRecord& r) {
       {"transition_count", r.transitions.size()},
       {"jarring_count", jarring},
       {"transitions", transitions}};
+  if (!r.music.is_null()) document["music"] = r.music;
   if (r.sourceChecksum) document["source"]["fnv1a64"] = fmt::format("{:016x}", *r.sourceChecksum);
   if (r.bvhChecksum) document["bvh_fnv1a64"] = fmt::format("{:016x}", *r.bvhChecksum);
   return document;
@@ -221,6 +222,10 @@ VariationRecord variationFromJson(const json& j) {
       throw std::invalid_argument(where + ".index is not after the previous transition's");
     }
     r.transitions.push_back(t);
+  }
+  if (const auto music = j.find("music"); music != j.end()) {
+    if (!music->is_object()) throw std::invalid_argument("music must be an object");
+    r.music = *music;
   }
   // Every jump in the order is a transition (findAbruptTransitions): a sidecar that lists fewer
   // would make `smooth` fill nothing and succeed.

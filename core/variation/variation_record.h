@@ -24,6 +24,8 @@ struct VariationRecord {
   VariationSettings settings;
   std::vector<int> order;
   std::vector<AbruptTransition> transitions;
+  // null, or the music the cuts were aligned to (vary --audio; docs/music.md), kept verbatim.
+  nlohmann::json music;
   // FNV-1a 64 (core/util/checksum.h) of the source BVH's bytes and of the variation's own BVH,
   // so that a source overwritten since, or a BVH and sidecar from two different runs of
   // `vary`, are reported instead of smoothed silently. Absent in sidecars written before.
