@@ -105,15 +105,29 @@ class FaultInjection : public ::testing::Test {
     fs::remove_all(root_);
   }
 
-  // A small full-able disk at out_: a 520 kB tmpfs when we may mount (root, as in CI); else
-  // nullopt, and the caller limits the file size instead (RLIMIT_FSIZE with SIGXFSZ ignored,
-  // so that write() fails with EFBIG as on a full disk rather than killing the process).
-  std::string smallDiskPrefix() {
-    if (::geteuid() == 0 && ::mount("tmpfs", out_.c_str(), "tmpfs", 0, "size=520k") == 0) {
+  // A disk at out_ with room for `bytes` (rounded up to pages): a tmpfs when we may mount
+  // (root, as in CI); else the caller limits the file size instead (RLIMIT_FSIZE with SIGXFSZ
+  // ignored, so that write() fails with EFBIG as on a full disk rather than killing the
+  // process), which only catches a file larger than the limit. Returns the shell prefix.
+  std::string smallDiskPrefix(std::uintmax_t bytes) {
+    const std::string size = "size=" + std::to_string((bytes + 4095) / 4096 * 4096);
+    if (::geteuid() == 0 && ::mount("tmpfs", out_.c_str(), "tmpfs", 0, size.c_str()) == 0) {
       mounted_ = true;
       return "";
     }
     return "trap '' XFSZ; ulimit -f 256; ";
+  }
+
+  // What the files in `dir` take on a tmpfs: whole 4 kB pages.
+  static std::uintmax_t pagesIn(const fs::path& dir) {
+    std::uintmax_t total = 0;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (entry.is_regular_file()) total += (entry.file_size() + 4095) / 4096 * 4096;
+    }
+    return total;
+  }
+  static std::uintmax_t pagesOf(const fs::path& file) {
+    return (fs::file_size(file) + 4095) / 4096 * 4096;
   }
 
   fs::path root_;
@@ -125,7 +139,15 @@ class FaultInjection : public ::testing::Test {
 };
 
 TEST_F(FaultInjection, AFullDiskLeavesTheOldGltfPairWhole) {
-  const std::string prefix = smallDiskPrefix();
+  // Room for the old pair and the new .bin but not the new .gltf: the disk fills between the
+  // two files, where a .bin written over the old one would leave the old .gltf mismatched.
+  const fs::path ref = root_ / "ref";
+  fs::create_directories(ref / "new");
+  ASSERT_EQ(cli("export " + q(small_) + " -o " + q(ref / "old.gltf")).exitCode, 0);
+  ASSERT_EQ(cli("export " + q(large_) + " -o " + q(ref / "new" / "p.gltf")).exitCode, 0);
+  const std::uintmax_t newGltf = pagesOf(ref / "new" / "p.gltf");
+  ASSERT_GT(newGltf, 16384u);
+  const std::string prefix = smallDiskPrefix(pagesIn(ref) + pagesIn(ref / "new") - newGltf + 8192);
   const fs::path p = out_ / "p.gltf";
   CommandResult r = cli("export " + q(small_) + " -o " + q(p));
   ASSERT_EQ(r.exitCode, 0) << r.err;
@@ -141,7 +163,15 @@ TEST_F(FaultInjection, AFullDiskLeavesTheOldGltfPairWhole) {
 }
 
 TEST_F(FaultInjection, AFullDiskLeavesTheOldVariationAndSidecarWhole) {
-  const std::string prefix = smallDiskPrefix();
+  // Room for the old pair and the new BVH but not the new sidecar.
+  const fs::path ref = root_ / "ref";
+  fs::create_directories(ref / "new");
+  ASSERT_EQ(cli("vary " + q(small_) + " -o " + q(ref / "old.bvh")).exitCode, 0);
+  ASSERT_EQ(cli("vary " + q(large_) + " -o " + q(ref / "new" / "v.bvh") + " --length 3000").exitCode,
+            0);
+  const std::uintmax_t newSidecar = pagesOf(variationSidecarPath(ref / "new" / "v.bvh"));
+  ASSERT_GT(newSidecar, 16384u);
+  const std::string prefix = smallDiskPrefix(pagesIn(ref) + pagesIn(ref / "new") - newSidecar + 8192);
   const fs::path v = out_ / "v.bvh";
   CommandResult r = cli("vary " + q(small_) + " -o " + q(v));
   ASSERT_EQ(r.exitCode, 0) << r.err;
