@@ -139,12 +139,15 @@ TEST_F(GltfExportTest, SeparateBufferIsReferencedByFileName) {
   const std::string uri = "two%20files" + bin.substr(9);
   EXPECT_NE(json.find("\"uri\": \"" + uri + "\""), std::string::npos) << json.substr(0, 400);
   EXPECT_EQ(json.find("base64"), std::string::npos);
-  // Exporting another clip over it replaces the pair: the old .bin is gone, the new one named.
-  const ExportResult again = exportClip(salsa(5), out);
-  EXPECT_NE(again.files[0], result.files[0]);
-  EXPECT_FALSE(fs::exists(result.files[0]));
+  // Exporting another clip over a .gltf replaces the pair: the old .bin is gone, the new one
+  // named. (A name without a space: Assimp does not percent-decode the URI when reading.)
+  const fs::path pair = dir_ / "pair.gltf";
+  const ExportResult first = exportClip(salsa(3), pair);
+  const ExportResult again = exportClip(salsa(5), pair);
+  EXPECT_NE(again.files[0], first.files[0]);
+  EXPECT_FALSE(fs::exists(first.files[0]));
   EXPECT_TRUE(fs::exists(again.files[0]));
-  EXPECT_EQ(loadWithAssimp(out).motion.frameCount(), 5);
+  EXPECT_EQ(loadWithAssimp(pair).motion.frameCount(), 5);
 }
 
 }  // namespace
