@@ -26,6 +26,9 @@ void addBeatsCommand(CLI::App& app);
 nlohmann::json describeAudioFile(const AudioFileInfo& info);
 // By extension: .wav .flac .ogg .mp3 ... (info describes these as sound, not BVH).
 bool looksLikeAudioFile(const std::string& path);
+// Linked with render/ and Qt Gui only in GUI builds (render_video_command.cpp); elsewhere a
+// stub that explains (render_video_unavailable.cpp).
+void addRenderVideoCommand(CLI::App& app);
 
 // The --positions option shared by every command that reads BVH: auto|additive|replace.
 struct PositionOption {

@@ -43,6 +43,7 @@ struct VaryArgs {
   std::string perturbation = "0.05,0,0";
   std::string mapping = "nearest3d";
   std::string projection = "xy";
+  std::string placement = "travel";
   std::optional<double> step;
   std::optional<int> transient;
   std::optional<int> stride;
@@ -104,6 +105,7 @@ VariationSettings settingsFrom(const VaryArgs& args) {
   s.mapping = *cellMappingFromName(args.mapping);
   s.projection = *projectionFromName(args.projection);
   s.length = args.length;
+  s.placement = *placementFromName(args.placement);
   s.scoring.jarringThreshold = args.jarringThreshold;
   s.scoring.distance.rotationWeight = args.rotationWeight;
   if (auto problem = s.validate()) throw std::runtime_error(*problem);
@@ -191,7 +193,7 @@ void run(const VaryArgs& args) {
   record.sourceChecksum = fnv1a64(sourceBytes);
   record.music = music;
 
-  const Clip varied = playOrder(clip, variation.order);
+  const Clip varied = playOrder(clip, variation.order, settings.placement);
   requireFiniteClip(varied);
   saveVariationWithBvh(args.output, formatBvh(bvhFromClip(varied)), record);
 
@@ -241,6 +243,11 @@ void addVaryCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--projection", args->projection, "Plane for nearest2d: xy, xz or yz")
       ->check(CLI::IsMember({"xy", "xz", "yz"}))
+      ->capture_default_str();
+  cmd->add_option("--placement", args->placement,
+                  "travel: each run continues on the floor from where the previous ended; "
+                  "absolute: every root as captured (docs/chaos.md)")
+      ->check(CLI::IsMember({"travel", "absolute"}))
       ->capture_default_str();
   cmd->add_option("--length", args->length, "Output frames (default: the source's)")
       ->check(CLI::Range(1, kMaxBvhFrames));

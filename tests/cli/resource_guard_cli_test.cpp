@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/io/output_budget.h"
+#include "core/project/fill_length.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"
 #include "tests/support/run_command.h"
@@ -119,6 +120,7 @@ TEST_F(ResourceGuard, EveryCommandAtItsLargestAllowedValueFinishesOrRefusesQuick
   ASSERT_EQ(prep.exitCode, 0) << prep.err;
 
   const std::string frames = std::to_string(kMaxInbetweenFrames);
+  const std::string fillFrames = std::to_string(kMaxFillFrames);
   const std::string outputLimit = "docs/limits.md";
   const std::vector<GuardCase> cases = {
       // vary: --length up to kMaxBvhFrames, then the memory estimate; the RK4 step budget.
@@ -134,13 +136,15 @@ TEST_F(ResourceGuard, EveryCommandAtItsLargestAllowedValueFinishesOrRefusesQuick
       {"vary simple --stride max",
        {"vary", simple_, "-o", out("d.bvh"), "--stride", std::to_string(kMaxIntegrationSteps)},
        std::to_string(kMaxIntegrationSteps)},
-      // smooth, interpolate, eval-inbetween: in-between frames up to kMaxInbetweenFrames.
-      {"smooth --frames max",
-       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s.bvh"), "--frames", frames},
+      // smooth: fills up to kMaxFillFrames each, kept in length or inserted; interpolate,
+      // eval-inbetween: in-between frames up to kMaxInbetweenFrames.
+      {"smooth --fill-frames max",
+       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s.bvh"), "--fill-frames",
+        fillFrames},
        kEither},
-      {"smooth --fallback-frames max",
-       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s2.bvh"), "--fallback-frames",
-        frames},
+      {"smooth --mode insert --fill-frames max",
+       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s2.bvh"), "--mode", "insert",
+        "--fill-frames", fillFrames},
        kEither},
       {"interpolate --frames max",
        {"interpolate", "--model", out("simple.model"), "--from", simple_ + ":0", "--to",
@@ -155,7 +159,8 @@ TEST_F(ResourceGuard, EveryCommandAtItsLargestAllowedValueFinishesOrRefusesQuick
         frames},
        "too short"},
       // export: --fps up to 10000 multiplies the frames.
-      {"export dance --fps 10000", {"export", dance_, "-o", out("e.glb"), "--fps", "10000"},
+      {"export dance --fps 10000",
+       {"export", dance_, "-o", out("e.glb"), "--fps", "10000"},
        kEither},
       {"export simple --fps 10000", {"export", simple_, "-o", out("e.gltf"), "--fps", "10000"}, ""},
       // train: the largest vocabulary the model file allows.

@@ -16,6 +16,7 @@
 #include "core/io/bvh_import.h"
 #include "core/io/output_budget.h"
 #include "core/io/text_file.h"
+#include "core/project/fill_length.h"
 #include "core/variation/variation_record.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"
@@ -194,7 +195,13 @@ TEST_F(RobustnessCli, SmoothFramesAreBoundedLikeInterpolates) {
   r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
           q(dir_ / "s.bvh") + " --frames 100000");
   EXPECT_EQ(r.exitCode, 2) << r.err;
-  EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxInbetweenFrames)));
+  EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxFillFrames)));
+  // A length in seconds is checked at the variation's rate before anything is searched.
+  r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
+          q(dir_ / "s.bvh") + " --fill-seconds 100000");
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxFillFrames)));
+  EXPECT_FALSE(fs::exists(dir_ / "s.bvh"));
   r = cli("interpolate --model " + q(dir_ / "m.model") + " --from " + q(dance_.string() + ":0") +
           " --to " + q(dance_.string() + ":9") + " -o " + q(dir_ / "i.bvh") + " --frames 100000");
   EXPECT_EQ(r.exitCode, 2) << r.err;
@@ -310,7 +317,7 @@ TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
 TEST_F(RobustnessCli, BadUsageIsExitTwo) {
   for (const std::string& command : std::vector<std::string>{
            "export " + q(simple_), "export " + q(simple_) + " -o x.glb --no-such-option",
-        "vary " + q(simple_) + " -o x.bvh --length 0", "no-such-command", ""}) {
+           "vary " + q(simple_) + " -o x.bvh --length 0", "no-such-command", ""}) {
     const CommandResult r = cli(command);
     EXPECT_EQ(r.exitCode, 2) << command << ": " << r.err;
   }

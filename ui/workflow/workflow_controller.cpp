@@ -3,6 +3,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
+#include <QPushButton>
 #include <algorithm>
 #include <cmath>
 
@@ -253,11 +254,34 @@ int WorkflowController::variationSourceClip() const {
 bool WorkflowController::generateVariation() {
   const int source = variationSourceClip();
   if (source < 0) return false;
+  // Generating again used to rebuild over a variation and its accepted fills without a word.
+  int replacing = -1;
+  const int active = document_->activeVariation();
+  if (active >= 0 && !document_->variation(active).variation.fills.empty()) {
+    QMessageBox box(QMessageBox::Question, tr("Generate Variation"),
+                    tr("%1 has %n accepted fill(s).", nullptr,
+                       static_cast<int>(document_->variation(active).variation.fills.size()))
+                        .arg(QString::fromStdString(document_->variation(active).variation.name)),
+                    QMessageBox::Cancel, window_);
+    box.setInformativeText(tr("Replace it and its fills, or keep it and make a new variation?"));
+    QPushButton* replace = box.addButton(tr("Replace"), QMessageBox::DestructiveRole);
+    QPushButton* keep = box.addButton(tr("Keep as New Variation"), QMessageBox::AcceptRole);
+    box.setDefaultButton(keep);
+    box.exec();
+    if (box.clickedButton() == replace) {
+      replacing = active;
+    } else if (box.clickedButton() != keep) {
+      return false;
+    }
+  }
   try {
     const Clip& clip = *document_->clip(source).clip;
-    GeneratedVariation result = chaoreo::generateVariation(
-        clip, source, document_->variationParameters(), document_->nextVariationName(clip.name));
-    document_->undoStack()->push(new GenerateVariationCommand(document_, std::move(result)));
+    const std::string name = replacing >= 0 ? document_->variation(replacing).variation.name
+                                            : document_->nextVariationName(clip.name);
+    GeneratedVariation result =
+        chaoreo::generateVariation(clip, source, document_->variationParameters(), name);
+    document_->undoStack()->push(
+        new GenerateVariationCommand(document_, std::move(result), replacing));
     return true;
   } catch (const std::exception& error) {
     report(tr("Could Not Make the Variation"), QString::fromStdString(error.what()));
@@ -328,37 +352,26 @@ bool WorkflowController::startSmoothing() {
   auto outcome = std::make_shared<Outcome>();
   std::shared_ptr<const GrammarModel> model = document_->sharedModel();
   std::shared_ptr<const Clip> played = document_->playedVariation(active);
+  // The same core path as chaoreo-cli smooth, with its defaults (keep the length, the natural
+  // fill length but at least 1/3 s).
+  SmoothingOptions options;
+  options.carryFloor = variation.parameters.placement == "travel";
+  if (const auto source = document_->sourceClip(variation.sourceClip)) {
+    options.rootStepLimit = largestRootStep(source->motion);
+  }
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Smoothing %n transition(s)", nullptr, static_cast<int>(transitions.size())),
-      [model, played, transitions, outcome](const Progress& progress) {
-        for (std::size_t i = 0; i < transitions.size(); ++i) {
-          progress.check();
-          progress.report(static_cast<double>(i) / transitions.size(),
-                          "transition " + std::to_string(transitions[i]));
-          TransitionSmoothingJob job;
-          job.model = model.get();
-          job.played = played.get();
-          job.transitionIndex = transitions[i];
-          job.progress.cancelRequested = progress.cancelRequested;
-          try {
-            ProjectFill fill = job.run().fill;
-            // Neighbouring seams can share frames: the first fill keeps them.
-            const bool overlaps = std::any_of(
-                outcome->fills.begin(), outcome->fills.end(),
-                [&](const ProjectFill& f) { return fill.begin < f.end && f.begin < fill.end; });
-            if (overlaps) {
-              outcome->failures << tr("frame %1: overlaps the fill before it").arg(transitions[i]);
-            } else {
-              outcome->fills.push_back(std::move(fill));
-            }
-          } catch (const Cancelled&) {
-            throw;
-          } catch (const std::exception& error) {
+      [model, played, transitions, options, accepted = variation.fills,
+       outcome](const Progress& progress) {
+        for (SmoothedTransition& s :
+             smoothTransitions(*model, *played, transitions, options, {}, progress, accepted)) {
+          if (s.result) {
+            outcome->fills.push_back(std::move(s.result->fill));
+          } else {
             outcome->failures
-                << tr("frame %1: %2").arg(transitions[i]).arg(QString::fromUtf8(error.what()));
+                << tr("frame %1: %2").arg(s.transitionIndex).arg(QString::fromStdString(s.problem));
           }
         }
-        progress.report(1.0, "done");
       });
   connect(task_.get(), &BackgroundTask::finished, this,
           [this, outcome, active](bool cancelled, const QString& error) {
