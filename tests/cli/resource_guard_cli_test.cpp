@@ -97,6 +97,13 @@ class ResourceGuard : public ::testing::Test {
 
   std::string out(const std::string& name) const { return (dir_ / name).string(); }
 
+  // Runs one chaoreo-cli command that prepares an input (small, quick).
+  void prepare(const std::string& arguments) {
+    const auto r = testing::runCommand(testing::shellQuote(cliPath()) + " " + arguments);
+    ASSERT_EQ(r.exitCode, 0) << arguments << ": " << r.err;
+  }
+  std::string q(const std::string& path) const { return testing::shellQuote(path); }
+
   fs::path dir_;
   const std::string simple_ = testing::corpusFile("parser-cases/test_simple.bvh").string();
   const std::string dance_ = testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh").string();
@@ -104,73 +111,99 @@ class ResourceGuard : public ::testing::Test {
       testing::corpusFile("cmu-modern-dance-iclone/005_11.bvh").string();
 };
 
-TEST_F(ResourceGuard, EveryCommandAtItsLargestAllowedValueFinishesOrRefusesQuickly) {
-  // A model and a variation for the commands that need them (small, quick).
-  auto prep = testing::runCommand(testing::shellQuote(cliPath()) + " train " +
-                                  testing::shellQuote(shortDance_) + " --max-states 20 -o " +
-                                  testing::shellQuote(out("m.model")));
-  ASSERT_EQ(prep.exitCode, 0) << prep.err;
-  prep = testing::runCommand(testing::shellQuote(cliPath()) + " train " +
-                             testing::shellQuote(simple_) + " -o " +
-                             testing::shellQuote(out("simple.model")));
-  ASSERT_EQ(prep.exitCode, 0) << prep.err;
-  prep = testing::runCommand(testing::shellQuote(cliPath()) + " vary " +
-                             testing::shellQuote(shortDance_) + " -o " +
-                             testing::shellQuote(out("v.bvh")));
-  ASSERT_EQ(prep.exitCode, 0) << prep.err;
+// One test per command family, so that each stays well under the suite's 30 s per test on a
+// loaded machine (ctest runs them side by side).
 
-  const std::string frames = std::to_string(kMaxInbetweenFrames);
-  const std::string fillFrames = std::to_string(kMaxFillFrames);
+TEST_F(ResourceGuard, VaryAtItsLargestAllowedValuesRefusesQuickly) {
   const std::string outputLimit = "docs/limits.md";
-  const std::vector<GuardCase> cases = {
-      // vary: --length up to kMaxBvhFrames, then the memory estimate; the RK4 step budget.
-      {"vary dance --length 10000000",
-       {"vary", dance_, "-o", out("a.bvh"), "--length", "10000000"},
-       outputLimit},
-      {"vary simple --length 10000000",
-       {"vary", simple_, "-o", out("b.bvh"), "--length", "10000000"},
-       outputLimit},
-      {"vary simple --transient max",
-       {"vary", simple_, "-o", out("c.bvh"), "--transient", std::to_string(kMaxIntegrationSteps)},
-       std::to_string(kMaxIntegrationSteps)},
-      {"vary simple --stride max",
-       {"vary", simple_, "-o", out("d.bvh"), "--stride", std::to_string(kMaxIntegrationSteps)},
-       std::to_string(kMaxIntegrationSteps)},
-      // smooth: fills up to kMaxFillFrames each, kept in length or inserted; interpolate,
-      // eval-inbetween: in-between frames up to kMaxInbetweenFrames.
-      {"smooth --fill-frames max",
-       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s.bvh"), "--fill-frames",
-        fillFrames},
-       kEither},
-      {"smooth --mode insert --fill-frames max",
-       {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s2.bvh"), "--mode", "insert",
-        "--fill-frames", fillFrames},
-       kEither},
-      {"interpolate --frames max",
-       {"interpolate", "--model", out("simple.model"), "--from", simple_ + ":0", "--to",
-        simple_ + ":1", "-o", out("i.bvh"), "--frames", frames},
-       ""},
-      {"interpolate dance model --frames max",
-       {"interpolate", "--model", out("m.model"), "--from", shortDance_ + ":0", "--to",
-        shortDance_ + ":9", "-o", out("i2.bvh"), "--frames", frames},
-       kEither},
-      {"eval-inbetween --fps max --lengths max",
-       {"eval-inbetween", "--train", simple_, "--test", simple_, "--fps", "1000", "--lengths",
-        frames},
-       "too short"},
-      // export: --fps up to 10000 multiplies the frames.
-      {"export dance --fps 10000",
-       {"export", dance_, "-o", out("e.glb"), "--fps", "10000"},
-       kEither},
-      {"export simple --fps 10000", {"export", simple_, "-o", out("e.gltf"), "--fps", "10000"}, ""},
-      // train: the largest vocabulary the model file allows.
-      {"train --max-states max",
-       {"train", shortDance_, "-o", out("t.model"), "--max-states", "100000", "--threads", "2"},
-       ""},
-      // fk: the largest frame number.
-      {"fk --frame max", {"fk", simple_, "--frame", "2147483647"}, "out of range"},
-  };
-  check(cases, 2);
+  check(
+      {
+          // --length up to kMaxBvhFrames, then the memory estimate; the RK4 step budget.
+          {"vary dance --length 10000000",
+           {"vary", dance_, "-o", out("a.bvh"), "--length", "10000000"},
+           outputLimit},
+          {"vary simple --length 10000000",
+           {"vary", simple_, "-o", out("b.bvh"), "--length", "10000000"},
+           outputLimit},
+          {"vary simple --transient max",
+           {"vary", simple_, "-o", out("c.bvh"), "--transient",
+            std::to_string(kMaxIntegrationSteps)},
+           std::to_string(kMaxIntegrationSteps)},
+          {"vary simple --stride max",
+           {"vary", simple_, "-o", out("d.bvh"), "--stride", std::to_string(kMaxIntegrationSteps)},
+           std::to_string(kMaxIntegrationSteps)},
+      },
+      2);
+}
+
+TEST_F(ResourceGuard, SmoothAtItsLargestFillFinishesOrRefusesQuickly) {
+  // A 120-frame variation (a few transitions): every fill kMaxFillFrames long, kept in length
+  // or inserted (insert: the variation plus each fill of 2,400 frames; 15 such fills of the
+  // default 296-frame variation took 7.5 s of CPU and 765 MB, measured once).
+  prepare("train " + q(shortDance_) + " --max-states 20 -o " + q(out("m.model")));
+  prepare("vary " + q(shortDance_) + " --length 120 -o " + q(out("v.bvh")));
+  const std::string fillFrames = std::to_string(kMaxFillFrames);
+  check(
+      {
+          {"smooth --fill-frames max",
+           {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s.bvh"), "--transitions",
+            "all", "--fill-frames", fillFrames},
+           kEither},
+          {"smooth --mode insert --fill-frames max",
+           {"smooth", out("v.bvh"), "--model", out("m.model"), "-o", out("s2.bvh"), "--mode",
+            "insert", "--transitions", "all", "--fill-frames", fillFrames},
+           kEither},
+      },
+      2);
+}
+
+TEST_F(ResourceGuard, InbetweeningAtItsLargestLengthFinishesOrRefusesQuickly) {
+  prepare("train " + q(shortDance_) + " --max-states 20 -o " + q(out("m.model")));
+  prepare("train " + q(simple_) + " -o " + q(out("simple.model")));
+  const std::string frames = std::to_string(kMaxInbetweenFrames);
+  check(
+      {
+          // In-between frames up to kMaxInbetweenFrames.
+          {"interpolate --frames max",
+           {"interpolate", "--model", out("simple.model"), "--from", simple_ + ":0", "--to",
+            simple_ + ":1", "-o", out("i.bvh"), "--frames", frames},
+           ""},
+          {"interpolate dance model --frames max",
+           {"interpolate", "--model", out("m.model"), "--from", shortDance_ + ":0", "--to",
+            shortDance_ + ":9", "-o", out("i2.bvh"), "--frames", frames},
+           kEither},
+          {"eval-inbetween --fps max --lengths max",
+           {"eval-inbetween", "--train", simple_, "--test", simple_, "--fps", "1000", "--lengths",
+            frames},
+           "too short"},
+      },
+      2);
+}
+
+TEST_F(ResourceGuard, ExportAtItsLargestRateFinishesOrRefusesQuickly) {
+  check(
+      {
+          // --fps up to 10000 multiplies the frames.
+          {"export dance --fps 10000",
+           {"export", dance_, "-o", out("e.glb"), "--fps", "10000"},
+           kEither},
+          {"export simple --fps 10000",
+           {"export", simple_, "-o", out("e.gltf"), "--fps", "10000"},
+           ""},
+      },
+      2);
+}
+
+TEST_F(ResourceGuard, TrainAndFkAtTheirLargestValuesFinishOrRefuseQuickly) {
+  check(
+      {
+          // The largest vocabulary the model file allows; the largest frame number.
+          {"train --max-states max",
+           {"train", shortDance_, "-o", out("t.model"), "--max-states", "100000", "--threads", "2"},
+           ""},
+          {"fk --frame max", {"fk", simple_, "--frame", "2147483647"}, "out of range"},
+      },
+      2);
 }
 
 }  // namespace

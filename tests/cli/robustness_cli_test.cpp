@@ -198,7 +198,7 @@ TEST_F(RobustnessCli, SmoothFramesAreBoundedLikeInterpolates) {
   EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxFillFrames)));
   // A length in seconds is checked at the variation's rate before anything is searched.
   r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
-          q(dir_ / "s.bvh") + " --fill-seconds 100000");
+          q(dir_ / "s.bvh") + " --fill-seconds 3000");
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr(std::to_string(kMaxFillFrames)));
   EXPECT_FALSE(fs::exists(dir_ / "s.bvh"));

@@ -46,7 +46,9 @@ run export_range_fps.json "$cli" export "$dance/005_16.bvh" -o "$work/r.bvh" --r
 cp "$work/r.bvh" "$out/export_005_16_range_fps.bvh"
 run export_gltf.json "$cli" export "$dance/005_16.bvh" -o "$work/g.gltf" --range 0:120 --json
 cp "$work/g.gltf" "$out/export_005_16.gltf"
-cp "$work/g.bin" "$out/export_005_16.bin"
+# The .bin is named after its content (g.<hash>.bin, issue 15): the one the .gltf names.
+bin=$(sed -n 's/.*"uri": *"\([^"]*\.bin\)".*/\1/p' "$work/g.gltf" | head -n 1)
+cp "$work/$bin" "$out/export_005_16.bin"
 run export_glb.json "$cli" export "$corpus/parser-cases/131_03.bvh" -o "$work/m.glb" --range 0:60 --mesh --scale 0.01 --json
 cp "$work/m.glb" "$out/export_131_03_mesh.glb"
 run train.json "$cli" train "$dance/005_16.bvh" "$dance/005_11.bvh" -o "$work/g.model" --max-states 60 --threads 1 --json
