@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -190,9 +191,13 @@ void exportCancel(benchmark::State& state, const char* extension) {
     benchmark::DoNotOptimize(exportClip(clip, out, {}, progress));
     return false;
   });
-  for (const auto& file : {out, std::filesystem::path(out).replace_extension(".bin")}) {
-    std::filesystem::remove(file);
+  // The .gltf's .bin is named after its content (<stem>.<checksum>.bin): every file of the stem.
+  const std::string stem = out.stem().string() + ".";
+  std::vector<std::filesystem::path> ours;
+  for (const auto& entry : std::filesystem::directory_iterator(out.parent_path())) {
+    if (entry.path().filename().string().starts_with(stem)) ours.push_back(entry.path());
   }
+  for (const auto& file : ours) std::filesystem::remove(file);
 }
 
 void BM_CancelExportBvh(benchmark::State& state) {

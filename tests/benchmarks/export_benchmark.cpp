@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <vector>
 
 #include "core/io/bvh_import.h"
 #include "core/io/export_clip.h"
@@ -34,16 +35,16 @@ void exportAs(benchmark::State& state, const char* extension, bool mesh) {
       std::filesystem::temp_directory_path() / (std::string("chaoreo_bench_export") + extension);
   ExportOptions options;
   options.mesh = mesh;
+  std::vector<std::filesystem::path> written;  // a .gltf's .bin is named after its content
   for (auto _ : state) {
     const ExportResult result = exportClip(clip, out, options);
     benchmark::DoNotOptimize(result.frames);
+    written = result.files;
   }
   state.counters["frames"] = clip.motion.frameCount();
   state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(out));
   state.SetItemsProcessed(state.iterations() * clip.motion.frameCount());
-  for (const auto& file : {out, std::filesystem::path(out).replace_extension(".bin")}) {
-    std::filesystem::remove(file);
-  }
+  for (const auto& file : written) std::filesystem::remove(file);
 }
 
 void BM_ExportBvh(benchmark::State& state) {
