@@ -1,7 +1,8 @@
 // chaoreo-cli smooth VARIATION --model MODEL [--transitions all|jarring|i[:LEN],...]
-// [--mode keep-length|insert] [--fill-frames N | --fill-seconds S] [search options] -o OUT.bvh
-// [--json]: fills abrupt transitions of a variation (chaoreo-cli vary) with motion searched from
-// a trained grammar, through the same core path as the editor's Smooth
+// [--mode keep-length|insert] [--fill-frames N | --fill-seconds S] [--fill-method
+// exemplar|state-path] [search and exemplar fill options] -o OUT.bvh [--json]: fills abrupt
+// transitions of a variation (chaoreo-cli vary) with motion from a trained grammar and the
+// clips it was trained on, through the same core path as the editor's Smooth
 // (core/project/transition_smoothing.h, docs/chaos.md "Smoothing").
 
 #include <fmt/format.h>
@@ -20,12 +21,15 @@
 
 #include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
+#include "app/cli/fill_options.h"
 #include "app/cli/search_options.h"
 #include "core/chaos/variation.h"
 #include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
+#include "core/io/clip_loader.h"
 #include "core/io/output_budget.h"
+#include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "core/project/variation_generation.h"
 #include "core/variation/variation_record.h"
@@ -42,6 +46,8 @@ struct SmoothArgs {
   std::optional<double> fillSeconds;
   std::optional<int> fillFrames;
   SearchOptions search;
+  std::string fillMethod = "exemplar";
+  FillOptions fill;
   std::string output;
   bool json = false;
   bool force = false;
@@ -156,14 +162,33 @@ void checkFillLengths(const VariationRecord& record, const Chosen& chosen,
     if (options.mode == SmoothingMode::Insert) total += frames;
     if (length.unit != FillLength::Unit::Natural) longestGiven = std::max(longestGiven, frames);
   }
-  // Each fill of a given length is an exact-length search (its heuristic table grows with
-  // the model's states times the steps).
-  if (longestGiven > 0) {
+  // A state-path fill of a given length is an exact-length search (its heuristic table grows
+  // with the model's states times the steps); the exemplar fill searches only at the natural
+  // length.
+  if (longestGiven > 0 && options.method == FillMethod::StatePath) {
     checkExactSearchSize(model, longestGiven + 1, fmt::format("a fill of {} frames", longestGiven));
   }
   checkClipOutputSize(source.skeleton, total,
                       fmt::format("the variation's {} frames plus {} inserted fills",
                                   record.order.size(), chosen.transitions.size()));
+}
+
+// The model's source files as the exemplar fill's candidates (the source clip, already loaded,
+// stands for its own path); files that are gone or fail to load are left out, and the corpus
+// lists them as missing.
+std::vector<Clip> loadTrainingClips(const GrammarModel& model, const Clip& source,
+                                    const PositionOption& positions) {
+  std::vector<Clip> clips;
+  for (const std::string& file : model.settings().sourceFiles) {
+    if (sameClipPath(file, source.sourcePath) || !std::filesystem::exists(file)) continue;
+    try {
+      clips.push_back(
+          loadClip(file, {.positionConvention = positions.convention(), .framesPerSecond = {}}));
+    } catch (const std::exception&) {
+      // Reported as missing by chooseExemplarCorpus.
+    }
+  }
+  return clips;
 }
 
 void run(SmoothArgs& args) {
@@ -184,6 +209,12 @@ void run(SmoothArgs& args) {
   if (auto mismatch = variationFilesMismatch(record, variationBvh))
     throw std::runtime_error(*mismatch);
   const GrammarModel model = loadGrammarModel(args.model);
+  {
+    // The clips the model was trained on are read too (the exemplar fill's candidates).
+    std::vector<std::filesystem::path> training(model.settings().sourceFiles.begin(),
+                                                model.settings().sourceFiles.end());
+    refuseOverwritingInputs({args.output}, training, args.force);
+  }
   const Clip source =
       loadBvh(record.sourcePath, {.positionConvention = args.positions.convention()});
   if (source.motion.frameCount() != record.sourceFrames) {
@@ -199,6 +230,17 @@ void run(SmoothArgs& args) {
   const Clip varied = playOrder(source, record.order, record.settings.placement);
   options.carryFloor = record.settings.placement == Placement::Travel;
   options.rootStepLimit = largestRootStep(source.motion);
+  options.method = *fillMethodFromName(args.fillMethod);
+  options.exemplarFill = args.fill.exemplar;
+  const std::vector<Clip> training = loadTrainingClips(model, source, args.positions);
+  std::vector<const Clip*> candidates{&source};
+  for (const Clip& clip : training) candidates.push_back(&clip);
+  const ExemplarCorpus exemplarCorpus = chooseExemplarCorpus(model, candidates, source);
+  if (options.method == FillMethod::Exemplar) {
+    options.exemplars = makeExemplarLibrary(model, exemplarCorpus);
+  }
+  nlohmann::json exemplarClips = nlohmann::json::array();
+  for (const Clip* clip : exemplarCorpus.clips) exemplarClips.push_back(clip->sourcePath);
   checkFillLengths(record, chosen, options, source, model);
 
   // The same path as the editor's Smooth (core/project/transition_smoothing.h).
@@ -225,6 +267,7 @@ void run(SmoothArgs& args) {
   int reached = 0;
   int interpolated = 0;
   int filled = 0;
+  int covered = 0;      // inside another transition's keep-length window: smoothed by that fill
   int shiftFrames = 0;  // frames the fills so far added before the current one
   nlohmann::json perTransition = nlohmann::json::array();
   for (const SmoothedTransition& s : smoothed) {
@@ -234,6 +277,10 @@ void run(SmoothArgs& args) {
                          {"jarring", t.jarring}, {"filled", s.result.has_value()}};
     if (!s.result) {
       entry["problem"] = s.problem;
+      if (s.coveredBy >= 0) {
+        entry["covered_by"] = s.coveredBy;
+        ++covered;
+      }
       perTransition.push_back(std::move(entry));
       continue;
     }
@@ -242,29 +289,36 @@ void run(SmoothArgs& args) {
     ++filled;
     reached += f.reachedGoal ? 1 : 0;
     interpolated += f.method == "interpolation" ? 1 : 0;
-    entry.update({{"mode", f.inserts() ? "insert" : "keep-length"},
-                  {"output_frame", f.begin + shiftFrames},
-                  {"begin", f.begin},
-                  {"end", f.end},
-                  {"frames", f.frameCount()},
-                  {"seconds", f.frameCount() * source.motion.frameTime()},
-                  {"method", f.method},
-                  {"steps_observed", f.observedSteps},
-                  {"steps_bridged", f.bridgedSteps},
-                  {"shift", {f.shift.x(), f.shift.y(), f.shift.z()}},
-                  {"natural_frames", r.naturalFrames},
-                  {"reached_goal", f.reachedGoal},
-                  {"stop", searchStopName(r.search.stop)},
-                  {"reason", r.search.reason},
-                  {"cost", f.cost},
-                  {"expansions", f.expansions},
-                  {"peak_nodes", r.search.peakNodes},
-                  {"ms", f.milliseconds}});
+    entry.update(
+        {{"mode", f.inserts() ? "insert" : "keep-length"},
+         {"output_frame", f.begin + shiftFrames},
+         {"begin", f.begin},
+         {"end", f.end},
+         {"frames", f.frameCount()},
+         {"seconds", f.frameCount() * source.motion.frameTime()},
+         {"method", f.method},
+         {"steps_observed", f.observedSteps},
+         {"steps_bridged", f.bridgedSteps},
+         {"shift", {f.shift.x(), f.shift.y(), f.shift.z()}},
+         {"natural_frames", r.naturalFrames},
+         {"reached_goal", f.reachedGoal},
+         {"stop", r.searched ? nlohmann::json(searchStopName(r.search.stop)) : nlohmann::json()},
+         {"reason", r.search.reason},
+         {"cost", f.cost},
+         {"expansions", f.expansions},
+         {"peak_nodes", r.search.peakNodes},
+         {"ms", f.milliseconds}});
+    if (r.exemplar) {
+      entry.update({{"exemplar_joints", r.exemplar->exemplarJoints},
+                    {"inherited_joints", r.exemplar->inheritedJoints},
+                    {"interpolated_joints", r.exemplar->interpolatedJoints},
+                    {"unmatched_joints", r.exemplar->unmatchedJoints}});
+    }
     shiftFrames += f.frameCount() - (f.end - f.begin);
     perTransition.push_back(std::move(entry));
   }
   const int total = out.motion.frameCount();
-  const int notFilled = static_cast<int>(smoothed.size()) - filled;
+  const int notFilled = static_cast<int>(smoothed.size()) - filled - covered;
   if (args.json) {
     std::cout << nlohmann::json{{"variation", sidecar.string()},
                                 {"model", args.model},
@@ -272,9 +326,14 @@ void run(SmoothArgs& args) {
                                 {"selection", args.transitions},
                                 {"mode", smoothingModeName(options.mode)},
                                 {"fill_length", options.length.describe()},
+                                {"fill_method", fillMethodName(options.method)},
+                                {"exemplar_clips", exemplarClips},
+                                {"exemplar_missing", exemplarCorpus.missing},
+                                {"exemplar_source_only", exemplarCorpus.sourceOnly},
                                 {"placement", placementName(record.settings.placement)},
                                 {"chosen", smoothed.size()},
                                 {"filled", filled},
+                                {"covered", covered},
                                 {"not_filled", notFilled},
                                 {"reached_goal", reached},
                                 {"interpolated", interpolated},
@@ -287,14 +346,29 @@ void run(SmoothArgs& args) {
     return;
   }
   fmt::print(
-      "{}: {} frames ({} in the variation), {} mode, fill length {}; filled {} of {} "
-      "transitions, {} reached the goal by search, {} interpolated\n",
+      "{}: {} frames ({} in the variation), {} mode, fill length {}, {} fill; filled {} of {} "
+      "transitions ({} more inside another's fill, {} not filled), {} reached the goal{}, {} "
+      "interpolated\n",
       args.output, total, record.order.size(), smoothingModeName(options.mode),
-      options.length.describe(), filled, smoothed.size(), reached, interpolated);
+      options.length.describe(), fillMethodName(options.method), filled, smoothed.size(), covered,
+      notFilled, reached,
+      options.method == FillMethod::Exemplar ? " with a corpus walk for every moving joint"
+                                             : " by search",
+      interpolated);
+  if (options.method == FillMethod::Exemplar) {
+    fmt::print("  exemplar corpus: {} clip(s){}{}\n", exemplarCorpus.clips.size(),
+               exemplarCorpus.sourceOnly ? " (the variation's source alone: none of the "
+                                           "model's training files was found)"
+                                         : "",
+               exemplarCorpus.missing.empty() || exemplarCorpus.sourceOnly
+                   ? ""
+                   : fmt::format(", {} training file(s) not found", exemplarCorpus.missing.size()));
+  }
   for (const SmoothedTransition& s : smoothed) {
     const AbruptTransition& t = byIndex.at(s.transitionIndex);
     if (!s.result) {
-      fmt::print("  frame {:6}: {:6} -> {:6}  not filled: {}\n", t.index, t.from, t.to, s.problem);
+      fmt::print("  frame {:6}: {:6} -> {:6}  {}: {}\n", t.index, t.from, t.to,
+                 s.coveredBy >= 0 ? "covered" : "not filled", s.problem);
       continue;
     }
     const ProjectFill& f = s.result->fill;
@@ -302,10 +376,13 @@ void run(SmoothArgs& args) {
         "  frame {:6}: {:6} -> {:6}  {} frames [{}, {}), {} ({}), {} observed / {} "
         "bridged steps, {:.1f} ms\n",
         t.index, t.from, t.to, f.frameCount(), f.begin, f.end,
-        f.method == "interpolation" ? "interpolated"
-        : f.reachedGoal             ? "search reached"
-                                    : "search, goal not reached",
-        searchStopName(s.result->search.stop), f.observedSteps, f.bridgedSteps, f.milliseconds);
+        f.method == "exemplar"
+            ? (f.reachedGoal ? "corpus walks" : "corpus walks, some joints interpolated")
+        : f.method == "interpolation" ? "interpolated"
+        : f.reachedGoal               ? "search reached"
+                                      : "search, goal not reached",
+        s.result->searched ? searchStopName(s.result->search.stop) : "no search", f.observedSteps,
+        f.bridgedSteps, f.milliseconds);
   }
 }
 
@@ -336,7 +413,14 @@ void addSmoothCommand(CLI::App& app) {
                               kMaxFillFrames, kMinimumNaturalFillSeconds));
   cmd->add_option("--fill-seconds", args->fillSeconds,
                   "Seconds per fill (rounded to frames at the variation's rate)");
+  cmd->add_option("--fill-method", args->fillMethod,
+                  "exemplar: observed corpus walks per joint from the clips the model was "
+                  "trained on (found by the paths the model records; the variation's source "
+                  "when none is found); state-path: the search's path of vocabulary states")
+      ->check(CLI::IsMember({"exemplar", "state-path"}))
+      ->capture_default_str();
   args->search.addTo(*cmd, "per transition");
+  args->fill.addTo(*cmd);
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   cmd->add_flag("--force", args->force, "Write the output even when it is one of the inputs");
