@@ -94,7 +94,8 @@ class FaultInjection : public ::testing::Test {
   void SetUp() override {
     root_ = fs::temp_directory_path() /
             ("chaoreo-faults-" +
-             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+             std::to_string(::getpid()));
     fs::remove_all(root_);
     fs::create_directories(root_ / "ref");
     fs::create_directories(root_ / "out");
@@ -167,11 +168,12 @@ TEST_F(FaultInjection, AFullDiskLeavesTheOldVariationAndSidecarWhole) {
   const fs::path ref = root_ / "ref";
   fs::create_directories(ref / "new");
   ASSERT_EQ(cli("vary " + q(small_) + " -o " + q(ref / "old.bvh")).exitCode, 0);
-  ASSERT_EQ(cli("vary " + q(large_) + " -o " + q(ref / "new" / "v.bvh") + " --length 3000").exitCode,
-            0);
+  ASSERT_EQ(
+      cli("vary " + q(large_) + " -o " + q(ref / "new" / "v.bvh") + " --length 3000").exitCode, 0);
   const std::uintmax_t newSidecar = pagesOf(variationSidecarPath(ref / "new" / "v.bvh"));
   ASSERT_GT(newSidecar, 16384u);
-  const std::string prefix = smallDiskPrefix(pagesIn(ref) + pagesIn(ref / "new") - newSidecar + 8192);
+  const std::string prefix =
+      smallDiskPrefix(pagesIn(ref) + pagesIn(ref / "new") - newSidecar + 8192);
   const fs::path v = out_ / "v.bvh";
   CommandResult r = cli("vary " + q(small_) + " -o " + q(v));
   ASSERT_EQ(r.exitCode, 0) << r.err;
