@@ -115,7 +115,7 @@ void addInfoCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("info",
                                      "Joints, frames, frame time, channels and warnings of BVH "
                                      "files; format, rate, channels and duration of sound files");
-  cmd->add_option("files", args->files, "BVH or sound files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", args->files, "BVH or sound files")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);
   cmd->callback([args] {
