@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -18,6 +19,7 @@
 #include <optional>
 #include <string_view>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "app/cli/fill_options.h"
 #include "app/cli/search_options.h"
@@ -26,6 +28,7 @@
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
 #include "core/io/clip_loader.h"
+#include "core/io/output_budget.h"
 #include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "core/project/variation_generation.h"
@@ -47,6 +50,7 @@ struct SmoothArgs {
   FillOptions fill;
   std::string output;
   bool json = false;
+  bool force = false;
   PositionOption positions;
 };
 
@@ -119,13 +123,54 @@ Chosen chooseTransitions(const VariationRecord& record, const std::string& which
 
 FillLength defaultLength(const SmoothArgs& args) {
   if (args.fillFrames && args.fillSeconds) {
-    throw std::runtime_error("--fill-frames and --fill-seconds: give one of them");
+    throw UsageError("--fill-frames and --fill-seconds: give one of them");
   }
   FillLength length;
   if (args.fillFrames) length = FillLength::frames(*args.fillFrames);
   if (args.fillSeconds) length = FillLength::seconds(*args.fillSeconds);
-  if (auto problem = length.validate()) throw std::runtime_error("--fill-*: " + *problem);
+  // Bad usage (exit 2), like CLI11's own range checks (docs/cli.md, "Exit codes").
+  if (auto problem = length.validate()) {
+    throw UsageError(fmt::format("{}: {} (docs/limits.md)",
+                                 args.fillFrames ? "--fill-frames" : "--fill-seconds", *problem));
+  }
   return length;
+}
+
+// Refuses fills over kMaxFillFrames at the variation's rate (a length in seconds is only
+// checked here, at the rate) and, in insert mode, an output the inserted fills would take over
+// the output limit (docs/limits.md) before anything is searched. A natural fill counts at its
+// shortest here; the real lengths are checked again before the splice.
+void checkFillLengths(const VariationRecord& record, const Chosen& chosen,
+                      const SmoothingOptions& options, const Clip& source,
+                      const GrammarModel& model) {
+  const double frameTime = source.motion.frameTime();
+  const int shortestNatural = FillLength::natural().framesFor(frameTime, 0);
+  std::map<int, FillLength> own(chosen.lengths.begin(), chosen.lengths.end());
+  std::int64_t total = static_cast<std::int64_t>(record.order.size());
+  int longestGiven = 0;  // the longest fill whose length is given, not natural
+  for (const AbruptTransition& t : chosen.transitions) {
+    const auto it = own.find(t.index);
+    const FillLength& length = it == own.end() ? options.length : it->second;
+    const int frames =
+        length.unit == FillLength::Unit::Natural ? shortestNatural : length.framesFor(frameTime, 0);
+    if (frames > kMaxFillFrames) {
+      throw std::runtime_error(fmt::format(
+          "the fill at frame {}: {} is {} frames at {:g} fps, over the limit of {} frames "
+          "(docs/limits.md)",
+          t.index, length.describe(), frames, 1.0 / frameTime, kMaxFillFrames));
+    }
+    if (options.mode == SmoothingMode::Insert) total += frames;
+    if (length.unit != FillLength::Unit::Natural) longestGiven = std::max(longestGiven, frames);
+  }
+  // A state-path fill of a given length is an exact-length search (its heuristic table grows
+  // with the model's states times the steps); the exemplar fill searches only at the natural
+  // length.
+  if (longestGiven > 0 && options.method == FillMethod::StatePath) {
+    checkExactSearchSize(model, longestGiven + 1, fmt::format("a fill of {} frames", longestGiven));
+  }
+  checkClipOutputSize(source.skeleton, total,
+                      fmt::format("the variation's {} frames plus {} inserted fills",
+                                  record.order.size(), chosen.transitions.size()));
 }
 
 // The model's source files as the exemplar fill's candidates (the source clip, already loaded,
@@ -152,8 +197,24 @@ void run(SmoothArgs& args) {
   options.length = defaultLength(args);
   options.search = args.search.resolved();
   const std::filesystem::path sidecar = sidecarOf(args.variation);
+  if (args.transitions.empty())
+    throw UsageError("--transitions '': expected all, jarring or i,j,...");
   const VariationRecord record = loadVariationRecord(sidecar);
+  const std::filesystem::path variationBvh =
+      sidecar.string().ends_with(".variation.json")
+          ? sidecar.string().substr(0, sidecar.string().size() - 15)
+          : std::string();
+  refuseOverwritingInputs({args.output}, {sidecar, variationBvh, args.model, record.sourcePath},
+                          args.force);
+  if (auto mismatch = variationFilesMismatch(record, variationBvh))
+    throw std::runtime_error(*mismatch);
   const GrammarModel model = loadGrammarModel(args.model);
+  {
+    // The clips the model was trained on are read too (the exemplar fill's candidates).
+    std::vector<std::filesystem::path> training(model.settings().sourceFiles.begin(),
+                                                model.settings().sourceFiles.end());
+    refuseOverwritingInputs({args.output}, training, args.force);
+  }
   const Clip source =
       loadBvh(record.sourcePath, {.positionConvention = args.positions.convention()});
   if (source.motion.frameCount() != record.sourceFrames) {
@@ -180,6 +241,7 @@ void run(SmoothArgs& args) {
   }
   nlohmann::json exemplarClips = nlohmann::json::array();
   for (const Clip* clip : exemplarCorpus.clips) exemplarClips.push_back(clip->sourcePath);
+  checkFillLengths(record, chosen, options, source, model);
 
   // The same path as the editor's Smooth (core/project/transition_smoothing.h).
   std::vector<int> indices;
@@ -187,9 +249,15 @@ void run(SmoothArgs& args) {
   const std::vector<SmoothedTransition> smoothed =
       smoothTransitions(model, varied, indices, options, chosen.lengths);
   std::vector<ProjectFill> fills;
+  std::int64_t splicedFrames = varied.motion.frameCount();
   for (const auto& s : smoothed) {
-    if (s.result) fills.push_back(s.result->fill);
+    if (!s.result) continue;
+    fills.push_back(s.result->fill);
+    splicedFrames += fills.back().frameCount() - (fills.back().end - fills.back().begin);
   }
+  checkClipOutputSize(
+      source.skeleton, splicedFrames,
+      fmt::format("the variation's {} frames with {} fills", record.order.size(), fills.size()));
   Clip out = spliceFills(varied, fills);
   out.name = source.name + "-smoothed";
   saveBvh(args.output, out);
@@ -328,9 +396,7 @@ void addSmoothCommand(CLI::App& app) {
          "variation", args->variation,
          "The variation: its OUT.bvh.variation.json, or OUT.bvh with the sidecar beside it")
       ->required();
-  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--model", args->model, "Grammar model file (chaoreo-cli train)")->required();
   cmd->add_option(
          "--transitions", args->transitions,
          "all, jarring, or the output frame indices (the JSON 'index') of transitions, each "
@@ -357,6 +423,7 @@ void addSmoothCommand(CLI::App& app) {
   args->fill.addTo(*cmd);
   cmd->add_option("-o,--output", args->output, "BVH file to write")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
+  cmd->add_flag("--force", args->force, "Write the output even when it is one of the inputs");
   args->positions.addTo(*cmd);
   cmd->callback([args] { run(*args); });
 }

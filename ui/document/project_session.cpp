@@ -110,15 +110,18 @@ bool ProjectSession::save(const QString& path) {
   try {
     Project project = capture();
     const fs::path file = fs::absolute(path.toStdString());
-    // A model trained here and never saved is the project's own: it goes beside the file.
+    // A model trained here and never saved is the project's own: it goes beside the file,
+    // written with the project as one set (both old files stay whole if either write fails).
+    std::string modelText;
     if (document_->model() && project.model.path.empty()) {
       fs::path modelFile = file;
       modelFile.replace_extension(".model");
-      saveGrammarModel(modelFile, *document_->model());
-      document_->setModelPath(QString::fromStdString(modelFile.string()));
+      modelText = formatGrammarModel(*document_->model());
       project.model = {modelFile, true};
     }
-    saveProject(file, project);
+    saveProjectWithModel(file, project, modelText);
+    if (!modelText.empty())
+      document_->setModelPath(QString::fromStdString(project.model.path.string()));
     if (document_->fileName().isEmpty())
       discardAutosave({});  // the untitled autosave is now a real project
     document_->setFileName(QString::fromStdString(file.string()));
