@@ -32,16 +32,9 @@ Quat alignedTo(const Quat& q, const Quat& reference) {
   return q.dot(reference) < 0.0 ? Quat(-q.coeffs()) : q;
 }
 
-Vec logOf(const Quat& q) {
-  const Quat u = q.w() < 0.0 ? Quat(-q.coeffs()) : q;
-  const double s = u.vec().norm();
-  if (s < 1e-12) return 2.0 * u.vec();
-  return 2.0 * std::atan2(s, u.w()) / s * u.vec();
-}
-
 // Rotation per frame from a to b, in the parent's frame (b = step * a).
 Vec stepOf(const Quat& a, const Quat& b) {
-  return logOf(b * a.conjugate());
+  return rotationStep(a, b);
 }
 
 // Heading about +y of a root rotation: where its +z axis points on the floor.
@@ -118,8 +111,8 @@ struct WalkMatcher {
     const double a1 = angleBetween(align * sampleAt(r, frame + length), c.after);
     double cost = options.endWeight * (a0 * a0 + a1 * a1);
     if (c.hasVelocity) {
-      cost += options.velocityWeight *
-              (align * stepOf(r[frame - 1], r[frame]) - c.velocity).squaredNorm();
+      cost +=
+          options.velocityWeight * (align * take.steps[joint][frame] - c.velocity).squaredNorm();
     }
     return cost;
   }
@@ -136,7 +129,9 @@ struct WalkMatcher {
   }
 
   // The warp-independent part of a candidate's cost (a lower bound of what consider adds).
-  double startCost(int joint, const ExemplarFrame& c) const {
+  // Every term is >= 0, so once the sum reaches `budget` the rest of the body is not added.
+  double startCost(int joint, const ExemplarFrame& c,
+                   double budget = std::numeric_limits<double>::infinity()) const {
     const ExemplarTake& take = library.takes()[c.take];
     if (c.frame < 1) return std::numeric_limits<double>::infinity();
     const auto& r = take.rotations[joint];
@@ -148,8 +143,8 @@ struct WalkMatcher {
     const double a0 = angleBetween(align * r[c.frame], jc.before);
     double cost = options.endWeight * a0 * a0;
     if (jc.hasVelocity) {
-      cost += options.velocityWeight *
-              (align * stepOf(r[c.frame - 1], r[c.frame]) - jc.velocity).squaredNorm();
+      cost +=
+          options.velocityWeight * (align * take.steps[joint][c.frame] - jc.velocity).squaredNorm();
     }
     if (joint == kRoot && root.known && root.hasStep && options.travelWeight > 0.0) {
       const auto& p = take.root;
@@ -157,14 +152,14 @@ struct WalkMatcher {
       cost += options.travelWeight * span * span * (step - root.step).squaredNorm();
     }
     if (joint == kRoot && options.bodyWeight > 0.0) {
-      for (int j = 1; j < static_cast<int>(context.size()); ++j) {
+      for (int j = 1; j < static_cast<int>(context.size()) && cost < budget; ++j) {
         if (!context[j].moving) continue;
         const auto& rj = take.rotations[j];
         const double aj = angleBetween(rj[c.frame], context[j].before);
         double cj = options.endWeight * aj * aj;
         if (context[j].hasVelocity) {
-          cj += options.velocityWeight *
-                (stepOf(rj[c.frame - 1], rj[c.frame]) - context[j].velocity).squaredNorm();
+          cj +=
+              options.velocityWeight * (take.steps[j][c.frame] - context[j].velocity).squaredNorm();
         }
         cost += options.bodyWeight * cj;
       }
@@ -172,17 +167,30 @@ struct WalkMatcher {
     return cost;
   }
 
-  // The kShortlist candidates of least startCost.
+  // The kShortlist candidates of least startCost (in corpus order). A candidate is costed
+  // only up to the worst of the best kShortlist so far: it cannot enter the list beyond that.
   std::vector<ExemplarFrame> shortlist(int joint, std::vector<ExemplarFrame> frames) const {
     if (frames.size() <= kShortlist) return frames;
-    std::vector<std::pair<double, std::size_t>> ranked;
-    ranked.reserve(frames.size());
-    for (std::size_t i = 0; i < frames.size(); ++i)
-      ranked.emplace_back(startCost(joint, frames[i]), i);
-    std::nth_element(ranked.begin(), ranked.begin() + kShortlist, ranked.end());
+    std::vector<std::pair<double, std::size_t>> best;  // a max-heap on cost
+    best.reserve(kShortlist);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      const bool full = best.size() == kShortlist;
+      const double cost = startCost(
+          joint, frames[i], full ? best.front().first : std::numeric_limits<double>::infinity());
+      if (!full) {
+        best.emplace_back(cost, i);
+        std::push_heap(best.begin(), best.end());
+      } else if (cost < best.front().first) {
+        std::pop_heap(best.begin(), best.end());
+        best.back() = {cost, i};
+        std::push_heap(best.begin(), best.end());
+      }
+    }
+    std::sort(best.begin(), best.end(),
+              [](const auto& a, const auto& b) { return a.second < b.second; });
     std::vector<ExemplarFrame> kept;
     kept.reserve(kShortlist);
-    for (std::size_t i = 0; i < kShortlist; ++i) kept.push_back(frames[ranked[i].second]);
+    for (const auto& [cost, i] : best) kept.push_back(frames[i]);
     return kept;
   }
 
@@ -224,7 +232,7 @@ struct WalkMatcher {
         cost += options.straightWeight * sum / 3.0;
       }
       if (velocity != nullptr) {
-        const Vec v = align * stepOf(r[c.frame - 1], r[c.frame]);
+        const Vec v = align * take.steps[joint][c.frame];
         cost += options.velocityWeight * (v - *velocity).squaredNorm();
       }
       if (cost >= best.cost) continue;

@@ -1,8 +1,17 @@
 #include "core/inbetween/exemplar_library.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace chaoreo {
+
+Eigen::Vector3d rotationStep(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  const Eigen::Quaterniond q = b * a.conjugate();
+  const Eigen::Quaterniond u = q.w() < 0.0 ? Eigen::Quaterniond(-q.coeffs()) : q;
+  const double s = u.vec().norm();
+  if (s < 1e-12) return 2.0 * u.vec();
+  return 2.0 * std::atan2(s, u.w()) / s * u.vec();
+}
 
 namespace {
 
@@ -36,11 +45,15 @@ ExemplarLibrary::ExemplarLibrary(const GrammarModel& model, std::span<const Clip
     take.frames = motion.frameCount();
     take.rotations.resize(static_cast<std::size_t>(joints));
     take.states.resize(static_cast<std::size_t>(joints));
+    take.steps.resize(static_cast<std::size_t>(joints));
     take.walkWeight.resize(static_cast<std::size_t>(joints));
     const int index = static_cast<int>(takes_.size());
     for (int j = 0; j < joints; ++j) {
       const auto r = motion.rotations(j);
       take.rotations[j].assign(r.begin(), r.end());
+      auto& steps = take.steps[j];
+      steps.assign(static_cast<std::size_t>(take.frames), Eigen::Vector3d::Zero());
+      for (int f = 1; f < take.frames; ++f) steps[f] = rotationStep(r[f - 1], r[f]);
       auto& states = take.states[j];
       auto& weight = take.walkWeight[j];
       states.assign(static_cast<std::size_t>(take.frames), kUnmodelledState);

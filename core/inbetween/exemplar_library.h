@@ -13,6 +13,9 @@
 
 namespace chaoreo {
 
+// Rotation per frame from a to b in the parent's frame (b = step * a), as a rotation vector.
+Eigen::Vector3d rotationStep(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
+
 struct ExemplarFrame {
   int take = 0;
   int frame = 0;
@@ -23,6 +26,9 @@ struct ExemplarTake {
   std::vector<std::vector<Eigen::Quaterniond>> rotations;  // [joint][frame], sign-continuous
   std::vector<Eigen::Vector3d> root;                       // root translation per frame
   std::vector<std::vector<int>> states;                    // [joint][frame], -1 unmodelled
+  // [joint][frame]: rotationStep(frame - 1, frame), zero at frame 0. Kept because matching a
+  // walk compares every candidate frame's velocity with the context's, for every joint.
+  std::vector<std::vector<Eigen::Vector3d>> steps;
   // [joint][frame]: sum of w(state f, state f+1) over frames before `frame` (staying costs the
   // self-loop's weight); 0 for unmodelled joints. A walk's -log P is a difference of two.
   std::vector<std::vector<double>> walkWeight;
