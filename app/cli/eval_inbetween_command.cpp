@@ -54,7 +54,8 @@ std::vector<Clip> loadAt(const std::vector<std::string>& files, const EvalArgs& 
   std::vector<Clip> clips;
   for (const std::string& path : files) {
     Clip clip = loadBvh(path, {.positionConvention = args.positions.convention()});
-    clips.push_back(resampleClip(clip, args.fps, args.sourceFps > 0.0 ? 1.0 / args.sourceFps : 0.0));
+    clips.push_back(
+        resampleClip(clip, args.fps, args.sourceFps > 0.0 ? 1.0 / args.sourceFps : 0.0));
   }
   return clips;
 }
@@ -67,8 +68,8 @@ void run(EvalArgs& args) {
   const GrammarModel& model = trained.model;
   for (const Clip& clip : test) {
     if (const auto difference = firstDifference(clip.skeleton, model.skeleton())) {
-      throw std::runtime_error(
-          fmt::format("{}: the skeleton differs from the training clips': {}", clip.sourcePath, *difference));
+      throw std::runtime_error(fmt::format("{}: the skeleton differs from the training clips': {}",
+                                           clip.sourcePath, *difference));
     }
   }
 
@@ -98,11 +99,13 @@ void run(EvalArgs& args) {
   exemplarOptions.plantTolerance = args.plantTolerance;
   ExemplarFillResult madeOf;  // summed over every chaoreo fill: what the fills were made of
   const auto exemplarFill = [&](Motion& motion, const Gap& gap) {
-    const ExemplarFillResult made = fillGapFromExemplars(model, library, motion, gap, exemplarOptions);
+    const ExemplarFillResult made =
+        fillGapFromExemplars(model, library, motion, gap, exemplarOptions);
     madeOf.exemplarJoints += made.exemplarJoints;
     madeOf.inheritedJoints += made.inheritedJoints;
     madeOf.interpolatedJoints += made.interpolatedJoints;
     madeOf.unmatchedJoints += made.unmatchedJoints;
+    madeOf.widenedJoints += made.widenedJoints;
     madeOf.sameWalkAsParent += made.sameWalkAsParent;
     madeOf.observedSteps += made.observedSteps;
     madeOf.bridgeSteps += made.bridgeSteps;
@@ -110,8 +113,18 @@ void run(EvalArgs& args) {
   };
   const SeamOptions seams = args.fill.exemplar.seams;
   const std::map<std::string, InbetweenMethod> available{
-      {"zero-velocity", {"zero-velocity", [](Motion& m, const Gap& g) { fillZeroVelocity(m, g); return true; }}},
-      {"interpolation", {"interpolation", [](Motion& m, const Gap& g) { fillInterpolation(m, g); return true; }}},
+      {"zero-velocity",
+       {"zero-velocity",
+        [](Motion& m, const Gap& g) {
+          fillZeroVelocity(m, g);
+          return true;
+        }}},
+      {"interpolation",
+       {"interpolation",
+        [](Motion& m, const Gap& g) {
+          fillInterpolation(m, g);
+          return true;
+        }}},
       {"interpolation+seams",
        {"interpolation+seams",
         [seams](Motion& m, const Gap& g) {
@@ -125,8 +138,8 @@ void run(EvalArgs& args) {
   evaluation.settings.lengths = args.lengths;
   for (const std::string& name : args.methods) evaluation.methods.push_back(available.at(name));
   if (args.writeWindow >= 0) {
-    evaluation.observe = [&](int window, int length, const std::string& method, const Motion& filled,
-                             const Motion& truth) {
+    evaluation.observe = [&](int window, int length, const std::string& method,
+                             const Motion& filled, const Motion& truth) {
       if (window != args.writeWindow) return;
       Clip clip;
       clip.name = method;
@@ -174,6 +187,7 @@ void run(EvalArgs& args) {
                                   {"inherited_joints", madeOf.inheritedJoints},
                                   {"interpolated_joints", madeOf.interpolatedJoints},
                                   {"unmatched_joints", madeOf.unmatchedJoints},
+                                  {"widened_joints", madeOf.widenedJoints},
                                   {"same_walk_as_parent", madeOf.sameWalkAsParent},
                                   {"observed_steps", madeOf.observedSteps},
                                   {"bridge_steps", madeOf.bridgeSteps}}},

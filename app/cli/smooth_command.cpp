@@ -244,7 +244,8 @@ void run(SmoothArgs& args) {
       entry.update({{"exemplar_joints", r.exemplar->exemplarJoints},
                     {"inherited_joints", r.exemplar->inheritedJoints},
                     {"interpolated_joints", r.exemplar->interpolatedJoints},
-                    {"unmatched_joints", r.exemplar->unmatchedJoints}});
+                    {"unmatched_joints", r.exemplar->unmatchedJoints},
+                    {"widened_joints", r.exemplar->widenedJoints}});
     }
     shiftFrames += f.frameCount() - (f.end - f.begin);
     perTransition.push_back(std::move(entry));

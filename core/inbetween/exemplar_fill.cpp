@@ -37,12 +37,6 @@ Vec stepOf(const Quat& a, const Quat& b) {
   return rotationStep(a, b);
 }
 
-// Heading about +y of a root rotation: where its +z axis points on the floor.
-double headingOf(const Quat& q) {
-  const Vec forward = q * Vec::UnitZ();
-  return std::atan2(forward.x(), forward.z());
-}
-
 Quat sampleAt(const std::vector<Quat>& r, double x) {
   const int last = static_cast<int>(r.size()) - 1;
   const int i = std::clamp(static_cast<int>(std::floor(x)), 0, std::max(0, last - 1));
@@ -129,7 +123,9 @@ struct WalkMatcher {
   }
 
   // The warp-independent part of a candidate's cost (a lower bound of what consider adds).
-  // Every term is >= 0, so once the sum reaches `budget` the rest of the body is not added.
+  // Every term is >= 0, so a candidate whose cost reaches `budget` is costed no further: first
+  // by a bound without acos (angle^2 >= 8 (1 - cos(angle / 2)), as x >= sin x), which rules
+  // out most candidates, then exactly for the rest (the same sums, in the same order).
   double startCost(int joint, const ExemplarFrame& c,
                    double budget = std::numeric_limits<double>::infinity()) const {
     const ExemplarTake& take = library.takes()[c.take];
@@ -138,31 +134,48 @@ struct WalkMatcher {
     const JointContext& jc = context[joint];
     Quat align = Quat::Identity();
     if (joint == kRoot) {
-      align = Quat(Eigen::AngleAxisd(headingOf(jc.before) - headingOf(r[c.frame]), Vec::UnitY()));
+      align = Quat(Eigen::AngleAxisd(headingOf(jc.before) - take.heading[c.frame], Vec::UnitY()));
     }
-    const double a0 = angleBetween(align * r[c.frame], jc.before);
-    double cost = options.endWeight * a0 * a0;
-    if (jc.hasVelocity) {
-      cost +=
-          options.velocityWeight * (align * take.steps[joint][c.frame] - jc.velocity).squaredNorm();
-    }
+    const Quat start = align * r[c.frame];
+    const double velocityCost =
+        jc.hasVelocity ? options.velocityWeight *
+                             (align * take.steps[joint][c.frame] - jc.velocity).squaredNorm()
+                       : 0.0;
+    double travelCost = -1.0;  // none
     if (joint == kRoot && root.known && root.hasStep && options.travelWeight > 0.0) {
       const auto& p = take.root;
       const Vec step = align * (p[c.frame] - p[c.frame - 1]) / root.unit;
-      cost += options.travelWeight * span * span * (step - root.step).squaredNorm();
+      travelCost = options.travelWeight * span * span * (step - root.step).squaredNorm();
     }
-    if (joint == kRoot && options.bodyWeight > 0.0) {
-      for (int j = 1; j < static_cast<int>(context.size()) && cost < budget; ++j) {
+    const bool body = joint == kRoot && options.bodyWeight > 0.0;
+    const auto bodyVelocityCost = [&](int j) {
+      return context[j].hasVelocity
+                 ? options.velocityWeight *
+                       (take.steps[j][c.frame] - context[j].velocity).squaredNorm()
+                 : 0.0;
+    };
+    if (std::isfinite(budget)) {
+      const double d = std::min(1.0, std::abs(start.dot(jc.before)));
+      double lower = options.endWeight * 8.0 * (1.0 - d) + velocityCost + std::max(0.0, travelCost);
+      if (lower >= budget) return lower;
+      for (int j = 1; body && j < static_cast<int>(context.size()); ++j) {
         if (!context[j].moving) continue;
-        const auto& rj = take.rotations[j];
-        const double aj = angleBetween(rj[c.frame], context[j].before);
-        double cj = options.endWeight * aj * aj;
-        if (context[j].hasVelocity) {
-          cj +=
-              options.velocityWeight * (take.steps[j][c.frame] - context[j].velocity).squaredNorm();
-        }
-        cost += options.bodyWeight * cj;
+        const double dj =
+            std::min(1.0, std::abs(take.rotations[j][c.frame].dot(context[j].before)));
+        lower += options.bodyWeight * (options.endWeight * 8.0 * (1.0 - dj) + bodyVelocityCost(j));
+        if (lower >= budget) return lower;
       }
+    }
+    const double a0 = angleBetween(start, jc.before);
+    double cost = options.endWeight * a0 * a0;
+    cost += velocityCost;
+    if (travelCost >= 0.0) cost += travelCost;
+    for (int j = 1; body && j < static_cast<int>(context.size()) && cost < budget; ++j) {
+      if (!context[j].moving) continue;
+      const double aj = angleBetween(take.rotations[j][c.frame], context[j].before);
+      double cj = options.endWeight * aj * aj;
+      cj += bodyVelocityCost(j);
+      cost += options.bodyWeight * cj;
     }
     return cost;
   }
@@ -205,7 +218,7 @@ struct WalkMatcher {
       if (c.frame < 1 || c.frame + length > take.frames - 1) continue;
       Quat align = Quat::Identity();
       if (joint == kRoot) {
-        align = Quat(Eigen::AngleAxisd(headingOf(before) - headingOf(r[c.frame]), Vec::UnitY()));
+        align = Quat(Eigen::AngleAxisd(headingOf(before) - take.heading[c.frame], Vec::UnitY()));
       }
       const double startAngle = angleBetween(align * r[c.frame], before);
       double cost = options.endWeight * startAngle * startAngle;
@@ -278,9 +291,9 @@ struct WalkMatcher {
 // (observed or bridge) away; every frame for the root (its states hold the heading in the room,
 // which the walk is turned to) and for a joint the grammar does not model.
 std::vector<ExemplarFrame> startFrames(const GrammarModel& model, const ExemplarLibrary& library,
-                                       int joint, const Quat& before) {
+                                       int joint, const Quat& before, bool anyFrame = false) {
   std::vector<ExemplarFrame> frames;
-  if (joint == kRoot || !model.isModelled(joint)) {
+  if (anyFrame || joint == kRoot || !model.isModelled(joint)) {
     for (int t = 0; t < static_cast<int>(library.takes().size()); ++t) {
       for (int f = 0; f < library.takes()[t].frames; ++f) frames.push_back({t, f});
     }
@@ -370,6 +383,16 @@ ExemplarFillResult fillGapFromExemplars(const GrammarModel& model, const Exempla
         one.warps = {warp};
         const WalkMatcher single{model, context, root, library, one, chosen, span, rate};
         single.consider(j, {p.take, p.frame}, walk, options.parentWalkFactor);
+      }
+      // No walk from the joint's state or one grammar edge away fits the gap (every such frame
+      // lies too near the end of its take): any corpus frame may start the walk then, chosen
+      // by the same cost, rather than SLERP. The result counts these joints.
+      if (!walk.valid() && j != kRoot && model.isModelled(j)) {
+        for (const ExemplarFrame& c :
+             matcher.shortlist(j, startFrames(model, library, j, before, true))) {
+          matcher.consider(j, c, walk);
+        }
+        if (walk.valid()) ++result.widenedJoints;
       }
     }
     // A joint the grammar leaves out (fingers, helper joints) that still moves follows the

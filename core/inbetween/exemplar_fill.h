@@ -61,6 +61,9 @@ struct ExemplarFillResult {
   int inheritedJoints = 0;     // unmodelled joints that follow their nearest ancestor's walk
   int interpolatedJoints = 0;  // joints SLERPed (unmodelled, static, or no walk fits the gap)
   int unmatchedJoints = 0;     // moving joints (root included) for which no walk fits the gap
+  // Exemplar joints whose walk starts outside their state's grammar neighbourhood: no walk from
+  // there fitted the gap, so any corpus frame could start it.
+  int widenedJoints = 0;
   int sameWalkAsParent =
       0;  // exemplar joints whose walk is their parent's (same take, frame, warp)
   long long observedSteps = 0;  // state changes along the chosen walks (all observed transitions)

@@ -5,6 +5,11 @@
 
 namespace chaoreo {
 
+double headingOf(const Eigen::Quaterniond& rootRotation) {
+  const Eigen::Vector3d forward = rootRotation * Eigen::Vector3d::UnitZ();
+  return std::atan2(forward.x(), forward.z());
+}
+
 Eigen::Vector3d rotationStep(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
   const Eigen::Quaterniond q = b * a.conjugate();
   const Eigen::Quaterniond u = q.w() < 0.0 ? Eigen::Quaterniond(-q.coeffs()) : q;
@@ -68,6 +73,10 @@ ExemplarLibrary::ExemplarLibrary(const GrammarModel& model, std::span<const Clip
           weight[f] = weight[f - 1] + (w == kNoEdge ? 0.0 : w);
         }
       }
+    }
+    take.heading.resize(static_cast<std::size_t>(take.frames), 0.0);
+    if (joints > 0) {
+      for (int f = 0; f < take.frames; ++f) take.heading[f] = headingOf(take.rotations[0][f]);
     }
     take.root.resize(static_cast<std::size_t>(take.frames), Eigen::Vector3d::Zero());
     if (motion.hasTranslation(0)) {

@@ -13,6 +13,9 @@
 
 namespace chaoreo {
 
+// The heading about +y of a root rotation: the angle of its +z axis on the floor.
+double headingOf(const Eigen::Quaterniond& rootRotation);
+
 // Rotation per frame from a to b in the parent's frame (b = step * a), as a rotation vector.
 Eigen::Vector3d rotationStep(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
 
@@ -25,7 +28,8 @@ struct ExemplarTake {
   int frames = 0;
   std::vector<std::vector<Eigen::Quaterniond>> rotations;  // [joint][frame], sign-continuous
   std::vector<Eigen::Vector3d> root;                       // root translation per frame
-  std::vector<std::vector<int>> states;                    // [joint][frame], -1 unmodelled
+  std::vector<double> heading;  // per frame: where the root's +z points on the floor (about +y)
+  std::vector<std::vector<int>> states;  // [joint][frame], -1 unmodelled
   // [joint][frame]: rotationStep(frame - 1, frame), zero at frame 0. Kept because matching a
   // walk compares every candidate frame's velocity with the context's, for every joint.
   std::vector<std::vector<Eigen::Vector3d>> steps;
