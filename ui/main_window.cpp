@@ -147,13 +147,13 @@ void MainWindow::connectActions() {
   });
   connect(a.setInPoint, &QAction::triggered, this, [this] {
     const FrameRange range = document_.playRange();
-    const int frame = timeline_->ruler()->snappedFrame(document_.currentFrame());
+    const int frame = docks_.timeline->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(
         new ChangePlayRangeCommand(&document_, {frame, std::max(frame, range.out)}));
   });
   connect(a.setOutPoint, &QAction::triggered, this, [this] {
     const FrameRange range = document_.playRange();
-    const int frame = timeline_->ruler()->snappedFrame(document_.currentFrame());
+    const int frame = docks_.timeline->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(
         new ChangePlayRangeCommand(&document_, {std::min(frame, range.in), frame}));
   });
