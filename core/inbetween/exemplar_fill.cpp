@@ -213,14 +213,16 @@ struct WalkMatcher {
     const Quat& before = context[joint].before;
     const Quat& after = context[joint].after;
     const Vec* velocity = context[joint].hasVelocity ? &context[joint].velocity : nullptr;
+    if (c.frame < 1) return;
+    // What does not depend on the warp, once per candidate.
+    Quat align = Quat::Identity();
+    if (joint == kRoot) {
+      align = Quat(Eigen::AngleAxisd(headingOf(before) - take.heading[c.frame], Vec::UnitY()));
+    }
+    const double startAngle = angleBetween(align * r[c.frame], before);
     for (double warp : options.warps) {
       const double length = span * warp * rate;
-      if (c.frame < 1 || c.frame + length > take.frames - 1) continue;
-      Quat align = Quat::Identity();
-      if (joint == kRoot) {
-        align = Quat(Eigen::AngleAxisd(headingOf(before) - take.heading[c.frame], Vec::UnitY()));
-      }
-      const double startAngle = angleBetween(align * r[c.frame], before);
+      if (c.frame + length > take.frames - 1) continue;
       double cost = options.endWeight * startAngle * startAngle;
       if (factor * cost >= best.cost) continue;
       const Quat s0 = align * r[c.frame];
