@@ -258,6 +258,7 @@ bool WorkflowController::startSmoothing() {
   struct Outcome {
     std::vector<ProjectFill> fills;
     QStringList failures;
+    int covered = 0;  // transitions inside another fill's window: smoothed by it
   };
   auto outcome = std::make_shared<Outcome>();
   std::shared_ptr<const GrammarModel> model = document_->sharedModel();
@@ -289,6 +290,8 @@ bool WorkflowController::startSmoothing() {
              smoothTransitions(*model, *played, transitions, options, {}, progress, accepted)) {
           if (s.result) {
             outcome->fills.push_back(std::move(s.result->fill));
+          } else if (s.coveredBy >= 0) {
+            ++outcome->covered;  // not a failure: that fill replaced its frames
           } else {
             outcome->failures
                 << tr("frame %1: %2").arg(s.transitionIndex).arg(QString::fromStdString(s.problem));
@@ -308,6 +311,9 @@ bool WorkflowController::startSmoothing() {
             const int found = static_cast<int>(outcome->fills.size());
             document_->setPreviews(std::move(outcome->fills));
             QString message = tr("%n fill(s) to preview: Accept or Reject", nullptr, found);
+            if (outcome->covered > 0) {
+              message += tr(" (%n more transition(s) inside them)", nullptr, outcome->covered);
+            }
             if (!failures.isEmpty()) {
               message += tr("; not smoothed: %1").arg(failures.join("; "));
             }

@@ -271,6 +271,17 @@ class EditorWorkflowTest : public QObject {
     stack->redo();
     QCOMPARE(session->variationCount(), 1);
     QCOMPARE(window.document()->activeClipIndex(), window.document()->shownVariationClip());
+    // Smoothing every jarring transition at once: those inside an earlier fill's window are
+    // smoothed by that fill, not listed as failures (they were "overlaps the fill before it").
+    session->selectJarring();
+    const std::size_t selected = session->selectedTransitions().size();
+    QVERIFY(window.workflow()->startSmoothing());
+    window.workflow()->waitForTask();
+    for (const QString& failure : session->smoothingFailures())
+      QVERIFY2(!failure.contains("inside the fill"), qPrintable(failure));
+    QVERIFY(!session->previews().empty());
+    QVERIFY(session->previews().size() < selected);  // the rest lie inside the fills
+    window.workflow()->actions().rejectFills->trigger();
     // Reject throws previews away without an edit.
     session->selectJarring();
     std::vector<int> one = {
