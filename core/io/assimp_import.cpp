@@ -14,6 +14,7 @@
 #include "core/io/bvh_document.h"
 #include "core/io/file_error.h"
 #include "core/io/finite_check.h"
+#include "core/io/gltf_precheck.h"
 #include "core/io/text_file.h"
 
 namespace chaoreo {
@@ -204,6 +205,8 @@ Clip loadWithAssimp(const std::filesystem::path& path, const AssimpImportOptions
     throw FileError(
         name, 0, fmt::format("file is {} bytes, over the limit of {}", bytes, kMaxInputFileBytes));
   }
+  // What Assimp would crash on is refused first (gltf_precheck.h).
+  precheckGltfForAssimp(path, readWholeFile(path));
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);

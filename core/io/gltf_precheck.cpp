@@ -1,0 +1,59 @@
+#include "core/io/gltf_precheck.h"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/io/file_error.h"
+
+namespace chaoreo {
+
+namespace {
+
+std::uint32_t readU32(std::string_view bytes, std::size_t at) {
+  std::uint32_t v = 0;
+  std::memcpy(&v, bytes.data() + at, sizeof v);  // glTF binary is little-endian, as we are
+  return v;
+}
+
+// The JSON text of a .glb (its first chunk), or empty when the header is not one.
+std::string_view glbJson(std::string_view bytes) {
+  if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF") return {};
+  const std::uint32_t length = readU32(bytes, 12);
+  if (bytes.substr(16, 4) != "JSON" || length > bytes.size() - 20) return {};
+  return bytes.substr(20, length);
+}
+
+}  // namespace
+
+void precheckGltfForAssimp(const std::filesystem::path& path, std::string_view bytes) {
+  std::string extension = path.extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string_view json;
+  if (extension == ".glb" || bytes.substr(0, 4) == "glTF") {
+    json = glbJson(bytes);
+  } else if (extension == ".gltf") {
+    json = bytes;
+  }
+  if (json.empty()) return;
+  const nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
+  if (!document.is_object()) return;  // Assimp reports JSON it cannot parse
+  const auto skins = document.find("skins");
+  if (skins == document.end() || !skins->is_array()) return;
+  for (std::size_t i = 0; i < skins->size(); ++i) {
+    const nlohmann::json& skin = (*skins)[i];
+    if (!skin.is_object() || !skin.contains("inverseBindMatrices")) {
+      throw FileError(path.string(), 0,
+                      fmt::format("skin {} has no inverseBindMatrices; the glTF importer "
+                                  "(Assimp 5.2) cannot read such a file (re-export it with "
+                                  "inverse bind matrices)",
+                                  i));
+    }
+  }
+}
+
+}  // namespace chaoreo

@@ -1,0 +1,15 @@
+#pragma once
+// Checks a .gltf or .glb for what Assimp 5.2 (the importer we link) crashes on, before Assimp
+// reads it: found by fuzz_gltf_import (docs/fuzzing.md). Assimp dereferences a null pointer
+// for a skin without `inverseBindMatrices` (optional in glTF 2.0, identity matrices).
+
+#include <filesystem>
+#include <string_view>
+
+namespace chaoreo {
+
+// Throws FileError naming the file and the problem; files that are not glTF (by extension) and
+// glTF whose JSON cannot be found or parsed are left to Assimp, which reports them itself.
+void precheckGltfForAssimp(const std::filesystem::path& path, std::string_view bytes);
+
+}  // namespace chaoreo
