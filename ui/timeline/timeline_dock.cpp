@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "core/audio/steady_beats.h"
+#include "ui/app/dock_body.h"
 #include "ui/timeline/steady_tempo_edit.h"
 
 namespace chaoreo {
@@ -33,11 +34,9 @@ QToolButton* buttonFor(QAction* action, QWidget* parent) {
 TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
                            const EditorActions& actions, QWidget* parent)
     : QDockWidget(tr("Timeline"), parent), document_(document), playback_(playback) {
-  setObjectName("TimelineDock");
-  auto* body = new QWidget(this);
+  QVBoxLayout* column = makeDockBody(this, "TimelineDock", QMargins(6, 4, 6, 6));
+  QWidget* body = column->parentWidget();
   body_ = body;
-  auto* column = new QVBoxLayout(body);
-  column->setContentsMargins(6, 4, 6, 6);
   column->setSpacing(4);
 
   auto* bar = new QHBoxLayout;
@@ -97,7 +96,6 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   ruler_ = new TimelineRuler(document_, body);
   ruler_->setFixedHeight(ruler_->minimumSizeHint().height());
   column->addWidget(ruler_);
-  setWidget(body);
 
   connect(frame_, &QSpinBox::valueChanged, document_, &Document::setCurrentFrame);
   connect(document_, &Document::currentFrameChanged, this, &TimelineDock::showFrame);

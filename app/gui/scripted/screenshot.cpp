@@ -3,9 +3,9 @@
 #include <QPixmap>
 #include <QTextStream>
 
+#include "app/gui/scripted/scripted_run.h"
+#include "app/gui/scripted/window_script.h"
 #include "core/motion/skeleton.h"
-#include "ui/app/scripted_run.h"
-#include "ui/app/window_script.h"
 #include "ui/graph/transition_graph_dock.h"
 #include "ui/viewer/viewer_widget.h"
 #include "ui/vocabulary/vocabulary_dock.h"
