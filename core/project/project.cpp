@@ -82,10 +82,35 @@ std::optional<std::string> validateSoundTrack(const ProjectSoundTrack& t) {
   return std::nullopt;
 }
 
+// Markers and the play range must lie on the clip's frames: a marker past the end would be
+// drawn off the timeline and a range past it would loop over frames that do not exist.
+std::optional<std::string> validateClipTimeline(const ProjectClip& clip, std::size_t index) {
+  const std::string where = fmt::format("clips[{}] (\"{}\")", index, clip.name);
+  const int frames = clip.frameCount;
+  for (std::size_t m = 0; m < clip.markers.size(); ++m) {
+    const int frame = clip.markers[m].frame;
+    if (frame < 0 || frame >= frames) {
+      return fmt::format("{}: markers[{}].frame = {} is not one of the clip's {} frames", where, m,
+                         frame, frames);
+    }
+  }
+  if (clip.playRange) {
+    const ProjectPlayRange& r = *clip.playRange;
+    if (r.in < 0 || r.in > r.out || r.out >= frames) {
+      return fmt::format("{}: playRange [{}, {}] is not inside the clip's {} frames (0 to {})",
+                         where, r.in, r.out, frames, frames - 1);
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> Project::validate() const {
   const int clipCount = static_cast<int>(clips.size());
+  for (std::size_t i = 0; i < clips.size(); ++i) {
+    if (auto problem = validateClipTimeline(clips[i], i)) return problem;
+  }
   for (int i = 0; i < static_cast<int>(variations.size()); ++i) {
     if (auto problem = validateVariation(variations[i], i, clipCount)) return problem;
   }

@@ -19,6 +19,22 @@
 
 namespace chaoreo {
 
+// A named frame of a clip's timeline ("turn", "dip").
+struct ProjectMarker {
+  int frame = 0;
+  std::string name;
+
+  bool operator==(const ProjectMarker&) const = default;
+};
+
+// Inclusive frame range [in, out] of a clip, as the editor's in/out points set it.
+struct ProjectPlayRange {
+  int in = 0;
+  int out = 0;
+
+  bool operator==(const ProjectPlayRange&) const = default;
+};
+
 // A clip the project refers to (never embedded: clips are the dancer's own capture files).
 struct ProjectClip {
   std::string name;
@@ -27,6 +43,10 @@ struct ProjectClip {
   // What the clip held when it was added: lets the editor check a relocated file is the same.
   int frameCount = 0;
   int jointCount = 0;
+  // The dancer's timeline edits of this clip (docs/project-format.md): named frames, and the
+  // inclusive [in, out] range playback loops over; none plays the whole clip.
+  std::vector<ProjectMarker> markers;  // sorted by frame
+  std::optional<ProjectPlayRange> playRange;
 };
 
 // The grammar model the project uses. `ownedByProject` means the editor trained (or edited)

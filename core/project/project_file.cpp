@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -20,6 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+// Markers on one clip (docs/limits.md), checked before any is read.
+constexpr std::size_t kMaxClipMarkers = 100'000;
 
 // A problem inside the document; becomes FileError(file, 0, what()) at the boundary.
 class FormatProblem : public std::runtime_error {
@@ -406,6 +410,35 @@ ProjectSoundTrack soundTrackFromJson(const json& o, const fs::path& baseDir) {
   return t;
 }
 
+// A clip's markers and play range: added after the first release, so a clip without them
+// (an older project) has none. A play range outside the clip is Project::validate's to name.
+void readClipTimeline(const json& o, const std::string& at, ProjectClip& clip) {
+  if (auto markers = o.find("markers"); markers != o.end() && !markers->is_null()) {
+    const json& list = arrayMemberAtMost(o, "markers", at, kMaxClipMarkers);
+    const std::string listAt = child(at, "markers");
+    for (std::size_t m = 0; m < list.size(); ++m) {
+      const std::string markerAt = element(listAt, m);
+      ProjectMarker marker;
+      marker.frame = intMember(list[m], "frame", markerAt);
+      // Checked here, before sorting, so that the error names the entry as the file has it.
+      if (marker.frame < 0 || marker.frame >= clip.frameCount) {
+        throw FormatProblem(fmt::format("{}.frame = {} is not one of the clip's {} frames",
+                                        markerAt, marker.frame, clip.frameCount));
+      }
+      marker.name = stringMember(list[m], "name", markerAt);
+      clip.markers.push_back(std::move(marker));
+    }
+    std::stable_sort(
+        clip.markers.begin(), clip.markers.end(),
+        [](const ProjectMarker& a, const ProjectMarker& b) { return a.frame < b.frame; });
+  }
+  if (auto range = o.find("playRange"); range != o.end() && !range->is_null()) {
+    const std::string rangeAt = child(at, "playRange");
+    clip.playRange =
+        ProjectPlayRange{intMember(*range, "in", rangeAt), intMember(*range, "out", rangeAt)};
+  }
+}
+
 }  // namespace
 
 json projectToJson(const Project& project, const fs::path& baseDir) {
@@ -413,11 +446,18 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
     throw std::invalid_argument("invalid project: " + *problem);
   json clips = json::array();
   for (const ProjectClip& c : project.clips) {
+    json markers = json::array();
+    for (const ProjectMarker& m : c.markers)
+      markers.push_back({{"frame", m.frame}, {"name", m.name}});
+    json playRange =
+        c.playRange ? json{{"in", c.playRange->in}, {"out", c.playRange->out}} : json();
     clips.push_back({{"name", c.name},
                      {"path", pathToJson(c.path, baseDir)},
                      {"inCorpus", c.inCorpus},
                      {"frameCount", c.frameCount},
-                     {"jointCount", c.jointCount}});
+                     {"jointCount", c.jointCount},
+                     {"markers", std::move(markers)},
+                     {"playRange", std::move(playRange)}});
   }
   json variations = json::array();
   for (const ProjectVariation& v : project.variations) variations.push_back(variationToJson(v));
@@ -481,6 +521,7 @@ Project projectFromJson(const json& document, const fs::path& baseDir,
       clip.inCorpus = boolMember(clips[i], "inCorpus", at);
       clip.frameCount = intMember(clips[i], "frameCount", at);
       clip.jointCount = intMember(clips[i], "jointCount", at);
+      readClipTimeline(clips[i], at, clip);
       project.clips.push_back(std::move(clip));
     }
     const json& model = member(document, "model", "");

@@ -1,6 +1,7 @@
 // The project's sound track through the editor's load and save (ui/document/project_session):
 // an editor save keeps it, a moved project finds it, a missing file leaves the project open
-// with its beats and says which file.
+// with its beats and says which file. The clip's markers and play range survive save and
+// reopen too.
 #include <QTemporaryDir>
 #include <QTest>
 #include <filesystem>
@@ -28,7 +29,7 @@ ProjectSoundTrack writeProject(const fs::path& folder, const fs::path& projectFi
                                             music.spec.sampleRate, 1, music.samples);
   Project project;
   project.clips.push_back(
-      {clip.name, bvh, true, clip.motion.frameCount(), clip.skeleton.jointCount()});
+      {clip.name, bvh, true, clip.motion.frameCount(), clip.skeleton.jointCount(), {}, {}});
   ProjectSoundTrack track;
   track.path = wav;
   track.offsetSeconds = 0.25;
@@ -91,6 +92,43 @@ class SoundTrackSessionTest : public QObject {
     QCOMPARE(again.soundTrack()->saved.offsetSeconds, 0.25);
     QCOMPARE(again.soundTrack()->saved.oneBeat, 2);
     QCOMPARE(again.soundTrack()->saved.beats, written.beats);
+  }
+
+  void editorSaveKeepsMarkersAndPlayRange() {
+    QTemporaryDir dir;
+    const fs::path folder = dir.path().toStdString();
+    writeProject(folder, folder / "dance.chaoreo");
+
+    Document document;
+    ProjectSession session(&document, nullptr);
+    session.setAutosaveInterval(0);
+    QStringList errors;
+    answerPrompts(session, {}, &errors);
+    QVERIFY(session.open(QString::fromStdString((folder / "dance.chaoreo").string())));
+    QVERIFY2(errors.isEmpty(), qPrintable(errors.join('\n')));
+    QVERIFY(document.markers().empty());
+    QCOMPARE(document.playRange(), (FrameRange{0, document.frameCount() - 1}));
+    QVERIFY(document.frameCount() > 200);
+    document.insertMarker({150, "dip"});
+    document.insertMarker({12, "turn"});
+    document.setPlayRange({40, 190});
+
+    const fs::path resaved = folder / "marked.chaoreo";
+    QVERIFY(session.save(QString::fromStdString(resaved.string())));
+    const Project reread = loadProject(resaved);
+    QCOMPARE(reread.clips.at(0).markers.size(), std::size_t{2});
+    QVERIFY2(reread.clips.at(0).playRange.has_value(), "the editor's save dropped the play range");
+
+    Document again;
+    ProjectSession reopen(&again, nullptr);
+    reopen.setAutosaveInterval(0);
+    answerPrompts(reopen, {}, &errors);
+    QVERIFY(reopen.open(QString::fromStdString(resaved.string())));
+    QVERIFY2(errors.isEmpty(), qPrintable(errors.join('\n')));
+    const std::vector<TimelineMarker> expected = {{12, "turn"}, {150, "dip"}};
+    QVERIFY2(again.markers() == expected, "the reopened clip lost its markers");
+    QCOMPARE(again.playRange(), (FrameRange{40, 190}));
+    QVERIFY(!again.isModified());
   }
 
   void aMovedProjectFolderFindsItsMusic() {

@@ -216,6 +216,25 @@ const std::vector<TimelineMarker>& Document::markers() const {
   return entry ? entry->markers : none;
 }
 
+void Document::restoreClipTimeline(int index, FrameRange range,
+                                   std::vector<TimelineMarker> markers) {
+  if (index < 0 || index >= clipCount()) return;
+  Entry& entry = entries_[index];
+  const LoadedClip& loaded = entry.loaded;
+  const int last = std::max((loaded.clip ? loaded.clip->motion.frameCount() : 0) - 1, 0);
+  range.in = std::clamp(range.in, 0, last);
+  range.out = std::clamp(range.out, range.in, last);
+  std::stable_sort(
+      markers.begin(), markers.end(),
+      [](const TimelineMarker& a, const TimelineMarker& b) { return a.frame < b.frame; });
+  entry.range = range;
+  entry.markers = std::move(markers);
+  if (index == active_) {
+    emit playRangeChanged(entry.range);
+    emit markersChanged();
+  }
+}
+
 int Document::insertMarker(TimelineMarker marker) {
   Entry* entry = activeEntry();
   if (!entry) return -1;

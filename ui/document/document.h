@@ -69,6 +69,14 @@ class Document : public QObject {
   int addClip(LoadedClip clip);
   bool isTraining(int index) const { return entries_.at(index).training; }
   void setTraining(int index, bool training);
+  // A clip's timeline edits whether it is shown or not (a project's save and open).
+  FrameRange clipPlayRange(int index) const { return entries_.at(index).range; }
+  const std::vector<TimelineMarker>& clipMarkers(int index) const {
+    return entries_.at(index).markers;
+  }
+  // Replaces a clip's play range (clamped into the clip, in <= out) and markers (kept sorted by
+  // frame); out-of-range indices are ignored. Not an edit: no undo command.
+  void restoreClipTimeline(int index, FrameRange range, std::vector<TimelineMarker> markers);
   // Appends a clip the editor made (the shown variation), not a capture file: never in the
   // training corpus and not saved as a project clip. Returns its index.
   int addDerivedClip(LoadedClip clip);

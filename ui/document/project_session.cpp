@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QWidget>
+#include <algorithm>
 #include <map>
 
 #include "core/audio/audio_decoder.h"
@@ -80,8 +81,19 @@ Project ProjectSession::capture() const {
     if (document_->isDerived(i)) continue;
     const Clip& clip = *document_->clip(i).clip;
     projectIndex[i] = static_cast<int>(project.clips.size());
-    project.clips.push_back({clip.name, fs::absolute(clip.sourcePath), document_->isTraining(i),
-                             clip.motion.frameCount(), clip.skeleton.jointCount()});
+    ProjectClip saved;
+    saved.name = clip.name;
+    saved.path = fs::absolute(clip.sourcePath);
+    saved.inCorpus = document_->isTraining(i);
+    saved.frameCount = clip.motion.frameCount();
+    saved.jointCount = clip.skeleton.jointCount();
+    for (const TimelineMarker& m : document_->clipMarkers(i))
+      saved.markers.push_back({m.frame, m.label.toStdString()});
+    // The whole clip is what a clip plays without in/out points: stored as none.
+    const FrameRange range = document_->clipPlayRange(i);
+    if (range != FrameRange{0, std::max(saved.frameCount - 1, 0)})
+      saved.playRange = ProjectPlayRange{range.in, range.out};
+    project.clips.push_back(std::move(saved));
   }
   project.model.path = document_->modelPath().toStdString();
   const TrainingOptions& training = document_->trainingOptions();
@@ -154,7 +166,15 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   document_->clear();
   for (std::size_t i = 0; i < clips.size(); ++i) {
     const int index = document_->addClip(std::move(clips[i]));
-    document_->setTraining(index, project.clips[i].inCorpus);
+    const ProjectClip& saved = project.clips[i];
+    document_->setTraining(index, saved.inCorpus);
+    std::vector<TimelineMarker> markers;
+    for (const ProjectMarker& m : saved.markers)
+      markers.push_back({m.frame, QString::fromStdString(m.name)});
+    const FrameRange whole{0, std::max(saved.frameCount - 1, 0)};
+    const FrameRange range =
+        saved.playRange ? FrameRange{saved.playRange->in, saved.playRange->out} : whole;
+    document_->restoreClipTimeline(index, range, std::move(markers));
   }
   if (project.soundTrack) document_->setSoundTrack(SoundTrack{*project.soundTrack, nullptr});
   document_->setModel(model);
