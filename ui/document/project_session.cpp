@@ -87,12 +87,13 @@ Project ProjectSession::capture() const {
     saved.inCorpus = document_->isTraining(i);
     saved.frameCount = clip.motion.frameCount();
     saved.jointCount = clip.skeleton.jointCount();
+    // Clamped so that a marker somehow left past a shortened clip cannot refuse the whole save.
+    const int last = std::max(saved.frameCount - 1, 0);
     for (const TimelineMarker& m : document_->clipMarkers(i))
-      saved.markers.push_back({m.frame, m.label.toStdString()});
+      saved.markers.push_back({std::clamp(m.frame, 0, last), m.label.toStdString()});
     // The whole clip is what a clip plays without in/out points: stored as none.
     const FrameRange range = document_->clipPlayRange(i);
-    if (range != FrameRange{0, std::max(saved.frameCount - 1, 0)})
-      saved.playRange = ProjectPlayRange{range.in, range.out};
+    if (range != FrameRange{0, last}) saved.playRange = ProjectPlayRange{range.in, range.out};
     project.clips.push_back(std::move(saved));
   }
   project.model.path = document_->modelPath().toStdString();
