@@ -20,12 +20,31 @@ std::uint32_t readU32(std::string_view bytes, std::size_t at) {
   return v;
 }
 
-// The JSON text of a .glb (its first chunk), or empty when the header is not one.
-std::string_view glbJson(std::string_view bytes) {
-  if (bytes.size() < 20 || bytes.substr(0, 4) != "glTF") return {};
-  const std::uint32_t length = readU32(bytes, 12);
-  if (bytes.substr(16, 4) != "JSON" || length > bytes.size() - 20) return {};
-  return bytes.substr(20, length);
+// The JSON text of a .glb (its first chunk), or empty when the header is not one. Throws
+// FileError for a header or chunk whose declared length runs past the end of the file:
+// Assimp allocates what the chunk header says before reading (a 1.9 kB file declaring a
+// 1.1 GB JSON chunk took 1.1 GB, and over 10 s under ASan; found by fuzz_gltf_import).
+std::string_view glbJson(const std::filesystem::path& path, std::string_view bytes) {
+  if (bytes.size() < 12 || bytes.substr(0, 4) != "glTF") return {};
+  const std::uint64_t total = readU32(bytes, 8);
+  if (total > bytes.size()) {
+    throw FileError(
+        path.string(), 0,
+        fmt::format("binary glTF header says {} bytes, but the file has {}", total, bytes.size()));
+  }
+  std::size_t at = 12;
+  std::string_view json;
+  while (at + 8 <= bytes.size()) {
+    const std::uint64_t length = readU32(bytes, at);
+    if (length > bytes.size() - at - 8) {
+      throw FileError(path.string(), 0,
+                      fmt::format("binary glTF chunk at byte {} says {} bytes, but only {} follow",
+                                  at, length, bytes.size() - at - 8));
+    }
+    if (at == 12 && bytes.substr(at + 4, 4) == "JSON") json = bytes.substr(at + 8, length);
+    at += 8 + length;
+  }
+  return json;
 }
 
 }  // namespace
@@ -35,7 +54,7 @@ void precheckGltfForAssimp(const std::filesystem::path& path, std::string_view b
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::string_view json;
   if (extension == ".glb" || bytes.substr(0, 4) == "glTF") {
-    json = glbJson(bytes);
+    json = glbJson(path, bytes);
   } else if (extension == ".gltf") {
     json = bytes;
   }

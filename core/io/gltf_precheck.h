@@ -1,7 +1,8 @@
 #pragma once
 // Checks a .gltf or .glb for what Assimp 5.2 (the importer we link) crashes on, before Assimp
 // reads it: found by fuzz_gltf_import (docs/fuzzing.md). Assimp dereferences a null pointer
-// for a skin without `inverseBindMatrices` (optional in glTF 2.0, identity matrices).
+// for a skin without `inverseBindMatrices` (optional in glTF 2.0, identity matrices), and
+// allocates whatever a .glb's chunk header declares (up to 4 GB for a file of a few bytes).
 
 #include <filesystem>
 #include <string_view>
