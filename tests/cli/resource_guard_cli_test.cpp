@@ -42,6 +42,10 @@ struct GuardCase {
   // empty: the command must finish (exit 0); kEither: finish, or refuse naming docs/limits.md
   // (whether the estimate refuses depends on the clip).
   std::string limitNamed;
+  // Left out under the sanitizers: a case that does real work at its limit (seconds of CPU in
+  // the optimised build) and so tests the limit, not memory safety. The sanitizer preset is
+  // unoptimised: `export dance --fps 10000` took 2.4 s of CPU optimised and over 56 s there.
+  bool heavy = false;
 };
 
 constexpr long long kGiB = 1LL << 30;
@@ -61,10 +65,11 @@ class ResourceGuard : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // Runs `cases` at most `parallel` at a time and checks each.
-  void check(const std::vector<GuardCase>& cases, int parallel) {
-    // Under the sanitizers everything runs 2-3 times slower and RLIMIT_AS cannot be used;
-    // the resident-memory check still applies.
+  void check(std::vector<GuardCase> cases, int parallel) {
+    // Under the sanitizers everything runs 2-3 times slower (unoptimised, up to 25 times)
+    // and RLIMIT_AS cannot be used; the resident-memory check still applies.
     const bool sanitized = testing::builtWithSanitizers();
+    if (sanitized) std::erase_if(cases, [](const GuardCase& c) { return c.heavy; });
     const double cpuLimit = sanitized ? 30.0 : 10.0;
     const testing::GuardedLimits limits{.seconds = 120.0,
                                         .addressSpaceBytes = sanitized ? 0 : 2 * kGiB};
@@ -191,7 +196,8 @@ TEST_F(ResourceGuard, ExportAtItsLargestRateFinishesOrRefusesQuickly) {
           // --fps up to 10000 multiplies the frames.
           {"export dance --fps 10000",
            {"export", dance_, "-o", out("e.glb"), "--fps", "10000"},
-           kEither},
+           kEither,
+           /*heavy=*/true},
           {"export simple --fps 10000",
            {"export", simple_, "-o", out("e.gltf"), "--fps", "10000"},
            ""},
