@@ -40,7 +40,9 @@ struct VaryArgs {
   std::string system = "rossler";
   std::string params;  // "a,b,c" or a preset name; empty: the system's default preset
   std::string initialCondition = "1,1,1";
-  std::string perturbation = "0.05,0,0";
+  std::string perturbation = fmt::format("{},{},{}", VariationSettings{}.perturbation.x(),
+                                         VariationSettings{}.perturbation.y(),
+                                         VariationSettings{}.perturbation.z());
   std::string mapping = "nearest3d";
   std::string projection = "xy";
   std::string placement = "travel";

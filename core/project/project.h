@@ -64,12 +64,14 @@ struct TrainingParameters {
   std::vector<std::string> maskedJoints;
 };
 
-// A variation's settings as plain values (names as in chaoreo-cli vary).
+// A variation's settings as plain values (names as in chaoreo-cli vary). The defaults are
+// VariationSettings' own (core/chaos/variation.h), so the editor, the project file and the CLI
+// start from one set; tests/core/project/variation_generation_test.cpp holds them equal.
 struct VariationParameters {
   std::string system = "rossler";  // "rossler" | "lorenz"
   std::array<double, 3> systemParameters = {0.398, 2.0, 4.0};
   Eigen::Vector3d initialCondition = Eigen::Vector3d(1.0, 1.0, 1.0);
-  Eigen::Vector3d perturbation = Eigen::Vector3d(0.01, 0.0, 0.0);
+  Eigen::Vector3d perturbation = Eigen::Vector3d(0.05, 0.0, 0.0);  // enough to reshuffle a dance
   double step = 0.01;
   int transientSteps = 5000;
   int stride = 10;

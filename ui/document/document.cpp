@@ -27,8 +27,6 @@ std::vector<DocumentVariation> replayVariations(const std::vector<ProjectVariati
 
 Document::Document(QObject* parent) : QObject(parent) {
   trainingOptions_.threads = 0;  // all cores
-  // As chaoreo-cli vary (docs/chaos.md): enough to reshuffle a dance visibly.
-  parameters_.perturbation = Eigen::Vector3d(0.05, 0.0, 0.0);
   connect(&undoStack_, &QUndoStack::cleanChanged, this,
           [this](bool clean) { emit modifiedChanged(!clean); });
 }

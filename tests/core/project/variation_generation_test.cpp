@@ -35,6 +35,12 @@ TEST(VariationGenerationTest, ParametersConvertBothWays) {
   EXPECT_EQ(toVariationSettings(VariationParameters{}).placement, Placement::Travel);
 }
 
+// Issue 14: one set of defaults. The project's plain values once started at a perturbation of
+// 0.01 while the job and the CLI used 0.05, so a new project varied less than `chaoreo-cli vary`.
+TEST(VariationGenerationTest, DefaultsAreTheJobsDefaults) {
+  EXPECT_EQ(VariationParameters{}, toVariationParameters(VariationSettings{}));
+}
+
 TEST(VariationGenerationTest, BadNamesAreRefused) {
   VariationParameters p;
   p.system = "henon";
