@@ -320,6 +320,9 @@ void Document::setActiveVariation(int index) {
 void Document::restoreVariations(std::vector<DocumentVariation> variations, int active,
                                  std::vector<int> selection) {
   variations_ = std::move(variations);
+  // The old index means nothing in the new list: views rebuilding on variationsChanged read
+  // the active variation (opening a project over one with a variation threw out_of_range).
+  activeVariation_ = -1;
   emit variationsChanged();
   activeVariation_ = -2;
   setActiveVariation(std::clamp(active, -1, variationCount() - 1));
