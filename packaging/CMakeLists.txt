@@ -7,6 +7,11 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/io.github.chaoreo.Chaoreo.metainfo.xml
 install(FILES chaoreo.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES chaoreo-mime.xml RENAME chaoreo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
 install(FILES chaoreo-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The demo's dance take and its attribution; ui/app/demo_files.cpp finds them beside the
+# executable (bin/../share/chaoreo/demo).
+install(FILES ${PROJECT_SOURCE_DIR}/resources/demo/salsa-61_10-follow.bvh
+              ${PROJECT_SOURCE_DIR}/resources/demo/SOURCE.md
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/chaoreo/demo)
 
 set(CPACK_PACKAGE_NAME chaoreo)
 set(CPACK_PACKAGE_VENDOR "Chaoreo developers")
@@ -18,7 +23,8 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, libsndfile1, libaubio5, ...)
 # from the binaries.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# The OpenGL driver and the demo's BVH captures are not linked libraries. FFmpeg's libraries
+# The OpenGL driver and the demo's extra BVH captures (assimp-testmodels) are not linked
+# libraries. FFmpeg's libraries
 # are linked (shlibdeps finds them too) but named as well: Export Video and render-video need
 # libavcodec59's libx264 encoder at run time, which Debian's build of it brings. The editor
 # plays its sound track with Qt Multimedia, whose FFmpeg backend is a plugin loaded at run time

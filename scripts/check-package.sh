@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the .deb with CPack from a release build, installs it with apt (which pulls its
-# dependencies), and starts the installed editor in smoke-test mode under Xvfb.
+# dependencies), and starts the installed editor in smoke-test mode under Xvfb, on its own and
+# on the installed demo.
 # Needs root (or sudo). Usage: scripts/check-package.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +20,13 @@ test -f /usr/share/metainfo/io.github.chaoreo.Chaoreo.metainfo.xml
 test -f /usr/share/icons/hicolor/scalable/apps/chaoreo.svg
 test -f /usr/share/man/man1/chaoreo-cli.1
 test -f /usr/share/mime/packages/chaoreo.xml
+test -f /usr/share/chaoreo/demo/salsa-61_10-follow.bvh
+test -f /usr/share/chaoreo/demo/SOURCE.md
 /usr/bin/chaoreo-cli --version
 QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" \
   /usr/bin/chaoreo --smoke-test
+# The demo from the installed files (not the source tree's): its dance opens, trains, varies.
+QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" \
+  /usr/bin/chaoreo --smoke-test --demo | tee "$build/check-package-demo.txt"
+grep -q "^demo: /usr/share/chaoreo/demo/salsa-61_10-follow.bvh$" "$build/check-package-demo.txt"
 echo "check-package: installed package starts"

@@ -13,3 +13,14 @@ file(GLOB chaoreo_icon_files CONFIGURE_DEPENDS ${icon_dir}/*.svg)
 qt_add_resources(chaoreo_ui "chaoreo_icons" PREFIX "/icons" BASE ${icon_dir}
                  FILES ${chaoreo_icon_files})
 chaoreo_precompile(chaoreo_ui ${chaoreo_pch_core} <QtWidgets> <QUndoCommand>)
+
+# The demo's dance take (resources/demo): found beside the installed executable
+# (packaging/CMakeLists.txt installs it), else in the source tree. Only demo_files.cpp needs
+# the paths, so only it gets them (the other sources keep their flags and their cache).
+include(GNUInstallDirs)
+file(RELATIVE_PATH demo_dir_from_bin ${CMAKE_INSTALL_PREFIX}/bin  # app/CMakeLists.txt
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/chaoreo/demo)
+set_source_files_properties(app/demo_files.cpp PROPERTIES
+  COMPILE_DEFINITIONS
+    "CHAOREO_DEMO_DIR_FROM_BIN=\"${demo_dir_from_bin}\";CHAOREO_SOURCE_DEMO_DIR=\"${PROJECT_SOURCE_DIR}/resources/demo\""
+  SKIP_PRECOMPILE_HEADERS ON)

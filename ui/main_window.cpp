@@ -17,6 +17,7 @@
 
 #include "ui/app/app_icon.h"
 #include "ui/app/demo_files.h"
+#include "ui/app/demo_tour.h"
 #include "ui/app/recent_files.h"
 #include "ui/app/wheel_needs_focus.h"
 #include "ui/audio/sound_track_loader.h"
@@ -318,14 +319,30 @@ void MainWindow::openFiles(const QStringList& paths) {
   loader_.load(paths);
 }
 
-void MainWindow::openDemo() {
-  const DemoFiles demo = findDemoFiles();
-  if (demo.paths.isEmpty()) {
+DemoTour* MainWindow::openDemo() {
+  DemoFiles demo = findDemoFiles();
+  if (demo.paths().isEmpty()) {
     QMessageBox::information(this, tr("No Demo Motion"), demo.explanation);
-    return;
+    return nullptr;
   }
-  statusBar()->showMessage(demo.explanation, 8000);
-  openFiles(demo.paths);
+  if (loader_.isBusy() || (workflow_->runningTask() && workflow_->runningTask()->isRunning())) {
+    statusBar()->showMessage(tr("Still working on the last step; open the demo in a moment"), 4000);
+    return nullptr;
+  }
+  // The demo is a document of its own: the tour trains on its clips only.
+  if (document_.clipCount() > 0 || !document_.fileName().isEmpty()) {
+    if (!saveChangesFirst(tr("Open Demo"))) return nullptr;
+    project_->newProject();
+  }
+  delete demoTour_;
+  demoTour_ = new DemoTour(std::move(demo), &document_, &loader_, workflow_, this);
+  // Each step's message stays until the next replaces it: the last one says what to do.
+  connect(demoTour_, &DemoTour::statusMessage, this,
+          [this](const QString& message) { statusBar()->showMessage(message); });
+  statusBar()->showMessage(demoTour_->files().explanation);
+  openFiles(demoTour_->files().paths());
+  demoTour_->start();
+  return demoTour_;
 }
 
 void MainWindow::onClipLoaded(const LoadedClip& clip) {

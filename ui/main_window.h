@@ -21,6 +21,7 @@ class QProgressDialog;
 
 namespace chaoreo {
 
+class DemoTour;
 class ProjectSession;
 class RecentFiles;
 class SoundTrackClock;
@@ -68,7 +69,11 @@ class MainWindow : public QMainWindow {
  public slots:
   // Loads in the background; errors are shown in one dialog when the batch ends.
   void openFiles(const QStringList& paths);
-  void openDemo();
+  // Opens the bundled dance (and the extras) as a new document and runs the demo's tour on
+  // it: train, generate a variation, select its jarring transitions (demo_tour.h). Asks to save
+  // unsaved work first. Returns the running tour, or null when nothing was started.
+  DemoTour* openDemo();
+  DemoTour* demoTour() const { return demoTour_; }
   void saveSettings();
 
  signals:
@@ -117,6 +122,7 @@ class MainWindow : public QMainWindow {
   QProgressDialog* progress_ = nullptr;
   QStringList batchErrors_;
   QByteArray defaultState_;
+  DemoTour* demoTour_ = nullptr;  // the latest demo's tour (a child of the window)
 };
 
 }  // namespace chaoreo

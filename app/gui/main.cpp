@@ -1,10 +1,12 @@
 // The editor's entry point: command-line parsing and wiring only; the editor is chaoreo_ui.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QElapsedTimer>
 #include <QTextStream>
 
 #include "app/gui/scripted/scripted_run.h"
 #include "ui/app/dark_theme.h"
+#include "ui/app/demo_tour.h"
 #include "ui/app/software_rendering.h"
 #include "ui/app/surface_format.h"
 #include "ui/audio/sound_track_loader.h"
@@ -26,6 +28,8 @@ QSize parseSize(const QString& text, bool* ok) {
 }  // namespace
 
 int main(int argc, char* argv[]) {
+  QElapsedTimer sinceStart;  // the demo says how long a new user waited for it
+  sinceStart.start();
   chaoreo::keepFreedMemoryForRendering();
   chaoreo::useEditorSurfaceFormat();
   QApplication app(argc, argv);
@@ -38,7 +42,10 @@ int main(int argc, char* argv[]) {
   parser.setApplicationDescription("Chaoreo choreography editor");
   parser.addHelpOption();
   parser.addVersionOption();
-  const QCommandLineOption demo("demo", "Open the bundled demo motion.");
+  const QCommandLineOption demo(
+      "demo",
+      "Open the bundled salsa take, train a grammar on it, generate a variation and select its "
+      "jarring transitions (with --screenshot or --smoke-test too).");
   const QCommandLineOption smoke("smoke-test",
                                  "Open, load, play and draw, then exit (0: all went well).");
   const QCommandLineOption screenshot("screenshot", "Save a picture of the main window and exit.",
@@ -57,8 +64,8 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption frames("frames", "Frames to play (smoke test) or time (benchmark).", "N",
                                   "0");
   const QCommandLineOption project("project", "Open a Chaoreo project.", "FILE.chaoreo");
-  const QCommandLineOption audio("audio", "Open a sound track (WAV, FLAC, Ogg, MP3) with the files.",
-                                 "FILE");
+  const QCommandLineOption audio(
+      "audio", "Open a sound track (WAV, FLAC, Ogg, MP3) with the files.", "FILE");
   const QCommandLineOption workflow(
       "workflow",
       "Screenshot: train, generate a variation, select its jarring transitions and "
@@ -89,6 +96,7 @@ int main(int argc, char* argv[]) {
   options.workflowSmooth = parser.isSet(workflow) ? parser.value(workflow).toInt() : -1;
   options.panel = parser.value(panel);
   options.viewOnly = parser.isSet(viewOnly);
+  options.demo = parser.isSet(demo);
   if (parser.isSet(size)) {
     bool ok = false;
     options.size = parseSize(parser.value(size), &ok);
@@ -115,7 +123,18 @@ int main(int argc, char* argv[]) {
   } else if (!options.files.isEmpty()) {
     window.openFiles(options.files);
   } else if (parser.isSet(demo)) {
-    window.openDemo();
+    if (chaoreo::DemoTour* tour = window.openDemo()) {
+      QObject::connect(tour, &chaoreo::DemoTour::finished, tour, [tour, &sinceStart](bool ready) {
+        const chaoreo::DemoTour::Timings& t = tour->timings();
+        QTextStream out(stdout);
+        out << "chaoreo: " << tour->message() << "\n";
+        if (ready) {
+          out << "chaoreo: demo ready " << sinceStart.elapsed() << " ms after start (files "
+              << t.openMs << " ms, training " << t.trainMs << " ms, variation " << t.generateMs
+              << " ms)\n";
+        }
+      });
+    }
   }
   if (!options.audio.isEmpty()) window.soundLoader()->open(options.audio);
   return app.exec();

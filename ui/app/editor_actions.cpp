@@ -24,7 +24,7 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
       makeAction(parent, tr("Save Project &As…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_S);
   a.open =
       makeAction(parent, tr("&Open…"), "open", QKeySequence::Open, tr("Open BVH motion files"));
-  a.openDemo = makeAction(parent, tr("Open &Demo Clips"), "demo", {});
+  a.openDemo = makeAction(parent, tr("Open &Demo"), "demo", {});
   a.openSoundTrack =
       makeAction(parent, tr("Open &Sound Track…"), "", {},
                  tr("Music for the project: its waveform, beats and counts on the timeline"));

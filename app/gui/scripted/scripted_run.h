@@ -25,6 +25,7 @@ struct ScriptedRunOptions {
   int workflowSmooth = -1;   // >= 0: train, generate, select jarring, smooth and accept this many
   QString panel;             // screenshot: dock to bring forward ("attractor", "variation"...)
   bool viewOnly = false;     // screenshot: only the 3D view, `size` pixels (docks hidden)
+  bool demo = false;         // no files: run the demo's tour (train, vary, select jarring) first
 };
 
 // Opens the files (or the demo), plays `frames` frames drawing each, plays in real time for

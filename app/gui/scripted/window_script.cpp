@@ -3,10 +3,12 @@
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QElapsedTimer>
+#include <QEventLoop>
 #include <QTextStream>
 #include <QThread>
 
 #include "ui/app/demo_files.h"
+#include "ui/app/demo_tour.h"
 #include "ui/audio/sound_track_loader.h"
 #include "ui/document/project_session.h"
 #include "ui/viewer/viewer_widget.h"
@@ -34,6 +36,48 @@ bool openSoundForScript(MainWindow& window, const QString& audio) {
   return !failed;
 }
 
+// The display options of a scripted run, on whatever was opened.
+void applyViewOptions(MainWindow& window, const ScriptedRunOptions& options) {
+  ViewOptions view = window.viewer()->options();
+  view.onionSkins = options.onionCount > 0;
+  if (options.onionCount > 0) view.onionCount = options.onionCount;
+  if (options.onionStep > 0) view.onionStep = options.onionStep;
+  view.showTrail = options.trail;
+  view.sideBySide = !options.sameSpace;
+  window.viewer()->setOptions(view);
+}
+
+// --demo: the tour as the editor runs it, waited for.
+bool runDemoForScript(MainWindow& window) {
+  QTextStream err(stderr);
+  QTextStream out(stdout);
+  // Checked first: with nothing to open the editor would ask in a dialog.
+  if (const DemoFiles demo = findDemoFiles(); demo.paths().isEmpty()) {
+    err << "chaoreo: " << demo.explanation << "\n";
+    return false;
+  }
+  DemoTour* tour = window.openDemo();
+  if (!tour) {
+    err << "chaoreo: the demo did not start\n";
+    return false;
+  }
+  if (!tour->isDone()) {
+    QEventLoop loop;
+    QObject::connect(tour, &DemoTour::finished, &loop, &QEventLoop::quit);
+    loop.exec();
+  }
+  QCoreApplication::processEvents();
+  if (!tour->isReady()) {
+    err << "chaoreo: " << tour->message() << "\n";
+    return false;
+  }
+  const DemoTour::Timings& t = tour->timings();
+  out << "demo: " << tour->files().dance << "\n";
+  out << "demo: ready in " << t.totalMs << " ms (files " << t.openMs << " ms, training "
+      << t.trainMs << " ms, variation " << t.generateMs << " ms)\n";
+  return true;
+}
+
 }  // namespace
 
 bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
@@ -48,13 +92,18 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
     return window.project()->open(options.project) && openSoundForScript(window, options.audio);
   }
   QStringList files = options.files;
+  if (files.isEmpty() && options.demo) {
+    if (!runDemoForScript(window)) return false;
+    applyViewOptions(window, options);
+    return openSoundForScript(window, options.audio);
+  }
   if (files.isEmpty()) {
     const DemoFiles demo = findDemoFiles();
-    if (demo.paths.isEmpty()) {
+    if (demo.paths().isEmpty()) {
       err << demo.explanation << "\n";
       return false;
     }
-    files = demo.paths;
+    files = demo.paths();
   }
   QStringList errors;
   QObject::connect(&window, &MainWindow::filesFailed, [&errors](const QString& m) { errors << m; });
@@ -66,13 +115,7 @@ bool openForScript(MainWindow& window, const ScriptedRunOptions& options) {
   if (document->clipCount() == 0) return false;
   document->setActiveClip(0);
   if (options.compare && document->clipCount() > 1) document->setCompareClip(1);
-  ViewOptions view = window.viewer()->options();
-  view.onionSkins = options.onionCount > 0;
-  if (options.onionCount > 0) view.onionCount = options.onionCount;
-  if (options.onionStep > 0) view.onionStep = options.onionStep;
-  view.showTrail = options.trail;
-  view.sideBySide = !options.sameSpace;
-  window.viewer()->setOptions(view);
+  applyViewOptions(window, options);
   return openSoundForScript(window, options.audio) && errors.isEmpty();
 }
 
@@ -82,23 +125,28 @@ bool runWorkflowForScript(MainWindow& window, int smoothCount) {
   QString problem;
   QObject::connect(workflow, &WorkflowController::statusMessage, &window,
                    [&problem](const QString& m) { problem = m; });
-  if (!workflow->startTraining()) {
-    err << "chaoreo: training did not start: " << problem << "\n";
-    return false;
-  }
-  workflow->waitForTask();
-  if (!window.document()->model()) {
-    err << "chaoreo: training failed: " << problem << "\n";
-    return false;
-  }
-  if (!workflow->generateVariation()) {
-    err << "chaoreo: " << problem << "\n";
-    return false;
-  }
-  workflow->waitForTask();
-  if (window.document()->activeVariation() < 0) {
-    err << "chaoreo: " << problem << "\n";
-    return false;
+  // After the demo's tour the grammar is trained and the variation made already.
+  const bool demoDone = window.demoTour() && window.demoTour()->isReady() &&
+                        window.document()->model() && window.document()->activeVariation() >= 0;
+  if (!demoDone) {
+    if (!workflow->startTraining()) {
+      err << "chaoreo: training did not start: " << problem << "\n";
+      return false;
+    }
+    workflow->waitForTask();
+    if (!window.document()->model()) {
+      err << "chaoreo: training failed: " << problem << "\n";
+      return false;
+    }
+    if (!workflow->generateVariation()) {
+      err << "chaoreo: " << problem << "\n";
+      return false;
+    }
+    workflow->waitForTask();
+    if (window.document()->activeVariation() < 0) {
+      err << "chaoreo: " << problem << "\n";
+      return false;
+    }
   }
   Document* document = window.document();
   document->selectJarring();
