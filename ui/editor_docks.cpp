@@ -12,6 +12,7 @@
 #include "ui/workflow/attractor_dock.h"
 #include "ui/workflow/grammar_dock.h"
 #include "ui/workflow/variation_inspector_dock.h"
+#include "ui/workflow/variation_track.h"
 #include "ui/workflow/variation_track_dock.h"
 
 namespace chaoreo {
@@ -53,6 +54,7 @@ EditorDocks createEditorDocks(QMainWindow* window, Document* document, WorkflowC
   d.variationTrack = new VariationTrackDock(document, workflow, window);
   window->addDockWidget(Qt::BottomDockWidgetArea, d.variationTrack);
   window->splitDockWidget(d.timeline, d.variationTrack, Qt::Vertical);
+  d.variationTrack->track()->setRuler(d.timeline->ruler());  // a frame has one x in both
   // Tall panels scroll, so the window fits a 1366x768 laptop.
   letDocksScroll(window);
   window->resizeDocks({d.corpus, d.inspector}, {420, 360}, Qt::Horizontal);

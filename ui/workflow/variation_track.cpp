@@ -1,17 +1,31 @@
 #include "ui/workflow/variation_track.h"
 
+#include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QToolTip>
 #include <algorithm>
 #include <cmath>
 
 #include "ui/document/document.h"
+#include "ui/timeline/timeline_ruler.h"
 
 namespace chaoreo {
 namespace {
-constexpr int kMargin = 8;
+constexpr int kMargin = 14;  // the ruler's own margin, used when no ruler is above
 constexpr double kPickPixels = 5.0;
 constexpr double kMinFillPixels = 8.0;
+
+const ProjectTransition* transitionAt(const ProjectVariation& v, int index) {
+  for (const ProjectTransition& t : v.transitions) {
+    if (t.index == index) return &t;
+  }
+  return nullptr;
+}
+
+QString swatch(const QColor& colour, const QString& text) {
+  return QString("<span style=\"color:%1\">&#9632;</span>&nbsp;%2").arg(colour.name(), text);
+}
 }  // namespace
 
 VariationTrack::VariationTrack(Document* document, QWidget* parent)
@@ -30,14 +44,52 @@ void VariationTrack::setCurrentFrame(int frame) {
   update();
 }
 
+void VariationTrack::setRuler(TimelineRuler* ruler) {
+  if (ruler_) ruler_->removeEventFilter(this);
+  ruler_ = ruler;
+  if (ruler_) ruler_->installEventFilter(this);
+  update();
+}
+
+bool VariationTrack::eventFilter(QObject* watched, QEvent* event) {
+  // The ruler moved, grew or was hidden: the ticks follow it.
+  if (watched == ruler_ && (event->type() == QEvent::Resize || event->type() == QEvent::Move ||
+                            event->type() == QEvent::Show || event->type() == QEvent::Hide)) {
+    update();
+  }
+  return QWidget::eventFilter(watched, event);
+}
+
 int VariationTrack::frameCount() const {
   const int active = document_->activeVariation();
   return active < 0 ? 0 : static_cast<int>(document_->variation(active).variation.order.size());
 }
 
+std::pair<double, double> VariationTrack::frameSpan() const {
+  const std::pair<double, double> own(kMargin, width() - static_cast<double>(kMargin));
+  if (!ruler_ || !ruler_->isVisible() || ruler_->window() != window()) return own;
+  // The ruler's first and last frame, wherever its dock puts it relative to this one.
+  const int rulerLast = std::max(document_->frameCount() - 1, 1);
+  const double left = mapFromGlobal(ruler_->mapToGlobal(QPointF(ruler_->xForFrame(0), 0.0))).x();
+  const double right =
+      mapFromGlobal(ruler_->mapToGlobal(QPointF(ruler_->xForFrame(rulerLast), 0.0))).x();
+  // A ruler beside the track, or much narrower than it, is not above it: own margins then.
+  if (left < 0.0 || right > width() + 0.5 || right - left < width() / 2.0) return own;
+  return {left, right};
+}
+
 double VariationTrack::xOfFrame(int frame) const {
-  const int n = std::max(1, frameCount());
-  return kMargin + (width() - 2.0 * kMargin) * frame / n;
+  // As the ruler maps its frames: the first at `left`, the last at `right`.
+  const auto [left, right] = frameSpan();
+  const int last = std::max(1, frameCount() - 1);
+  return left + (right - left) * frame / last;
+}
+
+int VariationTrack::frameAtX(double x) const {
+  const auto [left, right] = frameSpan();
+  const int last = std::max(0, frameCount() - 1);
+  const double f = (x - left) / std::max(right - left, 1.0) * std::max(last, 1);
+  return std::clamp(static_cast<int>(std::lround(f)), 0, last);
 }
 
 int VariationTrack::transitionNear(double x) const {
@@ -53,6 +105,74 @@ int VariationTrack::transitionNear(double x) const {
     }
   }
   return best;
+}
+
+QString VariationTrack::transitionToolTip(int index) const {
+  const int active = document_->activeVariation();
+  if (active < 0) return {};
+  const ProjectVariation& v = document_->variation(active).variation;
+  const ProjectTransition* t = transitionAt(v, index);
+  if (!t) return {};
+  const double threshold = v.parameters.jarringThreshold;
+  const QString verdict = t->jarring ? tr("jarring ≥ %1").arg(threshold, 0, 'f', 2)
+                                     : tr("mild < %1").arg(threshold, 0, 'f', 2);
+  const bool previewed = std::any_of(
+      document_->previews().begin(), document_->previews().end(), [&](const ProjectFill& f) {
+        return f.begin <= t->index && t->index < std::max(f.end, f.begin + 1);
+      });
+  const QString state = overlapsFill(v, t->index, t->index + 1) ? tr("smoothed")
+                        : previewed                             ? tr("fill previewed")
+                                                                : tr("unsmoothed");
+  return tr("Transition %1→%2 · jump %3 (%4) · %5\nplays source frame %6, then %7")
+      .arg(t->index - 1)
+      .arg(t->index)
+      .arg(t->score, 0, 'f', 2)
+      .arg(verdict, state)
+      .arg(t->from)
+      .arg(t->to);
+}
+
+QColor VariationTrack::smoothedColour() {
+  return {150, 150, 150};
+}
+QColor VariationTrack::fillColour() {
+  return {40, 170, 160};
+}
+QColor VariationTrack::previewColour() {
+  return {200, 200, 255};
+}
+
+QString VariationTrack::legendText(double threshold) {
+  return QStringList{
+      swatch(scoreColour(0.0, threshold), tr("mild")),
+      swatch(scoreColour(threshold, threshold), tr("jarring ≥ %1").arg(threshold, 0, 'f', 2)),
+      swatch(scoreColour(3.0 * threshold, threshold), tr("≥ %1").arg(3.0 * threshold, 0, 'f', 2)),
+      swatch(smoothedColour(), tr("smoothed")),
+      swatch(fillColour(), tr("accepted fill")),
+      swatch(previewColour(), tr("preview"))}
+      .join("&nbsp;&nbsp; ");
+}
+
+bool VariationTrack::event(QEvent* event) {
+  if (event->type() == QEvent::ToolTip) {
+    auto* help = static_cast<QHelpEvent*>(event);
+    const int hit = transitionNear(help->pos().x());
+    const QString text =
+        hit >= 0 ? transitionToolTip(hit)
+        : document_->activeVariation() >= 0
+            ? tr("Frame %1. Click a tick to select its transition, Shift-click to add one; "
+                 "click elsewhere to move the playhead.")
+                  .arg(frameAtX(help->pos().x()))
+            : QString();
+    if (text.isEmpty()) {
+      QToolTip::hideText();
+      event->ignore();
+    } else {
+      QToolTip::showText(help->globalPos(), text, this);
+    }
+    return true;
+  }
+  return QWidget::event(event);
 }
 
 QColor VariationTrack::scoreColour(double score, double threshold) {
@@ -74,7 +194,9 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   }
   const ProjectVariation& v = document_->variation(active).variation;
   const int n = static_cast<int>(v.order.size());
-  const QRectF bar(kMargin, 18, width() - 2.0 * kMargin, height() - 30);
+  const auto [left, right] = frameSpan();
+  const QRectF bar(left, 18, right - left, height() - 30);
+  p.setClipRect(QRectF(left - 1, 0, right - left + 2, height()));  // the runs end a frame on
 
   // Runs of consecutive source frames, alternating shades so every run is visible.
   const std::vector<ConsecutiveRun> runs = consecutiveRuns(v.order);
@@ -93,7 +215,9 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   for (const ProjectFill& preview : document_->previews()) {
     const QRectF seg = segment(preview);
     p.setPen(QPen(QColor(255, 255, 255), 1, Qt::DashLine));
-    p.setBrush(QBrush(QColor(200, 200, 255, 160), Qt::BDiagPattern));
+    QColor hatch = previewColour();
+    hatch.setAlpha(160);
+    p.setBrush(QBrush(hatch, Qt::BDiagPattern));
     p.drawRect(seg);
   }
   // Transitions: ticks coloured by score; selected ones get a white ring above.
@@ -102,7 +226,7 @@ void VariationTrack::paintEvent(QPaintEvent*) {
     const double x = xOfFrame(t.index);
     const bool filled = overlapsFill(v, t.index, t.index + 1);
     QColor c = scoreColour(t.score, v.parameters.jarringThreshold);
-    if (filled) c = QColor(150, 150, 150);
+    if (filled) c = smoothedColour();
     p.setPen(QPen(c, t.jarring ? 3.0 : 2.0));
     p.drawLine(QPointF(x, bar.top() - 2), QPointF(x, bar.bottom() + 2));
     p.setPen(Qt::NoPen);
@@ -118,18 +242,19 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   for (const ProjectFill& f : v.fills) {
     const QRectF seg = segment(f);
     p.setPen(QPen(QColor(120, 230, 220), 1));
-    p.setBrush(QColor(40, 170, 160));
+    p.setBrush(fillColour());
     p.drawRoundedRect(seg, 3, 3);
   }
   // Playhead.
   const double x = xOfFrame(std::clamp(frame_, 0, n));
   p.setPen(QPen(QColor(255, 210, 80), 2));
   p.drawLine(QPointF(x, 2), QPointF(x, height() - 2));
-  // Legend.
+  // Summary (the colours' legend is beside the track, in its dock).
+  p.setClipping(false);
   p.setPen(palette().color(QPalette::Text));
   int jarring = 0;
   for (const ProjectTransition& t : v.transitions) jarring += t.jarring ? 1 : 0;
-  p.drawText(QRectF(kMargin, height() - 13, width() - 2 * kMargin, 13), Qt::AlignLeft,
+  p.drawText(QRectF(left, height() - 13, width() - left, 13), Qt::AlignLeft,
              tr("%1: %2 transitions, %3 jarring, %4 smoothed, %5 selected")
                  .arg(QString::fromStdString(v.name))
                  .arg(v.transitions.size())
@@ -141,11 +266,7 @@ void VariationTrack::paintEvent(QPaintEvent*) {
 void VariationTrack::mousePressEvent(QMouseEvent* event) {
   const int hit = transitionNear(event->position().x());
   if (hit < 0) {
-    const int n = frameCount();
-    if (n > 0) {
-      const double f = (event->position().x() - kMargin) / (width() - 2.0 * kMargin) * n;
-      emit frameRequested(std::clamp(static_cast<int>(std::floor(f)), 0, n - 1));
-    }
+    if (frameCount() > 0) emit frameRequested(frameAtX(event->position().x()));
     if (!(event->modifiers() & Qt::ShiftModifier)) document_->setSelectedTransitions({});
     return;
   }
