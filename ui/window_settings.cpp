@@ -9,6 +9,11 @@
 #include "ui/viewer/viewer_widget.h"
 
 namespace chaoreo {
+namespace {
+// Not "view/followRoot": every earlier editor wrote that key as false at each quit, its
+// default then, not a choice; reading it would keep the camera still for all of them.
+constexpr const char* kFollowKey = "view/followDancer";
+}  // namespace
 
 void saveWindowSettings(MainWindow& window) {
   QSettings settings;
@@ -20,7 +25,7 @@ void saveWindowSettings(MainWindow& window) {
   settings.setValue("view/onionCount", view.onionCount);
   settings.setValue("view/onionStep", view.onionStep);
   settings.setValue("view/showTrail", view.showTrail);
-  settings.setValue("view/followRoot", view.followRoot);
+  settings.setValue(kFollowKey, view.followRoot);
   settings.setValue("view/sideBySide", view.sideBySide);
   settings.setValue("view/showGrid", view.showGrid);
   settings.setValue("view/showShadows", view.showShadows);
@@ -41,7 +46,7 @@ void restoreWindowSettings(MainWindow& window) {
   view.onionCount = settings.value("view/onionCount", view.onionCount).toInt();
   view.onionStep = settings.value("view/onionStep", view.onionStep).toInt();
   view.showTrail = settings.value("view/showTrail", view.showTrail).toBool();
-  view.followRoot = settings.value("view/followRoot", view.followRoot).toBool();
+  view.followRoot = settings.value(kFollowKey, view.followRoot).toBool();
   view.sideBySide = settings.value("view/sideBySide", view.sideBySide).toBool();
   view.showGrid = settings.value("view/showGrid", view.showGrid).toBool();
   view.showShadows = settings.value("view/showShadows", view.showShadows).toBool();

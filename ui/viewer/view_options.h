@@ -9,7 +9,9 @@ struct ViewOptions {
   int onionCount = 5;     // ghosts on each side of the current frame
   int onionStep = 10;     // frames between ghosts
   bool showTrail = true;  // the root's path over the play range, drawn on the floor
-  bool followRoot = false;
+  // The camera slides with the dancer over the floor, so she stays in view as she travels
+  // (on by default: a dancer expects it; turning it off is remembered).
+  bool followRoot = true;
   bool sideBySide = true;  // a compared clip stands beside the active one, not in its space
   bool showGrid = true;
   bool showShadows = true;

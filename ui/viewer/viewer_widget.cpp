@@ -65,6 +65,8 @@ void ViewerWidget::redraw() {
 void ViewerWidget::setOptions(const ViewOptions& options) {
   if (options == options_) return;
   const bool layoutChanged = options.sideBySide != options_.sideBySide;
+  // Following starts with the dancer in the middle, wherever the camera had wandered.
+  if (options.followRoot && !options_.followRoot) followOffset_ = glm::vec2(0.0f);
   options_ = options;
   if (layoutChanged) frameOnNextPaint_ = true;
   emit optionsChanged(options_);
@@ -112,7 +114,14 @@ void ViewerWidget::select(const JointPick& pick) {
 
 void ViewerWidget::frameCharacters() {
   const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(height(), 1));
-  if (frameBodies(camera_, buildScene(*document_, options_), aspect)) redraw();
+  const RenderScene scene = buildScene(*document_, options_);
+  if (!frameBodies(camera_, scene, aspect)) return;
+  // Following keeps this framing: the target's offset from the root at this frame.
+  if (!scene.characters.empty() && !scene.characters.front().pose.joints.empty()) {
+    const glm::vec3& root = scene.characters.front().pose.joints.front();
+    followOffset_ = glm::vec2(camera_.target().x - root.x, camera_.target().z - root.z);
+  }
+  redraw();
 }
 
 void ViewerWidget::initializeGl() {
@@ -145,9 +154,18 @@ void ViewerWidget::followRoot() {
   const auto& joints = lastScene_.characters.front().pose.joints;
   if (joints.empty()) return;
   glm::vec3 target = camera_.target();
-  target.x = joints.front().x;
-  target.z = joints.front().z;
+  target.x = joints.front().x + followOffset_.x;
+  target.z = joints.front().z + followOffset_.y;
   camera_.setTarget(target);
+}
+
+void ViewerWidget::panBy(float dx, float dy) {
+  camera_.pan(dx, dy, height());
+  if (!options_.followRoot || lastScene_.characters.empty()) return;
+  const auto& joints = lastScene_.characters.front().pose.joints;
+  if (joints.empty()) return;
+  followOffset_ =
+      glm::vec2(camera_.target().x - joints.front().x, camera_.target().z - joints.front().z);
 }
 
 void ViewerWidget::drawFrame(const QSize& size, QPaintDevice& hud) {
@@ -317,7 +335,7 @@ void ViewerWidget::dragTo(QMouseEvent* event) {
       (event->buttons() & Qt::MiddleButton) ||
       ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
   if (pan) {
-    camera_.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), height());
+    panBy(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
   } else if (event->buttons() & Qt::LeftButton) {
     camera_.orbit(-0.4f * static_cast<float>(delta.x()), 0.3f * static_cast<float>(delta.y()));
   } else if (event->buttons() & Qt::RightButton) {
@@ -359,7 +377,7 @@ void ViewerWidget::keyPressEvent(QKeyEvent* event) {
                       : event->key() == Qt::Key_Down ? 1.0f
                                                      : 0.0f;
       if (shift) {
-        camera_.pan(-x * panStep, -y * panStep, height());
+        panBy(-x * panStep, -y * panStep);
       } else {
         camera_.orbit(x * step, -y * step);
       }

@@ -9,6 +9,7 @@
 #include <QImage>
 #include <QPoint>
 #include <QWidget>
+#include <glm/vec2.hpp>
 #include <memory>
 
 #include "core/grammar/grammar_model.h"
@@ -90,7 +91,10 @@ class ViewerWidget : public QWidget {
   void drawFrame(const QSize& size, QPaintDevice& hud);
   void releaseGl();
   void paintOverlay(QPainter& painter);
+  // Keeps the camera's target over the followed root, at the offset the user panned to.
   void followRoot();
+  // Pans by mouse pixels; while following, the pan moves the dancer's place in the view.
+  void panBy(float dx, float dy);
   void pressAt(QMouseEvent* event);
   void dragTo(QMouseEvent* event);
   void releaseAt(QMouseEvent* event);
@@ -112,6 +116,7 @@ class ViewerWidget : public QWidget {
   QPoint lastMouse_;
   bool dragged_ = false;
   bool frameOnNextPaint_ = true;
+  glm::vec2 followOffset_{0.0f};  // target minus root, over the floor (x, z), while following
   int paintCount_ = 0;
 };
 

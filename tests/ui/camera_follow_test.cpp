@@ -1,0 +1,197 @@
+// Issue 18 item 6: the camera follows the dancer by default. A salsa take travels across the
+// floor; jumping far along it, pressing Home and playing keep her root inside the 3D view. A
+// dancer who turns following off finds it off at the next start.
+
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <glm/geometric.hpp>
+
+#include "core/motion/forward_kinematics.h"
+#include "tests/support/corpus.h"
+#include "tests/ui/gui_test_main.h"
+#include "ui/main_window.h"
+#include "ui/playback/playback_controller.h"
+#include "ui/viewer/viewer_widget.h"
+
+using namespace chaoreo;
+
+namespace {
+
+QString salsaPath() {
+  return QString::fromStdString(
+      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
+}
+
+void openAndWait(MainWindow& window) {
+  window.openFiles({salsaPath()});
+  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+  QCoreApplication::processEvents();
+}
+
+// Runs until the viewer has drawn the current frame.
+bool viewerPainted(MainWindow& window) {
+  const int before = window.viewer()->paintCount();
+  window.viewer()->redraw();
+  return QTest::qWaitFor([&] { return window.viewer()->paintCount() > before; }, 5000);
+}
+
+// Where the drawn dancer's root lands in the view, in pixels (z: depth, 0..1 in front).
+glm::vec3 rootOnScreen(MainWindow& window) {
+  ViewerWidget* viewer = window.viewer();
+  const glm::vec3 root = viewer->lastDrawnScene().characters.front().pose.joints.front();
+  return viewer->camera().project(root, {viewer->width(), viewer->height()});
+}
+
+bool inView(MainWindow& window, const glm::vec3& p) {
+  return p.x >= 0 && p.x <= window.viewer()->width() && p.y >= 0 &&
+         p.y <= window.viewer()->height() && p.z > 0 && p.z < 1;
+}
+
+QString describe(int frame, const glm::vec3& p, MainWindow& window) {
+  return QString("frame %1: root at (%2, %3) depth %4 in a %5x%6 view")
+      .arg(frame)
+      .arg(p.x)
+      .arg(p.y)
+      .arg(p.z)
+      .arg(window.viewer()->width())
+      .arg(window.viewer()->height());
+}
+
+// The frame whose root is farthest over the floor from frame 0's, and that distance.
+std::pair<int, double> farthestFrame(const Clip& clip) {
+  const Eigen::Vector3d start =
+      forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, 0))
+          .jointPositions.front();
+  std::pair<int, double> best{0, 0.0};
+  for (int f = 0; f < clip.motion.frameCount(); f += 5) {
+    const Eigen::Vector3d root =
+        forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, f))
+            .jointPositions.front();
+    const double d = std::hypot(root.x() - start.x(), root.z() - start.z());
+    if (d > best.second) best = {f, d};
+  }
+  return best;
+}
+
+}  // namespace
+
+class CameraFollowTest : public QObject {
+  Q_OBJECT
+
+ private:
+  QTemporaryDir settingsDir_;
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(settingsDir_.isValid());
+    // Settings go to a throw-away folder, never the user's own.
+    QCoreApplication::setOrganizationName("ChaoreoTests");
+    QCoreApplication::setApplicationName("camera_follow_test");
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
+  }
+
+  void dancerStaysInViewOnJumpHomeAndPlay() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    openAndWait(window);
+    QVERIFY(window.viewer()->options().followRoot);  // on by default
+    QVERIFY(window.actions().followRoot->isChecked());
+    const auto [far, distance] = farthestFrame(*window.document()->activeClip()->clip);
+    qInfo() << "the dancer travels" << distance << "from frame 0 by frame" << far;
+    QVERIFY2(distance > 1.0, qPrintable(QString::number(distance)));  // she really travels
+
+    QVERIFY(viewerPainted(window));
+    glm::vec3 p = rootOnScreen(window);
+    QVERIFY2(inView(window, p), qPrintable(describe(0, p, window)));
+    const int last = window.document()->frameCount() - 1;
+    for (const int frame : {far, last, far / 2}) {
+      window.document()->setCurrentFrame(frame);
+      QVERIFY(viewerPainted(window));
+      p = rootOnScreen(window);
+      QVERIFY2(inView(window, p), qPrintable(describe(frame, p, window)));
+    }
+    // Home from the far end of the floor.
+    window.document()->setCurrentFrame(far);
+    QVERIFY(viewerPainted(window));
+    window.actions().goToStart->trigger();
+    QCOMPARE(window.document()->currentFrame(), 0);
+    QVERIFY(viewerPainted(window));
+    p = rootOnScreen(window);
+    QVERIFY2(inView(window, p), qPrintable(describe(0, p, window)));
+    // Play from just before the far frame through it.
+    window.document()->setCurrentFrame(std::max(far - 60, 0));
+    window.playback()->play();
+    QTRY_VERIFY_WITH_TIMEOUT(window.document()->currentFrame() > std::max(far - 60, 0) + 30, 10000);
+    QVERIFY(viewerPainted(window));
+    p = rootOnScreen(window);
+    QVERIFY2(inView(window, p), qPrintable(describe(window.document()->currentFrame(), p, window)));
+    window.playback()->pause();
+
+    // A pan while following moves where she stands in the view, and she stays there.
+    window.document()->setCurrentFrame(0);
+    QVERIFY(viewerPainted(window));
+    const glm::vec3 before = rootOnScreen(window);
+    QTest::mousePress(window.viewer(), Qt::MiddleButton, {}, QPoint(600, 400));
+    QTest::mouseMove(window.viewer(), QPoint(700, 400));
+    QTest::mouseRelease(window.viewer(), Qt::MiddleButton, {}, QPoint(700, 400));
+    QVERIFY(viewerPainted(window));
+    const glm::vec3 panned = rootOnScreen(window);
+    QVERIFY2(panned.x > before.x + 50, qPrintable(describe(0, panned, window)));
+    window.document()->setCurrentFrame(far);
+    QVERIFY(viewerPainted(window));
+    p = rootOnScreen(window);
+    QVERIFY2(std::abs(p.x - panned.x) < 60, qPrintable(describe(far, p, window)));
+
+    // Turned off, the camera stays where it was: she walks out of the view it framed at 0.
+    window.actions().followRoot->trigger();
+    QVERIFY(!window.viewer()->options().followRoot);
+    window.document()->setCurrentFrame(0);
+    QVERIFY(viewerPainted(window));
+    window.viewer()->frameCharacters();
+    QVERIFY(viewerPainted(window));
+    const glm::vec3 still = rootOnScreen(window);
+    window.document()->setCurrentFrame(far);
+    QVERIFY(viewerPainted(window));
+    p = rootOnScreen(window);
+    QVERIFY2(glm::length(glm::vec2(p) - glm::vec2(still)) > 100,
+             qPrintable(describe(far, p, window)));
+  }
+
+  // Turning it off is the dancer's choice, kept for the next start; a settings file written
+  // by an older editor (which saved "view/followRoot" = false at every quit) does not count.
+  void turningFollowOffIsRemembered() {
+    {
+      QSettings settings;
+      settings.setValue("view/followRoot", false);  // the old key, as older editors left it
+    }
+    {
+      MainWindow window(MainWindow::Options{});
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QVERIFY(window.viewer()->options().followRoot);
+      window.actions().followRoot->trigger();
+      QVERIFY(!window.viewer()->options().followRoot);
+      window.close();
+    }
+    {
+      MainWindow again(MainWindow::Options{});
+      again.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&again));
+      QVERIFY(!again.viewer()->options().followRoot);
+      QVERIFY(!again.actions().followRoot->isChecked());
+      again.actions().followRoot->trigger();  // and back on
+      again.close();
+    }
+    MainWindow third(MainWindow::Options{});
+    third.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&third));
+    QVERIFY(third.viewer()->options().followRoot);
+  }
+};
+
+CHAOREO_GUI_TEST_MAIN(CameraFollowTest)
+#include "camera_follow_test.moc"
