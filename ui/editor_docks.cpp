@@ -58,6 +58,11 @@ EditorDocks createEditorDocks(QMainWindow* window, Document* document, WorkflowC
   // Tall panels scroll, so the window fits a 1366x768 laptop.
   letDocksScroll(window);
   window->resizeDocks({d.corpus, d.inspector}, {420, 360}, Qt::Horizontal);
+  // The bottom docks as tall as their content asks (the ruler and the track uncut), not
+  // squeezed to their scrolling minimum while the 3D view takes the rest.
+  window->resizeDocks({d.timeline, d.variationTrack},
+                      {d.timeline->sizeHint().height(), d.variationTrack->sizeHint().height()},
+                      Qt::Vertical);
   return d;
 }
 

@@ -195,7 +195,8 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   const ProjectVariation& v = document_->variation(active).variation;
   const int n = static_cast<int>(v.order.size());
   const auto [left, right] = frameSpan();
-  const QRectF bar(left, 18, right - left, height() - 30);
+  const int textHeight = fontMetrics().height();  // the summary line under the bar
+  const QRectF bar(left, 18, right - left, height() - 20 - textHeight);
   p.setClipRect(QRectF(left - 1, 0, right - left + 2, height()));  // the runs end a frame on
 
   // Runs of consecutive source frames, alternating shades so every run is visible.
@@ -254,7 +255,7 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   p.setPen(palette().color(QPalette::Text));
   int jarring = 0;
   for (const ProjectTransition& t : v.transitions) jarring += t.jarring ? 1 : 0;
-  p.drawText(QRectF(left, height() - 13, width() - left, 13), Qt::AlignLeft,
+  p.drawText(QRectF(left, height() - textHeight, width() - left, textHeight), Qt::AlignLeft,
              tr("%1: %2 transitions, %3 jarring, %4 smoothed, %5 selected")
                  .arg(QString::fromStdString(v.name))
                  .arg(v.transitions.size())
