@@ -131,6 +131,28 @@ class CameraFollowTest : public QObject {
     QVERIFY2(inView(window, p), qPrintable(describe(window.document()->currentFrame(), p, window)));
     window.playback()->pause();
 
+    // Steadier than the hips: over a second, the camera's target travels less than the root
+    // does frame to frame (the sway is averaged out), and stays within reach of it.
+    float rootTravel = 0.0f, targetTravel = 0.0f;
+    glm::vec3 lastRoot(0.0f), lastTarget(0.0f);
+    const int from = far / 2;
+    for (int frame = from; frame <= from + 120; frame += 4) {
+      window.document()->setCurrentFrame(frame);
+      QVERIFY(viewerPainted(window));
+      const glm::vec3 root =
+          window.viewer()->lastDrawnScene().characters.front().pose.joints.front();
+      const glm::vec3 target = window.viewer()->camera().target();
+      if (frame > from) {
+        rootTravel += glm::length(glm::vec2(root.x - lastRoot.x, root.z - lastRoot.z));
+        targetTravel += glm::length(glm::vec2(target.x - lastTarget.x, target.z - lastTarget.z));
+      }
+      lastRoot = root;
+      lastTarget = target;
+    }
+    qInfo() << "over a second: root travelled" << rootTravel << "the camera" << targetTravel;
+    QVERIFY2(targetTravel < 0.8f * rootTravel,
+             qPrintable(QString("camera %1, root %2").arg(targetTravel).arg(rootTravel)));
+
     // A pan while following moves where she stands in the view, and she stays there.
     window.document()->setCurrentFrame(0);
     QVERIFY(viewerPainted(window));

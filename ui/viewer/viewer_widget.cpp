@@ -116,10 +116,9 @@ void ViewerWidget::frameCharacters() {
   const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(height(), 1));
   const RenderScene scene = buildScene(*document_, options_);
   if (!frameBodies(camera_, scene, aspect)) return;
-  // Following keeps this framing: the target's offset from the root at this frame.
-  if (!scene.characters.empty() && !scene.characters.front().pose.joints.empty()) {
-    const glm::vec3& root = scene.characters.front().pose.joints.front();
-    followOffset_ = glm::vec2(camera_.target().x - root.x, camera_.target().z - root.z);
+  // Following keeps this framing: the target's offset from the followed point at this frame.
+  if (const auto point = followedPoint(scene)) {
+    followOffset_ = glm::vec2(camera_.target().x, camera_.target().z) - *point;
   }
   redraw();
 }
@@ -149,23 +148,45 @@ void ViewerWidget::initializeGl() {
   }
 }
 
+std::optional<glm::vec2> ViewerWidget::followedPoint(const RenderScene& scene) const {
+  if (scene.characters.empty() || scene.characters.front().pose.joints.empty()) return {};
+  const glm::vec3& root = scene.characters.front().pose.joints.front();
+  glm::vec2 point(root.x, root.z);
+  // The root's path averaged over half a second either side, as the video export follows
+  // (the hips' sway would shake the whole floor), moved to where the scene draws her.
+  const LoadedClip* active = document_->activeClip();
+  const int frame = document_->currentFrame();
+  if (!active || frame < 0 || frame >= static_cast<int>(active->extent.rootPath.size())) {
+    return point;
+  }
+  const auto& path = active->extent.rootPath;
+  const int half = std::max(0, static_cast<int>(std::lround(0.5 / document_->frameTime())));
+  const int last = static_cast<int>(path.size()) - 1;
+  glm::vec2 sum(0.0f);
+  int count = 0;
+  for (int f = std::max(frame - half, 0); f <= std::min(frame + half, last); ++f, ++count) {
+    sum += glm::vec2(path[static_cast<std::size_t>(f)].x, path[static_cast<std::size_t>(f)].z);
+  }
+  const glm::vec3& here = path[static_cast<std::size_t>(frame)];
+  return point + sum / static_cast<float>(count) - glm::vec2(here.x, here.z);
+}
+
 void ViewerWidget::followRoot() {
-  if (!options_.followRoot || lastScene_.characters.empty()) return;
-  const auto& joints = lastScene_.characters.front().pose.joints;
-  if (joints.empty()) return;
+  if (!options_.followRoot) return;
+  const auto point = followedPoint(lastScene_);
+  if (!point) return;
   glm::vec3 target = camera_.target();
-  target.x = joints.front().x + followOffset_.x;
-  target.z = joints.front().z + followOffset_.y;
+  target.x = point->x + followOffset_.x;
+  target.z = point->y + followOffset_.y;
   camera_.setTarget(target);
 }
 
 void ViewerWidget::panBy(float dx, float dy) {
   camera_.pan(dx, dy, height());
-  if (!options_.followRoot || lastScene_.characters.empty()) return;
-  const auto& joints = lastScene_.characters.front().pose.joints;
-  if (joints.empty()) return;
-  followOffset_ =
-      glm::vec2(camera_.target().x - joints.front().x, camera_.target().z - joints.front().z);
+  if (!options_.followRoot) return;
+  if (const auto point = followedPoint(lastScene_)) {
+    followOffset_ = glm::vec2(camera_.target().x, camera_.target().z) - *point;
+  }
 }
 
 void ViewerWidget::drawFrame(const QSize& size, QPaintDevice& hud) {

@@ -11,6 +11,7 @@
 #include <QWidget>
 #include <glm/vec2.hpp>
 #include <memory>
+#include <optional>
 
 #include "core/grammar/grammar_model.h"
 #include "render/joint_picking.h"
@@ -91,8 +92,11 @@ class ViewerWidget : public QWidget {
   void drawFrame(const QSize& size, QPaintDevice& hud);
   void releaseGl();
   void paintOverlay(QPainter& painter);
-  // Keeps the camera's target over the followed root, at the offset the user panned to.
+  // Keeps the camera's target over the followed point, at the offset the user panned to.
   void followRoot();
+  // Where the camera follows the active character of `scene` over the floor (x, z): its root,
+  // steadied over a fraction of a second; none without a character.
+  std::optional<glm::vec2> followedPoint(const RenderScene& scene) const;
   // Pans by mouse pixels; while following, the pan moves the dancer's place in the view.
   void panBy(float dx, float dy);
   void pressAt(QMouseEvent* event);
@@ -116,7 +120,7 @@ class ViewerWidget : public QWidget {
   QPoint lastMouse_;
   bool dragged_ = false;
   bool frameOnNextPaint_ = true;
-  glm::vec2 followOffset_{0.0f};  // target minus root, over the floor (x, z), while following
+  glm::vec2 followOffset_{0.0f};  // target minus followed point (x, z), while following
   int paintCount_ = 0;
 };
 
