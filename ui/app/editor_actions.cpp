@@ -67,8 +67,8 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.loop->setCheckable(true);
   a.frameCharacters = makeAction(parent, tr("&Frame Characters"), "frame", Qt::Key_F,
                                  tr("Point the camera at the dancers"));
-  a.followRoot =
-      makeAction(parent, tr("Follow &Root"), "follow", Qt::Key_R, tr("Camera follows the dancer"));
+  a.followRoot = makeAction(parent, tr("Follow the &Dancer"), "follow", Qt::Key_R,
+                            tr("The camera slides with the dancer over the floor"));
   a.followRoot->setCheckable(true);
   a.onionSkins = makeAction(parent, tr("&Onion Skins"), "onion", Qt::Key_K,
                             tr("Ghosts of the postures before and after"));

@@ -65,7 +65,7 @@ InspectorDock::InspectorDock(Document* document, ViewerWidget* viewer, QWidget* 
   onionStep_->setRange(1, 240);
   onionStep_->setSuffix(tr(" frames apart"));
   trail_ = new QCheckBox(tr("Floor trail of the root"), displayBox);
-  follow_ = new QCheckBox(tr("Camera follows the root"), displayBox);
+  follow_ = new QCheckBox(tr("Camera follows the dancer"), displayBox);
   sideBySide_ = new QCheckBox(tr("Compared clip stands beside"), displayBox);
   sideBySide_->setToolTip(tr("Off: both clips share one space (a couple dancing together)"));
   grid_ = new QCheckBox(tr("Ground grid"), displayBox);

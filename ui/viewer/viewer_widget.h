@@ -2,7 +2,8 @@
 // The 3D view of the document: draws the shown characters at the current frame with
 // chaoreo_render, and navigates like an animation tool. Mouse: left-drag orbits, middle-drag
 // or Shift+left-drag pans, wheel zooms, a click picks a joint. Keys (when focused):
-// Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the root.
+// Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the dancer (on by
+// default).
 // The drawing happens in a native OpenGL window inside this widget (ViewerSurface); the
 // heads-up text is painted into the same OpenGL frame.
 
