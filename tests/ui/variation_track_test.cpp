@@ -93,6 +93,13 @@ class VariationTrackTest : public QObject {
         QCOMPARE(track->transitionNear(track->xOfFrame(frame)), frame);
       }
     }
+    // With the timeline closed the track keeps its own margins: every frame inside it.
+    window.timeline()->hide();
+    QCoreApplication::processEvents();
+    const int last = static_cast<int>(v.order.size()) - 1;
+    QVERIFY(track->xOfFrame(0) >= 0.0);
+    QVERIFY(track->xOfFrame(last) <= track->width());
+    QVERIFY(track->xOfFrame(last) - track->xOfFrame(0) > track->width() * 0.9);
   }
 
   // Hovering a tick shows its frames and score, and whether it is smoothed yet.
