@@ -2,14 +2,17 @@
 // The 3D view of the document: draws the shown characters at the current frame with
 // chaoreo_render, and navigates like an animation tool. Mouse: left-drag orbits, middle-drag
 // or Shift+left-drag pans, wheel zooms, a click picks a joint. Keys (when focused):
-// Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the root.
+// Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the dancer (on by
+// default).
 // The drawing happens in a native OpenGL window inside this widget (ViewerSurface); the
 // heads-up text is painted into the same OpenGL frame.
 
 #include <QImage>
 #include <QPoint>
 #include <QWidget>
+#include <glm/vec2.hpp>
 #include <memory>
+#include <optional>
 
 #include "core/grammar/grammar_model.h"
 #include "render/joint_picking.h"
@@ -90,7 +93,13 @@ class ViewerWidget : public QWidget {
   void drawFrame(const QSize& size, QPaintDevice& hud);
   void releaseGl();
   void paintOverlay(QPainter& painter);
+  // Keeps the camera's target over the followed point, at the offset the user panned to.
   void followRoot();
+  // Where the camera follows the active character of `scene` over the floor (x, z): its root,
+  // steadied over a fraction of a second; none without a character.
+  std::optional<glm::vec2> followedPoint(const RenderScene& scene) const;
+  // Pans by mouse pixels; while following, the pan moves the dancer's place in the view.
+  void panBy(float dx, float dy);
   void pressAt(QMouseEvent* event);
   void dragTo(QMouseEvent* event);
   void releaseAt(QMouseEvent* event);
@@ -112,6 +121,7 @@ class ViewerWidget : public QWidget {
   QPoint lastMouse_;
   bool dragged_ = false;
   bool frameOnNextPaint_ = true;
+  glm::vec2 followOffset_{0.0f};  // target minus followed point (x, z), while following
   int paintCount_ = 0;
 };
 
