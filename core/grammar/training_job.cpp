@@ -10,6 +10,7 @@
 #include <exception>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -57,24 +58,30 @@ JointOutcome trainJoint(const Corpus& corpus, int joint, const TrainingOptions& 
   JointOutcome out;
   out.stats.samples = static_cast<long long>(samples.size());
   const std::string& name = corpus.skeleton().joints[joint].name;
-  if (const auto fixed = options.fixedVocabularies.find(name);
-      fixed != options.fixedVocabularies.end()) {
-    out.vocabulary = fixed->second;
-  } else if (samples.empty()) {
-    out.vocabulary = Vocabulary({Eigen::Quaterniond::Identity()});
-    out.stats.isStatic = true;
+  // Whether the joint moves is a fact of the corpus, whoever made the vocabulary: a fixed
+  // vocabulary (every joint's, after a rename in the vocabulary editor) used to leave every
+  // static joint "moving" (the Grammar summary went from 17 to 43 moving joints).
+  std::optional<Eigen::Quaterniond> staticAt;  // the one orientation of a static joint
+  if (samples.empty()) {
+    staticAt = Eigen::Quaterniond::Identity();
   } else {
     const Eigen::Quaterniond mean = meanRotation(samples);
     double widest = 0;
     for (const Eigen::Quaterniond& q : samples) widest = std::max(widest, geodesicAngle(mean, q));
-    if (widest * 180.0 / std::numbers::pi <= options.staticThresholdDeg) {
-      out.vocabulary = Vocabulary({mean});
-      out.stats.isStatic = true;
-    } else {
-      VocabularyLearningOptions learning = options.vocabulary;
-      learning.seed = mixSeed(options.vocabulary.seed, joint);
-      out.vocabulary = VocabularyLearner{samples, learning, &progress}.run();
-    }
+    if (widest * 180.0 / std::numbers::pi <= options.staticThresholdDeg) staticAt = mean;
+  }
+  if (const auto fixed = options.fixedVocabularies.find(name);
+      fixed != options.fixedVocabularies.end()) {
+    out.vocabulary = fixed->second;
+    // A static joint given several states (an imported library) is searched like any other.
+    out.stats.isStatic = staticAt.has_value() && out.vocabulary.size() == 1;
+  } else if (staticAt) {
+    out.vocabulary = Vocabulary({*staticAt});
+    out.stats.isStatic = true;
+  } else {
+    VocabularyLearningOptions learning = options.vocabulary;
+    learning.seed = mixSeed(options.vocabulary.seed, joint);
+    out.vocabulary = VocabularyLearner{samples, learning, &progress}.run();
   }
   progress.check();
   // Snap every frame once: the states feed the graph and the influence tables, the angles
@@ -201,9 +208,24 @@ TrainingResult TrainingJob::run() const {
   for (const Clip& clip : corpus->clips()) {
     settings.sourceFiles.push_back(clip.sourcePath.empty() ? clip.name : clip.sourcePath);
   }
+  std::vector<LostLabel> lostLabels;
+  for (const auto& [name, labelled] : options.carriedLabels) {
+    const std::optional<int> joint = skeleton.findJoint(name);
+    if (joint && mask.isModelled(*joint) && options.fixedVocabularies.count(name) == 0) {
+      for (LostLabel& lost :
+           carryLabels(name, labelled, vocabularies[*joint], options.vocabulary.errorBoundDeg)) {
+        lostLabels.push_back(std::move(lost));
+      }
+    } else if (!joint || !mask.isModelled(*joint)) {
+      Vocabulary none;  // the joint is not modelled any more: every label is lost
+      for (LostLabel& lost : carryLabels(name, labelled, none, 0.0)) {
+        lostLabels.push_back(std::move(lost));
+      }
+    }
+  }
   TrainingResult result{GrammarModel(skeleton, mask, std::move(vocabularies), std::move(graphs),
                                      std::move(diagram), std::move(stats), std::move(settings)),
-                        0.0};
+                        0.0, std::move(lostLabels)};
   progress.report(1.0, "done");
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

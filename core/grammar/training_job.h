@@ -11,6 +11,7 @@
 #include "core/grammar/corpus.h"
 #include "core/grammar/grammar_model.h"
 #include "core/grammar/influence_diagram.h"
+#include "core/grammar/label_carry.h"
 #include "core/grammar/vocabulary_file.h"
 #include "core/util/progress.h"
 
@@ -25,6 +26,10 @@ struct TrainingOptions {
   double staticThresholdDeg = 0.5;
   // Joints named here keep the given vocabulary (a dancer's library) instead of learning one.
   VocabularySet fixedVocabularies;
+  // The dancer's labels to keep across a retraining (the previous model's vocabularies): each
+  // goes to the learned state nearest its orientation, within vocabulary.errorBoundDeg
+  // (label_carry.h). Fixed vocabularies keep their own labels and take none from here.
+  VocabularySet carriedLabels;
   // Replaces InfluenceTopology::fromSkeleton when non-empty (validated).
   InfluenceTopology topology;
   int threads = 0;  // 0 = std::thread::hardware_concurrency(), at least 1
@@ -32,7 +37,8 @@ struct TrainingOptions {
 
 struct TrainingResult {
   GrammarModel model;
-  double seconds = 0;  // wall time of run()
+  double seconds = 0;                 // wall time of run()
+  std::vector<LostLabel> lostLabels;  // of options.carriedLabels, by joint name
 };
 
 // Reports progress stages "vocabulary" (fraction of joints done), "graphs", "influence".

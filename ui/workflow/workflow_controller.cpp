@@ -21,6 +21,32 @@
 
 namespace chaoreo {
 
+namespace {
+
+// "2 labels not carried to the new states: LeftUpLeg "passe" (nearest state 12°), ...": what
+// the status line says when a retraining could not keep every label.
+QString lostLabelsSentence(const std::vector<LostLabel>& lost) {
+  constexpr std::size_t kNamed = 3;
+  QStringList named;
+  for (std::size_t i = 0; i < std::min(lost.size(), kNamed); ++i) {
+    const LostLabel& l = lost[i];
+    const QString why = l.taken ? QObject::tr("its state went to a nearer label")
+                        : l.angleDeg > 0
+                            ? QObject::tr("nearest state %1°").arg(l.angleDeg, 0, 'f', 0)
+                            : QObject::tr("joint not modelled");
+    named << QStringLiteral("%1 \u201c%2\u201d (%3)")
+                 .arg(QString::fromStdString(l.joint), QString::fromStdString(l.label), why);
+  }
+  if (lost.size() > kNamed) {
+    named << QObject::tr("%n more", nullptr, static_cast<int>(lost.size() - kNamed));
+  }
+  return QObject::tr("%n label(s) not carried to the new states: %1", nullptr,
+                     static_cast<int>(lost.size()))
+      .arg(named.join(", "));
+}
+
+}  // namespace
+
 WorkflowController::WorkflowController(Document* document, QWidget* window)
     : QObject(window), document_(document), window_(window) {
   createActions();
@@ -104,7 +130,15 @@ void WorkflowController::report(const QString& title, const QString& message) {
 // --- training ---------------------------------------------------------------------------
 
 bool WorkflowController::startTraining() {
-  return runTraining(document_->trainingOptions(), tr("Train grammar"));
+  TrainingOptions options = document_->trainingOptions();
+  // Training again learns the states afresh; the dancer's labels go to the new states nearest
+  // the orientations they named (they used to vanish without a word).
+  if (const GrammarModel* model = document_->model()) {
+    for (auto& [joint, vocabulary] : vocabulariesOf(*model)) {
+      if (vocabulary.hasLabels()) options.carriedLabels.emplace(joint, std::move(vocabulary));
+    }
+  }
+  return runTraining(std::move(options), tr("Train grammar"));
 }
 
 bool WorkflowController::startRetraining(VocabularySet vocabularies, const QString& what) {
@@ -125,16 +159,19 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
   auto corpusClips = std::make_shared<std::vector<Clip>>();
   for (int i : clips) corpusClips->push_back(*document_->clip(i).clip);
   auto result = std::make_shared<std::shared_ptr<GrammarModel>>();
+  auto lostLabels = std::make_shared<std::vector<LostLabel>>();
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Training the grammar on %n clip(s)", nullptr, static_cast<int>(clips.size())),
-      [corpusClips, result, options](const Progress& progress) {
+      [corpusClips, result, lostLabels, options](const Progress& progress) {
         const Corpus corpus(std::move(*corpusClips));
         TrainingJob job{&corpus, options, progress};
-        *result = std::make_shared<GrammarModel>(job.run().model);
+        TrainingResult trained = job.run();
+        *lostLabels = std::move(trained.lostLabels);
+        *result = std::make_shared<GrammarModel>(std::move(trained.model));
       });
   connect(task_.get(), &BackgroundTask::finished, this,
-          [this, result, skipped, commandText, count = clips.size()](bool cancelled,
-                                                                     const QString& error) {
+          [this, result, lostLabels, skipped, commandText, count = clips.size()](
+              bool cancelled, const QString& error) {
             updateActions();
             if (cancelled) {
               emit statusMessage(tr("Training cancelled; the model is unchanged"));
@@ -151,6 +188,7 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
             if (!skipped.isEmpty()) {
               message += tr("; left out (other skeleton): %1").arg(skipped.join(", "));
             }
+            if (!lostLabels->empty()) message += "; " + lostLabelsSentence(*lostLabels);
             emit statusMessage(message);
             emit trainingFinished(true, message);
           });

@@ -95,6 +95,54 @@ TEST(TrainingJobTest, FixedVocabularyReplacesTheLearnedOne) {
   EXPECT_EQ(model.vocabulary(1).label(1), "forward");
 }
 
+// Retraining with every joint's vocabulary kept (what a rename in the vocabulary editor does)
+// still knows which joints never moved.
+TEST(TrainingJobTest, FixedVocabulariesKeepTheStaticJointsStatic) {
+  const Corpus corpus = chainCorpus();
+  const GrammarModel learned = TrainingJob{&corpus, {}, {}}.run().model;
+  TrainingOptions options;
+  options.fixedVocabularies = vocabulariesOf(learned);
+  const GrammarModel kept = TrainingJob{&corpus, options, {}}.run().model;
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(kept.stats(j).isStatic, learned.stats(j).isStatic) << j;
+  EXPECT_TRUE(kept.stats(2).isStatic);
+  // Given several states, the joint that never moved is no longer a one-state static joint.
+  options.fixedVocabularies["lower"] =
+      Vocabulary({Eigen::Quaterniond::Identity(),
+                  Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()))});
+  const GrammarModel library = TrainingJob{&corpus, options, {}}.run().model;
+  EXPECT_FALSE(library.stats(2).isStatic);
+}
+
+// Training again carries the labels to the new states, and says which it could not carry.
+TEST(TrainingJobTest, CarriesLabelsOfThePreviousModel) {
+  const Corpus corpus = chainCorpus();
+  const GrammarModel first = TrainingJob{&corpus, {}, {}}.run().model;
+  VocabularySet labelled = vocabulariesOf(first);
+  labelled.at("upper").setLabel(0, "passe");
+  labelled.at("root").setLabel(1, "facing");
+  TrainingOptions options;
+  options.carriedLabels = labelled;
+  const TrainingResult same = TrainingJob{&corpus, options, {}}.run();
+  EXPECT_TRUE(same.lostLabels.empty());
+  EXPECT_EQ(same.model.vocabulary(1).label(0), "passe");  // unchanged vocabulary: same state
+  EXPECT_EQ(same.model.vocabulary(0).label(1), "facing");
+
+  options.vocabulary.seed = 77;  // other states: the label goes to the nearest
+  const TrainingResult other = TrainingJob{&corpus, options, {}}.run();
+  const Vocabulary& upper = other.model.vocabulary(1);
+  const Snap nearest = upper.snap(first.vocabulary(1).state(0));
+  ASSERT_LE(nearest.angle * 180 / 3.141592653589793, options.vocabulary.errorBoundDeg);
+  EXPECT_EQ(upper.label(nearest.state), "passe");
+
+  options.vocabulary.seed = 1;
+  options.maskedJoints = {"upper"};
+  const TrainingResult masked = TrainingJob{&corpus, options, {}}.run();
+  ASSERT_EQ(masked.lostLabels.size(), 1u);
+  EXPECT_EQ(masked.lostLabels[0].joint, "upper");
+  EXPECT_EQ(masked.lostLabels[0].label, "passe");
+  EXPECT_EQ(masked.model.vocabulary(0).label(1), "facing");
+}
+
 TEST(TrainingJobTest, ReportsProgressAndHonoursCancellation) {
   const Corpus corpus = chainCorpus();
   std::vector<double> fractions;
