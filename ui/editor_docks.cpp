@@ -53,8 +53,9 @@ EditorDocks createEditorDocks(QMainWindow* window, Document* document, WorkflowC
   d.variationTrack = new VariationTrackDock(document, workflow, window);
   window->addDockWidget(Qt::BottomDockWidgetArea, d.variationTrack);
   window->splitDockWidget(d.timeline, d.variationTrack, Qt::Vertical);
-  // Tall panels scroll, so the window fits a 1366x768 laptop.
-  letDocksScroll(window);
+  // Tall panels scroll, so the window fits a 1366x768 laptop; the strips under the view are
+  // always shown whole.
+  letDocksScroll(window, {d.timeline, d.variationTrack});
   window->resizeDocks({d.corpus, d.inspector}, {420, 360}, Qt::Horizontal);
   return d;
 }

@@ -8,6 +8,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLayout>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressDialog>
@@ -111,6 +112,11 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   connect(workflow_, &WorkflowController::trainingFinished, this, [this](bool ok) {
     if (ok) docks_.grammar->raise();
   });
+  // The layout's minimum was last taken while the docks were being added (1146x794): take it
+  // from the finished layout, or a size set before show (a restored geometry, --screenshot
+  // --size 1366x768) is held to the stale one.
+  layout()->invalidate();
+  layout()->activate();
   if (options_.useSettings) restoreWindowSettings(*this);
   updateStatus();
 }

@@ -7,23 +7,32 @@
 #include <QComboBox>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QLayout>
 #include <QLineEdit>
+#include <QMainWindow>
 #include <QMessageBox>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 #include <QWheelEvent>
 
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "ui/app/dark_theme.h"
 #include "ui/commands/accept_fill_command.h"
 #include "ui/document/project_session.h"
 #include "ui/inspector/inspector_dock.h"
 #include "ui/main_window.h"
+#include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
 #include "ui/workflow/variation_inspector_dock.h"
+#include "ui/workflow/variation_track_dock.h"
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
@@ -96,12 +105,52 @@ ProjectFill fillAt(const Clip& source, int begin) {
   return f;
 }
 
+// Each dock's name and minimum size: where the height goes when the window does not fit.
+QString dockMinimums(QMainWindow& window) {
+  QString docks;
+  for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
+    const QSize m = dock->minimumSizeHint();
+    docks += QString(" %1 %2x%3 (at %4x%5)")
+                 .arg(dock->objectName())
+                 .arg(m.width())
+                 .arg(m.height())
+                 .arg(dock->width())
+                 .arg(dock->height());
+  }
+  return docks;
+}
+
+// The toolbar buttons a user cannot reach: cut by the window's edge or hidden with no overflow
+// menu to find them in (`overflowAllowed`: a button in the overflow menu is reachable).
+QStringList toolbarProblems(QMainWindow& window, bool overflowAllowed) {
+  QStringList problems;
+  for (QToolBar* bar : window.findChildren<QToolBar*>()) {
+    if (!bar->isVisible()) continue;
+    if (!window.rect().contains(bar->geometry())) problems << bar->objectName() + " is cut";
+    auto* overflow = bar->findChild<QToolButton*>("qt_toolbar_ext_button");
+    const bool overflowShown = overflow && overflow->isVisible();
+    for (QAction* action : bar->actions()) {
+      if (action->isSeparator() || !action->isVisible()) continue;
+      QWidget* button = bar->widgetForAction(action);
+      const bool shown = button && button->isVisible() &&
+                         bar->rect().contains(button->geometry()) &&
+                         (!overflowShown || !button->geometry().intersects(overflow->geometry()));
+      const bool inOverflow = overflowAllowed && overflowShown && button && !button->isVisible();
+      if (!shown && !inOverflow) problems << action->text().remove('&') + " is cut off";
+    }
+  }
+  return problems;
+}
+
 }  // namespace
 
 class FirstHourTest : public QObject {
   Q_OBJECT
 
  private slots:
+  // The editor's own look: its style sheet sets the toolbar's and the docks' sizes.
+  void initTestCase() { applyDarkTheme(*qApp); }
+
   // Item 1: "0.2" in Perturbation and "0.25" in Jarring threshold are kept as typed, and
   // each typed value is one undo step, not one per keystroke.
   void variationPanelTakesTypedDecimals() {
@@ -174,7 +223,7 @@ class FirstHourTest : public QObject {
     openAndWait(window, {salsaClip()});
     Document* document = window.document();
     QVERIFY(window.workflow()->generateVariation());  // no fills yet: no question
-    window.workflow()->waitForTask();  // generating runs off the GUI thread
+    window.workflow()->waitForTask();                 // generating runs off the GUI thread
     QCOMPARE(document->variationCount(), 1);
     document->undoStack()->push(
         new AcceptFillCommand(document, 0, fillAt(*document->clip(0).clip, 30)));
@@ -212,26 +261,54 @@ class FirstHourTest : public QObject {
     QCOMPARE(document->variation(0).variation.fills.size(), std::size_t{1});
   }
 
-  // Item 2: the window fits a 1366x768 laptop screen (less a title bar and a panel), with
-  // every dock shown as it is by default.
+  // Item 2: the window fits a 1366x768 laptop screen. Empty, its minimum leaves room for a
+  // title bar and a panel; with a clip and a variation shown it takes 1366x768 exactly, every
+  // toolbar action is on screen or in its toolbar's overflow menu, no dock reaches past the
+  // window, and the timeline and the variation track show their content whole (the side
+  // panels may scroll).
   void windowFitsSmallLaptop() {
     MainWindow window(MainWindow::Options{.useSettings = false});
+    window.resize(1366, 768);  // before show, as a restored geometry or --screenshot --size
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCOMPARE(window.size(), QSize(1366, 768));
     const QSize minimum = window.minimumSizeHint().expandedTo(window.minimumSize());
-    QString docks;
+    QVERIFY2(minimum.width() <= 1366 && minimum.height() <= 768 - 80,
+             qPrintable(QString("minimum %1x%2;%3")
+                            .arg(minimum.width())
+                            .arg(minimum.height())
+                            .arg(dockMinimums(window))));
+
+    openAndWait(window, {salsaClip()});
+    QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
+    QVERIFY(window.document()->variationCount() == 1);
+    QTest::qWait(100);  // docks that fit their content do so from the event loop
+    QCOMPARE(window.size(), QSize(1366, 768));
+    qInfo().noquote() << "docks at 1366x768:" << dockMinimums(window);
+
+    // At 1366 every toolbar button is on screen; narrower, the ones that do not fit are in
+    // the toolbar's overflow menu.
+    QCOMPARE(toolbarProblems(window, false), QStringList{});
     for (QDockWidget* dock : window.findChildren<QDockWidget*>()) {
-      const QSize m = dock->minimumSizeHint();
-      docks += QString(" %1 %2x%3").arg(dock->objectName()).arg(m.width()).arg(m.height());
+      if (!dock->isVisible() || dock->isFloating() || dock->visibleRegion().isEmpty()) continue;
+      QVERIFY2(window.rect().contains(dock->geometry()), qPrintable(dock->objectName()));
+      auto* scroll = qobject_cast<QScrollArea*>(dock->widget());
+      const QSize room = scroll ? scroll->viewport()->size() : dock->widget()->size();
+      const QSize needed = (scroll ? scroll->widget() : dock->widget())->minimumSizeHint();
+      QVERIFY2(room.width() >= needed.width(),
+               qPrintable(dock->objectName() + " is cut at its right"));
+      if (dock == window.timeline() || dock == window.variationTrackDock()) {
+        QVERIFY2(room.height() >= needed.height(),
+                 qPrintable(QString("%1 is cut: content %2 high in %3")
+                                .arg(dock->objectName())
+                                .arg(needed.height())
+                                .arg(room.height())));
+      }
     }
-    qInfo().noquote() << "minimum" << minimum << "docks:" << docks;
-    QVERIFY2(
-        minimum.width() <= 1366 && minimum.height() <= 768 - 80,
-        qPrintable(
-            QString("minimum %1x%2;%3").arg(minimum.width()).arg(minimum.height()).arg(docks)));
-    window.resize(1366, 768 - 80);
-    QCoreApplication::processEvents();
-    QCOMPARE(window.size(), QSize(1366, 768 - 80));
+    window.resize(1100, 768);
+    QTRY_COMPARE(window.size(), QSize(1100, 768));
+    QCOMPARE(toolbarProblems(window, true), QStringList{});
   }
 
   // Item 8: a project given as a file (command line, Open, drop, Open Recent) opens as a

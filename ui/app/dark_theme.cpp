@@ -50,6 +50,7 @@ void applyDarkTheme(QApplication& application) {
     QToolButton { border-radius: 3px; padding: 3px; }
     QToolButton:hover { background: #454950; }
     QToolButton:checked { background: #3d5f8a; }
+    QToolButton#qt_toolbar_ext_button { background: #5a5f68; min-width: 14px; }
     QStatusBar { background: #2a2c30; color: #a9adb4; }
     QStatusBar QLabel { padding: 0 8px; }
     QHeaderView::section { background: #383b40; color: #c4c7cc; border: none;

@@ -4,11 +4,13 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScrollArea>
+#include <algorithm>
 
 namespace chaoreo {
 
-void letDocksScroll(QMainWindow* window) {
+void letDocksScroll(QMainWindow* window, const std::vector<QDockWidget*>& strips) {
   for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+    if (std::find(strips.begin(), strips.end(), dock) != strips.end()) continue;
     QWidget* content = dock->widget();
     if (!content || qobject_cast<QAbstractScrollArea*>(content)) continue;
     auto* scroll = new QScrollArea(dock);

@@ -31,6 +31,7 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.openSoundTrack->setObjectName("openSoundTrack");
   a.saveClipAs =
       makeAction(parent, tr("Save Clip As &BVH…"), "", {}, tr("Save the shown clip as a BVH file"));
+  a.saveClipAs->setIconText(tr("Save BVH…"));  // the toolbar's word, short enough for 1366 px
   a.exportClip = makeAction(parent, tr("&Export Clip…"), "", Qt::CTRL | Qt::Key_E,
                             tr("Export the shown clip as BVH or glTF"));
   a.exportVariation =

@@ -29,6 +29,14 @@ WorkflowActions createWorkflowActions(QObject* parent) {
                              tr("Keep the previewed fills"));
   a.rejectFills = makeAction(parent, tr("&Reject Smoothing"), "", Qt::CTRL | Qt::Key_Backspace,
                              tr("Throw the previewed fills away"));
+  // Toolbars and the track's buttons show the short words (iconText), menus the full names:
+  // with the full names the two toolbars did not fit a 1366-pixel-wide window.
+  a.trainGrammar->setIconText(tr("Train"));
+  a.generateVariation->setIconText(tr("Generate"));
+  a.selectJarring->setIconText(tr("Select Jarring"));
+  a.smooth->setIconText(tr("Smooth"));
+  a.acceptFills->setIconText(tr("Accept"));
+  a.rejectFills->setIconText(tr("Reject"));
   return a;
 }
 
