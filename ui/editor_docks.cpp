@@ -12,6 +12,7 @@
 #include "ui/workflow/attractor_dock.h"
 #include "ui/workflow/grammar_dock.h"
 #include "ui/workflow/variation_inspector_dock.h"
+#include "ui/workflow/variation_track.h"
 #include "ui/workflow/variation_track_dock.h"
 
 namespace chaoreo {
@@ -53,10 +54,16 @@ EditorDocks createEditorDocks(QMainWindow* window, Document* document, WorkflowC
   d.variationTrack = new VariationTrackDock(document, workflow, window);
   window->addDockWidget(Qt::BottomDockWidgetArea, d.variationTrack);
   window->splitDockWidget(d.timeline, d.variationTrack, Qt::Vertical);
+  d.variationTrack->track()->setRuler(d.timeline->ruler());  // a frame has one x in both
   // Tall panels scroll, so the window fits a 1366x768 laptop; the strips under the view are
   // always shown whole.
   letDocksScroll(window, {d.timeline, d.variationTrack});
   window->resizeDocks({d.corpus, d.inspector}, {420, 360}, Qt::Horizontal);
+  // The bottom docks as tall as their content asks (the ruler and the track uncut), not
+  // squeezed to their scrolling minimum while the 3D view takes the rest.
+  window->resizeDocks({d.timeline, d.variationTrack},
+                      {d.timeline->sizeHint().height(), d.variationTrack->sizeHint().height()},
+                      Qt::Vertical);
   return d;
 }
 
