@@ -55,8 +55,9 @@ EditorDocks createEditorDocks(QMainWindow* window, Document* document, WorkflowC
   window->addDockWidget(Qt::BottomDockWidgetArea, d.variationTrack);
   window->splitDockWidget(d.timeline, d.variationTrack, Qt::Vertical);
   d.variationTrack->track()->setRuler(d.timeline->ruler());  // a frame has one x in both
-  // Tall panels scroll, so the window fits a 1366x768 laptop.
-  letDocksScroll(window);
+  // Tall panels scroll, so the window fits a 1366x768 laptop; the strips under the view are
+  // always shown whole.
+  letDocksScroll(window, {d.timeline, d.variationTrack});
   window->resizeDocks({d.corpus, d.inspector}, {420, 360}, Qt::Horizontal);
   // The bottom docks as tall as their content asks (the ruler and the track uncut), not
   // squeezed to their scrolling minimum while the 3D view takes the rest.
