@@ -24,13 +24,14 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
       makeAction(parent, tr("Save Project &As…"), "", Qt::CTRL | Qt::SHIFT | Qt::Key_S);
   a.open =
       makeAction(parent, tr("&Open…"), "open", QKeySequence::Open, tr("Open BVH motion files"));
-  a.openDemo = makeAction(parent, tr("Open &Demo Clips"), "demo", {});
+  a.openDemo = makeAction(parent, tr("Open &Demo"), "demo", {});
   a.openSoundTrack =
       makeAction(parent, tr("Open &Sound Track…"), "", {},
                  tr("Music for the project: its waveform, beats and counts on the timeline"));
   a.openSoundTrack->setObjectName("openSoundTrack");
   a.saveClipAs =
       makeAction(parent, tr("Save Clip As &BVH…"), "", {}, tr("Save the shown clip as a BVH file"));
+  a.saveClipAs->setIconText(tr("Save BVH…"));  // the toolbar's word, short enough for 1366 px
   a.exportClip = makeAction(parent, tr("&Export Clip…"), "", Qt::CTRL | Qt::Key_E,
                             tr("Export the shown clip as BVH or glTF"));
   a.exportVariation =
@@ -67,8 +68,8 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.loop->setCheckable(true);
   a.frameCharacters = makeAction(parent, tr("&Frame Characters"), "frame", Qt::Key_F,
                                  tr("Point the camera at the dancers"));
-  a.followRoot =
-      makeAction(parent, tr("Follow &Root"), "follow", Qt::Key_R, tr("Camera follows the dancer"));
+  a.followRoot = makeAction(parent, tr("Follow the &Dancer"), "follow", Qt::Key_R,
+                            tr("The camera slides with the dancer over the floor"));
   a.followRoot->setCheckable(true);
   a.onionSkins = makeAction(parent, tr("&Onion Skins"), "onion", Qt::Key_K,
                             tr("Ghosts of the postures before and after"));
