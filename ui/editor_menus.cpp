@@ -53,6 +53,11 @@ QMenu* createMenus(QMainWindow* window, const EditorActions& a, const WorkflowAc
   QMenu* view = window->menuBar()->addMenu(tr("&View"));
   view->addAction(a.frameCharacters);
   view->addAction(a.followRoot);
+  QMenu* cameraViews = view->addMenu(tr("&Camera"));
+  cameraViews->setObjectName("CameraViewsMenu");
+  for (QAction* action : {a.viewFront, a.viewSide, a.viewTop, a.viewAudience}) {
+    cameraViews->addAction(action);
+  }
   view->addAction(a.zoomIn);
   view->addAction(a.zoomOut);
   view->addSeparator();

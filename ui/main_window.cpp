@@ -172,6 +172,13 @@ void MainWindow::connectActions() {
   connect(a.goToEnd, &QAction::triggered, &playback_, &PlaybackController::goToEnd);
   connect(a.loop, &QAction::toggled, &playback_, &PlaybackController::setLoop);
   connect(a.frameCharacters, &QAction::triggered, viewer_, &ViewerWidget::frameCharacters);
+  const std::pair<QAction*, CameraView> cameraViews[] = {{a.viewFront, CameraView::Front},
+                                                         {a.viewSide, CameraView::Side},
+                                                         {a.viewTop, CameraView::Top},
+                                                         {a.viewAudience, CameraView::Audience}};
+  for (const auto& [action, view] : cameraViews) {
+    connect(action, &QAction::triggered, viewer_, [this, view] { viewer_->showView(view); });
+  }
   connect(a.zoomIn, &QAction::triggered, viewer_, &ViewerWidget::zoomIn);
   connect(a.zoomOut, &QAction::triggered, viewer_, &ViewerWidget::zoomOut);
   connect(a.resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);

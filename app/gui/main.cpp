@@ -67,9 +67,11 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption panel(
       "panel", "Screenshot: bring this dock forward (attractor, variation, grammar).", "NAME");
   const QCommandLineOption viewOnly("view-only", "Screenshot: the 3D view alone, --size pixels.");
+  const QCommandLineOption camera(
+      "camera", "Screenshot: the camera view (front, side, top, audience).", "VIEW");
   parser.addOptions({demo, smoke, screenshot, bench, frame, size, onion, onionStep, noTrail,
                      compare, sameSpace, selectHead, frames, project, workflow, panel, viewOnly,
-                     audio});
+                     audio, camera});
   parser.addPositionalArgument("files", "BVH files to open.", "[FILE...]");
   parser.process(app);
 
@@ -89,6 +91,7 @@ int main(int argc, char* argv[]) {
   options.workflowSmooth = parser.isSet(workflow) ? parser.value(workflow).toInt() : -1;
   options.panel = parser.value(panel);
   options.viewOnly = parser.isSet(viewOnly);
+  options.camera = parser.value(camera).toLower();
   if (parser.isSet(size)) {
     bool ok = false;
     options.size = parseSize(parser.value(size), &ok);

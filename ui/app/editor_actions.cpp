@@ -70,6 +70,23 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.followRoot = makeAction(parent, tr("Follow the &Dancer"), "follow", Qt::Key_R,
                             tr("The camera slides with the dancer over the floor"));
   a.followRoot->setCheckable(true);
+  // Ctrl+digit, not a bare digit: digits are typed into the number fields. The numpad keys
+  // Blender users reach for come second (a digit typed in a field still goes to the field).
+  auto cameraView = [parent](const QString& text, Qt::Key digit, Qt::Key numpad,
+                             const QString& tip) {
+    QAction* action = makeAction(parent, text, "", Qt::CTRL | digit, tip);
+    action->setShortcuts(
+        {QKeySequence(Qt::CTRL | digit), QKeySequence(Qt::KeypadModifier | numpad)});
+    return action;
+  };
+  a.viewFront = cameraView(tr("F&ront View"), Qt::Key_1, Qt::Key_1,
+                           tr("Look at the stage from its front, level"));
+  a.viewSide = cameraView(tr("&Side View"), Qt::Key_2, Qt::Key_3,
+                          tr("Look at the stage from its right side, level"));
+  a.viewTop = cameraView(tr("&Top View"), Qt::Key_3, Qt::Key_7, tr("Look down on the stage"));
+  a.viewAudience = cameraView(tr("&Audience View"), Qt::Key_4, Qt::Key_0,
+                              tr("The stage as the audience sees it: from the front, at a "
+                                 "standing person's eye height"));
   a.onionSkins = makeAction(parent, tr("&Onion Skins"), "onion", Qt::Key_K,
                             tr("Ghosts of the postures before and after"));
   a.onionSkins->setCheckable(true);

@@ -40,6 +40,11 @@ struct EditorActions {
   // View
   QAction* frameCharacters = nullptr;
   QAction* followRoot = nullptr;
+  // Standard camera views (Ctrl+1..4; numpad 1, 3, 7, 0 as in Blender).
+  QAction* viewFront = nullptr;
+  QAction* viewSide = nullptr;
+  QAction* viewTop = nullptr;
+  QAction* viewAudience = nullptr;
   QAction* onionSkins = nullptr;
   QAction* trail = nullptr;
   QAction* sideBySide = nullptr;

@@ -123,6 +123,18 @@ void ViewerWidget::frameCharacters() {
   redraw();
 }
 
+void ViewerWidget::showView(CameraView view) {
+  const float aspect = static_cast<float>(width()) / static_cast<float>(std::max(height(), 1));
+  const RenderScene scene = buildScene(*document_, options_);
+  if (!placeCameraView(camera_, view, scene, aspect)) return;
+  frameOnNextPaint_ = false;  // the view chosen stays, not the first paint's framing
+  // Following from here keeps the dancer where the view put her: in the middle.
+  if (const auto point = followedPoint(scene)) {
+    followOffset_ = glm::vec2(camera_.target().x, camera_.target().z) - *point;
+  }
+  redraw();
+}
+
 void ViewerWidget::initializeGl() {
   QOpenGLContext* context = surface_->context();
   connect(

@@ -3,7 +3,7 @@
 // chaoreo_render, and navigates like an animation tool. Mouse: left-drag orbits, middle-drag
 // or Shift+left-drag pans, wheel zooms, a click picks a joint. Keys (when focused):
 // Ctrl+arrows orbit, Ctrl+Shift+arrows pan, +/- zoom, F frames, R follows the dancer (on by
-// default).
+// default); View > Front/Side/Top/Audience (Ctrl+1..4) turn the camera to the standard views.
 // The drawing happens in a native OpenGL window inside this widget (ViewerSurface); the
 // heads-up text is painted into the same OpenGL frame.
 
@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "core/grammar/grammar_model.h"
+#include "render/camera_views.h"
 #include "render/joint_picking.h"
 #include "render/orbit_camera.h"
 #include "render/render_scene.h"
@@ -62,6 +63,9 @@ class ViewerWidget : public QWidget {
  public slots:
   // Points the camera at the shown characters' current postures, keeping its angles.
   void frameCharacters();
+  // Turns the camera to a standard view and frames the dancers in it; following keeps her
+  // in the middle of that view.
+  void showView(chaoreo::CameraView view);
   void setFollowRoot(bool follow);
   void zoomIn();
   void zoomOut();

@@ -51,6 +51,20 @@ int runScreenshot(const ScriptedRunOptions& options) {
   window.document()->setCurrentFrame(options.frame);
   waitForPaint(window);
   window.viewer()->frameCharacters();  // the dancer may have travelled since frame 0
+  if (!options.camera.isEmpty()) {
+    const EditorActions& a = window.actions();
+    QAction* view = options.camera == "front"      ? a.viewFront
+                    : options.camera == "side"     ? a.viewSide
+                    : options.camera == "top"      ? a.viewTop
+                    : options.camera == "audience" ? a.viewAudience
+                                                   : nullptr;
+    if (!view) {
+      err << "screenshot: --camera wants front, side, top or audience, got '" << options.camera
+          << "'\n";
+      return 1;
+    }
+    view->trigger();
+  }
   if (options.selectJoint) {
     const Clip& clip = *window.document()->activeClip()->clip;
     for (const char* name : {"head", "Head"}) {

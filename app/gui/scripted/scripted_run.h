@@ -25,6 +25,7 @@ struct ScriptedRunOptions {
   int workflowSmooth = -1;   // >= 0: train, generate, select jarring, smooth and accept this many
   QString panel;             // screenshot: dock to bring forward ("attractor", "variation"...)
   bool viewOnly = false;     // screenshot: only the 3D view, `size` pixels (docks hidden)
+  QString camera;            // screenshot: front, side, top or audience view (empty: framed)
 };
 
 // Opens the files (or the demo), plays `frames` frames drawing each, plays in real time for
