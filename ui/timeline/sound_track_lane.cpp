@@ -57,30 +57,31 @@ void paintWaveform(QPainter& painter, const QRect& area, const WaveformSummary* 
   painter.restore();
 }
 
-void paintBeatCounts(QPainter& painter, const QRect& area, const BeatGrid& grid,
-                     const TimelineScale& scale, double endSeconds) {
-  painter.fillRect(area, QColor(30, 32, 36));
-  const int beats = static_cast<int>(grid.beatTimes.size());
-  if (beats == 0) return;
-  const double interval =
-      beats > 1 ? (grid.beatTimes.back() - grid.beatTimes.front()) / (beats - 1) : 1.0;
-  const QFontMetrics metrics(painter.font());
-  const bool labelEveryBeat = interval * scale.pixelsPerSecond > metrics.horizontalAdvance("8") + 8;
-  for (int i = 0; i < beats; ++i) {
+std::vector<CountTick> beatCountTicks(const BeatGrid& grid, const TimelineScale& scale,
+                                      double endSeconds) {
+  std::vector<CountTick> ticks;
+  for (int i = 0; i < static_cast<int>(grid.beatTimes.size()); ++i) {
     const double t = grid.danceTime(i);
     if (t < 0.0) continue;
     if (t > endSeconds + 1e-9) break;
-    const double x = scale.xFor(t);
-    const int count = grid.countOf(i);
-    const bool downbeat = count == 1;
+    ticks.push_back({scale.xFor(t), grid.countOf(i), eightOf(grid, i)});
+  }
+  return ticks;
+}
+
+void paintCountRow(QPainter& painter, const QRect& area, const std::vector<CountTick>& ticks,
+                   const std::vector<RulerLabel>& labels) {
+  painter.fillRect(area, QColor(30, 32, 36));
+  for (const CountTick& tick : ticks) {
+    const bool downbeat = tick.count == 1;
     painter.setPen(downbeat ? kDownbeat : kBeat);
-    painter.drawLine(QPointF(x, area.top()),
-                     QPointF(x, area.top() + (downbeat ? area.height() : 5)));
-    if (downbeat || labelEveryBeat) {
-      const QString text =
-          downbeat ? QString("1·%1").arg(eightOf(grid, i)) : QString::number(count);
-      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 3), text);
-    }
+    painter.drawLine(QPointF(tick.x, area.top()),
+                     QPointF(tick.x, area.top() + (downbeat ? area.height() : 5)));
+  }
+  const QFontMetrics metrics(painter.font());
+  for (const RulerLabel& label : labels) {
+    painter.setPen(label.downbeat ? kDownbeat : kBeat);
+    painter.drawText(QPointF(label.box.left(), label.box.top() + metrics.ascent()), label.text);
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "core/audio/beat_grid.h"
 #include "core/audio/waveform_summary.h"
+#include "ui/timeline/ruler_labels.h"
 
 class QPainter;
 
@@ -28,10 +29,13 @@ void paintWaveform(QPainter& painter, const QRect& area, const WaveformSummary* 
                    const BeatGrid& grid, const TimelineScale& scale, double endSeconds,
                    const QString& note);
 
-// Beat ticks in [0, endSeconds]: counts 1-8 from grid.oneBeat, every "1" tall and labelled
-// "1·n" (eight n), the other counts labelled when there is room.
-void paintBeatCounts(QPainter& painter, const QRect& area, const BeatGrid& grid,
-                     const TimelineScale& scale, double endSeconds);
+// The music's beats in [0, endSeconds] as count ticks: counts 1-8 from grid.oneBeat.
+std::vector<CountTick> beatCountTicks(const BeatGrid& grid, const TimelineScale& scale,
+                                      double endSeconds);
+
+// The count row: every tick ("1"s tall), and the labels placeCountLabels kept.
+void paintCountRow(QPainter& painter, const QRect& area, const std::vector<CountTick>& ticks,
+                   const std::vector<RulerLabel>& labels);
 
 // The beat whose count-1 tick is within `tolerance` pixels of x (the one a drag grabs), or -1.
 int countOneNear(const BeatGrid& grid, const TimelineScale& scale, double x, double tolerance);

@@ -52,6 +52,7 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   frame_->setAccelerated(true);
   frame_->setKeyboardTracking(false);
   frame_->setToolTip(tr("Current frame"));
+  frame_->setObjectName("FrameField");
   bar->addWidget(frame_);
   time_ = new QLabel(body);
   time_->setMinimumWidth(150);
@@ -98,6 +99,17 @@ TimelineDock::TimelineDock(Document* document, PlaybackController* playback,
   column->addWidget(ruler_);
 
   connect(frame_, &QSpinBox::valueChanged, document_, &Document::setCurrentFrame);
+  // A typed frame is a jump, not a stay in the field: after Enter, Left/Right step frames
+  // again (inside the field they would move its text cursor). Focus goes to the 3D view.
+  connect(frame_, &QSpinBox::editingFinished, this, [this] {
+    if (!frame_->hasFocus()) return;
+    auto* window = qobject_cast<QMainWindow*>(parentWidget());
+    if (window && window->centralWidget()) {
+      window->centralWidget()->setFocus(Qt::OtherFocusReason);
+    } else {
+      frame_->clearFocus();
+    }
+  });
   connect(document_, &Document::currentFrameChanged, this, &TimelineDock::showFrame);
   connect(document_, &Document::activeClipChanged, this, [this] {
     QSignalBlocker block(frame_);

@@ -130,9 +130,8 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
     return;
   }
   painter.setRenderHint(QPainter::Antialiasing);
-  const int countHeight = showCounts_ ? kCountRow : 0;
   const int wave = waveHeight();
-  const QRect ticks(0, kHandleRow, width(), height() - kHandleRow - countHeight - wave);
+  const QRect ticks = tickArea();
 
   // The in/out range: shaded, with triangular handles in the top strip.
   const FrameRange range = document_->playRange();
@@ -190,65 +189,92 @@ QRectF TimelineRuler::playheadTab(const QFontMetrics& metrics) const {
   return tab;
 }
 
+QRect TimelineRuler::tickArea() const {
+  const int countHeight = showCounts_ ? kCountRow : 0;
+  return QRect(0, kHandleRow, width(), height() - kHandleRow - countHeight - waveHeight());
+}
+
+int TimelineRuler::labelStep() const {
+  const double pixelsPerFrame =
+      (width() - 2.0 * kMargin) / std::max(document_->frameCount() - 1, 1);
+  return niceFrameStep(pixelsPerFrame, QFontMetrics(font()).horizontalAdvance("00000") + 24);
+}
+
+std::vector<RulerLabel> TimelineRuler::frameLabels() const {
+  const QFontMetrics metrics(font());
+  const QRect area = tickArea();
+  const QRectF row(0, area.top(), width(), area.height());
+  const int step = labelStep();
+  const double frameTime = document_->frameTime();
+  // Frame number above, time below it in a dimmer tone; a label that would be cut at the
+  // right edge goes left of its tick, or is left out if that covers its neighbour.
+  std::vector<RulerLabel> numbers, times;
+  for (int f = 0; f < document_->frameCount(); f += step) {
+    const double x = xForFrame(f);
+    const QString number = QString::number(f);
+    placeBesideTick({number, QRectF(x + 3, area.top() + 4, metrics.horizontalAdvance(number),
+                                    metrics.height())},
+                    x, row, numbers);
+    const QString time = QString::number(f * frameTime, 'f', f * frameTime < 10 ? 2 : 1) + " s";
+    placeBesideTick({time, QRectF(x + 3, area.top() + 4 + metrics.height(),
+                                  metrics.horizontalAdvance(time), metrics.height())},
+                    x, row, times);
+  }
+  numbers.insert(numbers.end(), times.begin(), times.end());
+  return numbers;
+}
+
 void TimelineRuler::paintTicks(QPainter& painter, const QRect& area, const QRectF& playheadTab) {
   const int frames = document_->frameCount();
   const double pixelsPerFrame = (width() - 2.0 * kMargin) / std::max(frames - 1, 1);
   const QFontMetrics metrics(font());
-  const int labelStep = niceFrameStep(pixelsPerFrame, metrics.horizontalAdvance("00000") + 24);
+  const int step = labelStep();
   const int minorStep = std::max(1, niceFrameStep(pixelsPerFrame, 7));
-  const double frameTime = document_->frameTime();
   const int baseline = area.bottom();
   for (int f = 0; f < frames; f += minorStep) {
     const double x = xForFrame(f);
-    const bool major = f % labelStep == 0;
+    const bool major = f % step == 0;
     painter.setPen(major ? kLabel : kTick);
     painter.drawLine(QPointF(x, baseline - (major ? 14 : 6)), QPointF(x, baseline));
-    if (major) {
-      // Frame number above, time below-left in a dimmer tone: both, as the issue asks.
-      const QString number = QString::number(f);
-      const QRectF numberBox(x + 3, area.top() + 4, metrics.horizontalAdvance(number),
-                             metrics.height());
-      if (!numberBox.intersects(playheadTab.adjusted(-2, 0, 2, 0))) {
-        painter.setPen(kLabel);
-        painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 4), number);
-      }
-      painter.setPen(kTick);
-      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + metrics.height() + 4),
-                       QString::number(f * frameTime, 'f', f * frameTime < 10 ? 2 : 1) + " s");
-    }
+  }
+  const double numberTop = area.top() + 4;
+  for (const RulerLabel& label : frameLabels()) {
+    const bool number = label.box.top() == numberTop;
+    // The playhead's tab shows its own number: a frame number under it is left out.
+    if (number && label.box.intersects(playheadTab.adjusted(-2, 0, 2, 0))) continue;
+    painter.setPen(number ? kLabel : kTick);
+    painter.drawText(QPointF(label.box.left(), label.box.top() + metrics.ascent()), label.text);
   }
   painter.setPen(kTick);
   painter.drawLine(QPointF(0, baseline), QPointF(width(), baseline));
 }
 
-void TimelineRuler::paintCounts(QPainter& painter, const QRect& area) {
+std::vector<CountTick> TimelineRuler::countTicks() const {
   if (const SoundTrack* track = document_->soundTrack(); track && !track->saved.beats.empty()) {
-    paintBeatCounts(painter, area, track->beatGrid(), scale(),
-                    (document_->frameCount() - 1) * document_->frameTime());
-    return;
+    return beatCountTicks(track->beatGrid(), scale(),
+                          (document_->frameCount() - 1) * document_->frameTime());
   }
-  painter.fillRect(area, QColor(30, 32, 36));
+  // Without music: counts at the typed tempo from the in point.
+  std::vector<CountTick> ticks;
   const double beatSeconds = 60.0 / tempo_;
   const double originSeconds = document_->playRange().in * document_->frameTime();
   const double endSeconds = (document_->frameCount() - 1) * document_->frameTime();
-  const double pixelsPerSecond = (width() - 2.0 * kMargin) / std::max(endSeconds, 1e-6);
-  const bool labelEveryBeat = beatSeconds * pixelsPerSecond > 16;
-  const QFontMetrics metrics(font());
   for (int beat = 0;; ++beat) {
     const double seconds = originSeconds + beat * beatSeconds;
     if (seconds > endSeconds + 1e-9) break;
-    const double x = kMargin + seconds * pixelsPerSecond;
-    const int count = beat % 8 + 1;
-    const bool downbeat = count == 1;
-    painter.setPen(downbeat ? QColor(250, 170, 90) : QColor(150, 140, 120));
-    painter.drawLine(QPointF(x, area.top()),
-                     QPointF(x, area.top() + (downbeat ? area.height() : 5)));
-    if (downbeat || labelEveryBeat) {
-      // The first count of each eight also says which eight it is ("1 · 3" = count 1 of eight 3).
-      const QString text = downbeat ? QString("1·%1").arg(beat / 8 + 1) : QString::number(count);
-      painter.drawText(QPointF(x + 3, area.top() + metrics.ascent() + 3), text);
-    }
+    ticks.push_back({scale().xFor(seconds), beat % 8 + 1, beat / 8 + 1});
   }
+  return ticks;
+}
+
+std::vector<RulerLabel> TimelineRuler::countLabels() const {
+  if (!showCounts_ || document_->frameCount() == 0) return {};
+  return placeCountLabels(countTicks(), QFontMetrics(font()),
+                          QRectF(0, height() - kCountRow, width(), kCountRow));
+}
+
+void TimelineRuler::paintCounts(QPainter& painter, const QRect& area) {
+  paintCountRow(painter, area, countTicks(), countLabels());
 }
 
 void TimelineRuler::paintMarkers(QPainter& painter, const QRect& area) {

@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include "ui/document/document.h"
+#include "ui/timeline/ruler_labels.h"
 #include "ui/timeline/sound_track_lane.h"
 
 namespace chaoreo {
@@ -32,6 +33,10 @@ class TimelineRuler : public QWidget {
   // The x of beat `beat`'s tick and a y inside the count row (tests drag the "1").
   double xForBeat(int beat) const;
   int countRowY() const { return height() - 6; }
+  // The text the ruler draws, laid out so no two labels overlap and none is cut: frame
+  // numbers and seconds under the major ticks, and the dance counts when shown.
+  std::vector<RulerLabel> frameLabels() const;
+  std::vector<RulerLabel> countLabels() const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -57,6 +62,10 @@ class TimelineRuler : public QWidget {
   int markerNear(double x) const;
   // Frame-number labels that `playheadTab` would cover are left out: the tab shows the number.
   void paintTicks(QPainter& painter, const QRect& area, const QRectF& playheadTab);
+  // Major-tick spacing in frames, and the tick row's rectangle.
+  int labelStep() const;
+  QRect tickArea() const;
+  std::vector<CountTick> countTicks() const;
   QRectF playheadTab(const QFontMetrics& metrics) const;
   void paintCounts(QPainter& painter, const QRect& area);
   void paintMarkers(QPainter& painter, const QRect& area);
