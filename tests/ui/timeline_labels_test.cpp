@@ -92,6 +92,12 @@ class TimelineLabelsTest : public QObject {
                  qPrintable(QString("%1 of %2 eights labelled").arg(downbeats).arg(eights)));
       }
     }
+    // A picture to look at: CHAOREO_SHOT_DIR=DIR saves the ruler at 180 bpm, 1000 px wide.
+    if (const QString dir = qEnvironmentVariable("CHAOREO_SHOT_DIR"); !dir.isEmpty()) {
+      ruler.setTempo(180);
+      ruler.resize(1000, ruler.minimumSizeHint().height());
+      QVERIFY(ruler.grab().save(dir + "/ruler-180bpm.png"));
+    }
     // Wide enough, at 180 bpm every count has its label.
     ruler.setTempo(180);
     ruler.resize(6000, ruler.minimumSizeHint().height());
