@@ -26,6 +26,7 @@ struct ScriptedRunOptions {
   QString panel;             // screenshot: dock to bring forward ("attractor", "variation"...)
   bool viewOnly = false;     // screenshot: only the 3D view, `size` pixels (docks hidden)
   QString camera;            // screenshot: front, side, top or audience view (empty: framed)
+  bool demo = false;         // no files: run the demo's tour (train, vary, select jarring) first
 };
 
 // Opens the files (or the demo), plays `frames` frames drawing each, plays in real time for
