@@ -3,7 +3,9 @@
 // with following on (the default) she stays in that view as she travels, seen from the
 // same side; the audience view's eye is at a standing person's eye height.
 
+#include <QApplication>
 #include <QMenuBar>
+#include <QSpinBox>
 #include <QTest>
 #include <glm/geometric.hpp>
 
@@ -117,6 +119,34 @@ class CameraViewsTest : public QObject {
       QVERIFY(glm::length(viewDirection(window.viewer()->camera()) - viewDirection(camera)) <
               1e-4f);
     }
+  }
+
+  // Blender's numpad keys work in the view, but a digit typed into a number field is a digit.
+  void numpadKeysTurnTheViewButNotWhileTyping() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.resize(1400, 900);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&window));
+    window.openFiles({QString::fromStdString(
+        testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string())});
+    QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+    QVERIFY(viewerPainted(window));
+    window.viewer()->setFocus();
+    QTest::keyClick(window.viewer(), Qt::Key_7, Qt::KeypadModifier);
+    QVERIFY2(viewDirection(window.viewer()->camera()).y < -0.999f,
+             qPrintable(vec(viewDirection(window.viewer()->camera()))));
+    auto* field = window.findChild<QSpinBox*>("FrameField");
+    QVERIFY(field);
+    field->setFocus(Qt::MouseFocusReason);
+    QTRY_VERIFY(field->hasFocus());
+    field->selectAll();
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_1, Qt::KeypadModifier);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_3, Qt::KeypadModifier);
+    QTest::keyClick(QApplication::focusWidget(), Qt::Key_Return);
+    QCOMPARE(window.document()->currentFrame(), 13);
+    QVERIFY(viewDirection(window.viewer()->camera()).y < -0.999f);  // still the top view
   }
 
   void viewsAreInTheViewMenu() {
