@@ -75,6 +75,13 @@ std::pair<int, int> parseSize(const std::string& text) {
           parseNumber(std::string_view(text).substr(x + 1), "--size", text)};
 }
 
+// A project's clip as the editor plays it: at its corrected capture rate, if it has one.
+Clip loadProjectClip(const ProjectClip& saved) {
+  Clip clip = loadClip(saved.path);
+  if (saved.captureFps > 0.0) clip.motion.setFrameTime(1.0 / saved.captureFps);
+  return clip;
+}
+
 // The clip to show: a motion file as it is, or a project's active clip (or a variation).
 // A project's sound track (docs/music.md) comes with it unless --audio names another.
 Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
@@ -98,7 +105,7 @@ Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
     const ProjectVariation& variation = project.variations[static_cast<std::size_t>(v)];
     const ProjectClip& source = project.clips.at(static_cast<std::size_t>(variation.sourceClip));
     shownName = variation.name;
-    return playVariation(loadClip(source.path), variation);
+    return playVariation(loadProjectClip(source), variation);
   }
   if (project.clips.empty()) throw std::invalid_argument(args.input + ": the project has no clips");
   const int active = project.view.activeClip >= 0 &&
@@ -107,7 +114,7 @@ Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
                          : 0;
   const ProjectClip& shown = project.clips[static_cast<std::size_t>(active)];
   shownName = shown.name;
-  return loadClip(shown.path);
+  return loadProjectClip(shown);
 }
 
 int run(const RenderVideoArgs& args) {

@@ -94,6 +94,10 @@ std::optional<std::string> validateClipTimeline(const ProjectClip& clip, std::si
                          frame, frames);
     }
   }
+  if (!(clip.captureFps == 0.0 || (clip.captureFps > 0.0 && clip.captureFps <= kMaxCaptureFps))) {
+    return fmt::format("{}: captureFps = {} is not a frame rate (0 < fps <= {})", where,
+                       clip.captureFps, kMaxCaptureFps);
+  }
   if (clip.playRange) {
     const ProjectPlayRange& r = *clip.playRange;
     if (r.in < 0 || r.in > r.out || r.out >= frames) {

@@ -35,6 +35,9 @@ struct ProjectPlayRange {
   bool operator==(const ProjectPlayRange&) const = default;
 };
 
+// The highest capture rate a clip may be given (motion capture runs at up to a few hundred).
+inline constexpr double kMaxCaptureFps = 1000.0;
+
 // A clip the project refers to (never embedded: clips are the dancer's own capture files).
 struct ProjectClip {
   std::string name;
@@ -43,6 +46,10 @@ struct ProjectClip {
   // What the clip held when it was added: lets the editor check a relocated file is the same.
   int frameCount = 0;
   int jointCount = 0;
+  // The rate the take was captured at when its header is wrong (the CMU salsa headers say 120
+  // for a 60 fps capture); 0 plays it at the header's rate. Every clock, the ruler, playback
+  // and export use it.
+  double captureFps = 0.0;
   // The dancer's timeline edits of this clip (docs/project-format.md): named frames, and the
   // inclusive [in, out] range playback loops over; none plays the whole clip.
   std::vector<ProjectMarker> markers;  // sorted by frame

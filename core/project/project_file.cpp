@@ -432,6 +432,13 @@ void readClipTimeline(const json& o, const std::string& at, ProjectClip& clip) {
         clip.markers.begin(), clip.markers.end(),
         [](const ProjectMarker& a, const ProjectMarker& b) { return a.frame < b.frame; });
   }
+  if (auto fps = o.find("captureFps"); fps != o.end() && !fps->is_null()) {
+    clip.captureFps = doubleMember(o, "captureFps", at);
+    if (!(clip.captureFps > 0.0 && clip.captureFps <= kMaxCaptureFps)) {
+      throw FormatProblem(fmt::format("{}.captureFps = {} is not a frame rate (0 < fps <= {})", at,
+                                      clip.captureFps, kMaxCaptureFps));
+    }
+  }
   if (auto range = o.find("playRange"); range != o.end() && !range->is_null()) {
     const std::string rangeAt = child(at, "playRange");
     clip.playRange =
@@ -456,6 +463,7 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                      {"inCorpus", c.inCorpus},
                      {"frameCount", c.frameCount},
                      {"jointCount", c.jointCount},
+                     {"captureFps", c.captureFps > 0.0 ? json(c.captureFps) : json()},
                      {"markers", std::move(markers)},
                      {"playRange", std::move(playRange)}});
   }

@@ -95,6 +95,7 @@ int Document::addClip(LoadedClip clip) {
   Entry entry;
   const int frames = clip.clip ? clip.clip->motion.frameCount() : 0;
   entry.range = {0, std::max(frames - 1, 0)};
+  entry.headerFrameTime = clip.clip ? clip.clip->motion.frameTime() : 0.0;
   entry.loaded = std::move(clip);
   entries_.push_back(std::move(entry));
   const int index = clipCount() - 1;
@@ -124,6 +125,33 @@ void Document::replaceClip(int index, LoadedClip clip) {
     const int frame = frame_;
     frame_ = -1;  // the posture at this frame changed: redraw
     setCurrentFrame(frame);
+  }
+}
+
+double Document::headerFramesPerSecond(int index) const {
+  const double t = entries_.at(index).headerFrameTime;
+  return t > 0.0 ? 1.0 / t : 0.0;
+}
+
+void Document::setCaptureRate(int index, double framesPerSecond) {
+  if (index < 0 || index >= clipCount() || entries_[index].derived) return;
+  if (!(framesPerSecond == 0.0 || (framesPerSecond > 0.0 && framesPerSecond <= kMaxCaptureFps)))
+    return;
+  Entry& entry = entries_[index];
+  const double frameTime = framesPerSecond > 0.0 ? 1.0 / framesPerSecond : entry.headerFrameTime;
+  entry.captureFps = framesPerSecond;
+  if (!entry.loaded.clip || frameTime <= 0.0 ||
+      entry.loaded.clip->motion.frameTime() == frameTime) {
+    return;
+  }
+  // The motion is shared (loader threads, commands): a retimed copy replaces it.
+  auto retimed = std::make_shared<Clip>(*entry.loaded.clip);
+  retimed->motion.setFrameTime(frameTime);
+  replaceClip(index, LoadedClip{std::move(retimed), entry.loaded.extent});
+  for (int v = 0; v < variationCount(); ++v) {
+    if (variations_[v].data.variation.sourceClip != index) continue;
+    replay(variations_[v]);
+    emit variationChanged(v);
   }
 }
 

@@ -83,6 +83,13 @@ class Document : public QObject {
   bool isDerived(int index) const { return entries_.at(index).derived; }
   // Swaps the motion of clip `index` (a variation whose fills changed), keeping its edits.
   void replaceClip(int index, LoadedClip clip);
+  // The rate a capture clip plays at when its header is wrong: 0 for the header's rate, which
+  // headerFramesPerSecond gives. Setting it (SetCaptureRateCommand) retimes the clip's motion,
+  // so every clock, the ruler, playback and export follow, and so do the variations made from
+  // it. Derived clips, bad indices and rates outside (0, kMaxCaptureFps] are ignored.
+  double captureRateOverride(int index) const { return entries_.at(index).captureFps; }
+  double headerFramesPerSecond(int index) const;
+  void setCaptureRate(int index, double framesPerSecond);
   // A capture clip variations can be made from (not derived), or null.
   std::shared_ptr<const Clip> sourceClip(int index) const;
 
@@ -201,6 +208,8 @@ class Document : public QObject {
     bool derived = false;
     FrameRange range;
     std::vector<TimelineMarker> markers;
+    double headerFrameTime = 0.0;  // as the file said
+    double captureFps = 0.0;       // 0: the header's
   };
   Entry* activeEntry();
   const Entry* activeEntry() const;

@@ -88,6 +88,7 @@ Project ProjectSession::capture() const {
     saved.inCorpus = document_->isTraining(i);
     saved.frameCount = clip.motion.frameCount();
     saved.jointCount = clip.skeleton.jointCount();
+    saved.captureFps = document_->captureRateOverride(i);
     // Clamped so that a marker somehow left past a shortened clip cannot refuse the whole save.
     const int last = std::max(saved.frameCount - 1, 0);
     for (const TimelineMarker& m : document_->clipMarkers(i))
@@ -191,6 +192,11 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   if (view.activeClip >= 0) document_->setActiveClip(view.activeClip);
   document_->restoreVariations(std::move(variations), view.activeVariation,
                                view.selectedTransitions);
+  // After the variations, so that those made from a retimed clip are replayed at its rate.
+  for (std::size_t i = 0; i < project.clips.size(); ++i) {
+    if (project.clips[i].captureFps > 0.0)
+      document_->setCaptureRate(static_cast<int>(i), project.clips[i].captureFps);
+  }
   const bool showVariation = view.editor.value("showingVariation", false);
   if (!showVariation && view.activeClip >= 0) document_->setActiveClip(view.activeClip);
   document_->setCurrentFrame(view.currentFrame);

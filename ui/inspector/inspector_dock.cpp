@@ -1,14 +1,21 @@
 #include "ui/inspector/inspector_dock.h"
 
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSpinBox>
+#include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
+#include <cmath>
+
+#include "ui/commands/set_capture_rate_command.h"
 
 namespace chaoreo {
 namespace {
@@ -42,6 +49,23 @@ InspectorDock::InspectorDock(Document* document, ViewerWidget* viewer, QWidget* 
   clipForm->addRow(tr("Name"), clipName_);
   clipForm->addRow(tr("File"), clipFile_);
   clipForm->addRow(tr("Timing"), clipTiming_);
+  // The salsa headers say 120 fps for a 60 fps capture: the dancer corrects it here.
+  auto* rateRow = new QHBoxLayout;
+  captureRate_ = new QDoubleSpinBox(clipBox);
+  captureRate_->setObjectName("CaptureRateBox");
+  captureRate_->setRange(1.0, kMaxCaptureFps);
+  captureRate_->setDecimals(2);
+  captureRate_->setSuffix(tr(" fps"));
+  captureRate_->setKeyboardTracking(false);  // a typed rate is one edit, taken on Enter
+  captureRate_->setToolTip(
+      tr("The rate the take was captured at, when its file's header is wrong: every clock, the "
+         "counts, playback and export follow it"));
+  headerRate_ = new QToolButton(clipBox);
+  headerRate_->setObjectName("HeaderRateButton");
+  headerRate_->setToolTip(tr("Play the clip at the rate its file's header gives"));
+  rateRow->addWidget(captureRate_, 1);
+  rateRow->addWidget(headerRate_);
+  clipForm->addRow(tr("Capture rate"), rateRow);
   clipForm->addRow(tr("Skeleton"), clipSkeleton_);
   clipForm->addRow(tr("Notes"), clipWarnings_);
   column->addWidget(clipBox);
@@ -96,13 +120,50 @@ InspectorDock::InspectorDock(Document* document, ViewerWidget* viewer, QWidget* 
   connect(viewer_, &ViewerWidget::optionsChanged, this, &InspectorDock::showOptions);
   connect(viewer_, &ViewerWidget::jointPicked, this, &InspectorDock::showSelection);
   connect(document_, &Document::activeClipChanged, this, &InspectorDock::showClip);
+  connect(document_, &Document::clipChanged, this, [this](int index) {
+    if (index == document_->activeClipIndex() || index == rateClip()) showClip();
+  });
+  connect(captureRate_, &QDoubleSpinBox::valueChanged, this, &InspectorDock::editCaptureRate);
+  connect(headerRate_, &QToolButton::clicked, this, [this] { editCaptureRate(0.0); });
   connect(document_, &Document::currentFrameChanged, this, &InspectorDock::showSelection);
   showClip();
   showOptions(viewer_->options());
 }
 
+int InspectorDock::rateClip() const {
+  const int active = document_->activeClipIndex();
+  if (active < 0 || !document_->isDerived(active)) return active;
+  const int variation = document_->activeVariation();
+  return variation >= 0 ? document_->variation(variation).variation.sourceClip : -1;
+}
+
+void InspectorDock::editCaptureRate(double framesPerSecond) {
+  const int index = rateClip();
+  if (index < 0) return;
+  // The header's own rate is no correction: stored as none, so the project follows the file.
+  const double header = document_->headerFramesPerSecond(index);
+  // (Within the box's 2 decimals: a header frame time of 0.008333 s is 120.0048 fps.)
+  if (framesPerSecond > 0.0 && std::abs(framesPerSecond - header) < 0.005) framesPerSecond = 0.0;
+  if (framesPerSecond == document_->captureRateOverride(index)) return;
+  document_->undoStack()->push(new SetCaptureRateCommand(document_, index, framesPerSecond));
+}
+
 void InspectorDock::showClip() {
   const LoadedClip* loaded = document_->activeClip();
+  const int rated = rateClip();
+  {
+    const QSignalBlocker block(captureRate_);
+    captureRate_->setEnabled(rated >= 0);
+    headerRate_->setEnabled(rated >= 0 && document_->captureRateOverride(rated) > 0.0);
+    if (rated >= 0) {
+      const double header = document_->headerFramesPerSecond(rated);
+      const double overridden = document_->captureRateOverride(rated);
+      captureRate_->setValue(overridden > 0.0 ? overridden : header);
+      headerRate_->setText(tr("Header: %1").arg(header, 0, 'g', 5));
+    } else {
+      headerRate_->setText(tr("Header"));
+    }
+  }
   if (!loaded) {
     for (QLabel* label : {clipName_, clipFile_, clipTiming_, clipSkeleton_, clipWarnings_}) {
       label->setText(tr("–"));

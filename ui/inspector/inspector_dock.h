@@ -9,8 +9,10 @@
 #include "ui/viewer/viewer_widget.h"
 
 class QCheckBox;
+class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
+class QToolButton;
 
 namespace chaoreo {
 
@@ -21,9 +23,16 @@ class InspectorDock : public QDockWidget {
   InspectorDock(Document* document, ViewerWidget* viewer, QWidget* parent = nullptr);
 
   QSpinBox* onionCountBox() { return onionCount_; }
+  // The shown clip's capture rate (a variation's: its source clip's), and the button that
+  // goes back to the file header's rate.
+  QDoubleSpinBox* captureRateBox() { return captureRate_; }
+  QToolButton* headerRateButton() { return headerRate_; }
 
  private:
   void showClip();
+  // The capture clip whose rate the box edits: the shown one, or the shown variation's source.
+  int rateClip() const;
+  void editCaptureRate(double framesPerSecond);
   void showSelection();
   void showOptions(const ViewOptions& options);
   void applyOptions();
@@ -33,6 +42,8 @@ class InspectorDock : public QDockWidget {
   QLabel* clipName_;
   QLabel* clipFile_;
   QLabel* clipTiming_;
+  QDoubleSpinBox* captureRate_;
+  QToolButton* headerRate_;
   QLabel* clipSkeleton_;
   QLabel* clipWarnings_;
   QLabel* jointName_;
