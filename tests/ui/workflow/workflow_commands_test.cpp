@@ -192,7 +192,7 @@ class WorkflowCommandsTest : public QObject {
 
     Project project;
     project.clips.push_back(
-        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount(), {}, {}});
+        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount(), 0.0, {}, {}});
     project.variations = document.projectVariations();
     project.view.activeVariation = document.activeVariation();
     project.view.selectedTransitions = document.selectedTransitions();
@@ -225,7 +225,7 @@ class WorkflowCommandsTest : public QObject {
     const fs::path projectPath = folder / "dance.chaoreo";
     Project saved;
     saved.clips.push_back(
-        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount(), {}, {}});
+        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount(), 0.0, {}, {}});
     saveProject(projectPath, saved);
     fs::last_write_time(projectPath, fs::last_write_time(projectPath) - std::chrono::seconds(5));
 
