@@ -10,30 +10,18 @@
 #include "core/motion/forward_kinematics.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/main_window.h"
 #include "ui/playback/playback_controller.h"
 #include "ui/viewer/viewer_widget.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
 QString salsaPath() {
-  return QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
-}
-
-void openAndWait(MainWindow& window) {
-  window.openFiles({salsaPath()});
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
-  QCoreApplication::processEvents();
-}
-
-// Runs until the viewer has drawn the current frame.
-bool viewerPainted(MainWindow& window) {
-  const int before = window.viewer()->paintCount();
-  window.viewer()->redraw();
-  return QTest::qWaitFor([&] { return window.viewer()->paintCount() > before; }, 5000);
+  return testing::salsaTake("60_01_scaled.bvh");
 }
 
 // Where the drawn dancer's root lands in the view, in pixels (z: depth, 0..1 in front).
@@ -80,24 +68,15 @@ class CameraFollowTest : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir settingsDir_;
+  testing::ScratchSettings settingsDir_{"camera_follow_test"};
 
  private slots:
-  void initTestCase() {
-    QVERIFY(settingsDir_.isValid());
-    // Settings go to a throw-away folder, never the user's own.
-    QCoreApplication::setOrganizationName("ChaoreoTests");
-    QCoreApplication::setApplicationName("camera_follow_test");
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
-  }
+  void initTestCase() { QVERIFY(settingsDir_.isValid()); }
 
   void dancerStaysInViewOnJumpHomeAndPlay() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    openAndWait(window);
+    QVERIFY(showEditor(window));
+    QVERIFY(openAndWait(window, {salsaPath()}));
     QVERIFY(window.viewer()->options().followRoot);  // on by default
     QVERIFY(window.actions().followRoot->isChecked());
     const auto [far, distance] = farthestFrame(*window.document()->activeClip()->clip);

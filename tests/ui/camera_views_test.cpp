@@ -11,18 +11,14 @@
 
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/main_window.h"
 #include "ui/viewer/viewer_widget.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
-
-bool viewerPainted(MainWindow& window) {
-  const int before = window.viewer()->paintCount();
-  window.viewer()->redraw();
-  return QTest::qWaitFor([&] { return window.viewer()->paintCount() > before; }, 5000);
-}
 
 glm::vec3 viewDirection(const OrbitCamera& camera) {
   return glm::normalize(camera.target() - camera.eye());
@@ -67,14 +63,8 @@ class CameraViewsTest : public QObject {
  private slots:
   void eachViewLooksAlongItsAxisWithTheDancerInView() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&window));
-    window.openFiles({QString::fromStdString(
-        testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string())});
-    QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+    QVERIFY(showEditor(window, /*active=*/true));
+    QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
     QVERIFY(window.viewer()->options().followRoot);
     QVERIFY(viewerPainted(window));
     const int far = window.document()->frameCount() * 2 / 3;
@@ -124,14 +114,8 @@ class CameraViewsTest : public QObject {
   // Blender's numpad keys work in the view, but a digit typed into a number field is a digit.
   void numpadKeysTurnTheViewButNotWhileTyping() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&window));
-    window.openFiles({QString::fromStdString(
-        testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string())});
-    QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+    QVERIFY(showEditor(window, /*active=*/true));
+    QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
     QVERIFY(viewerPainted(window));
     window.viewer()->setFocus();
     QTest::keyClick(window.viewer(), Qt::Key_7, Qt::KeypadModifier);

@@ -19,6 +19,7 @@
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/document/project_session.h"
 #include "ui/export/export_dialog.h"
 #include "ui/export/export_flow.h"
@@ -31,18 +32,12 @@
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
 QString salsaClip() {
-  return QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
-}
-
-void openAndWait(MainWindow& window, const QStringList& paths) {
-  window.openFiles(paths);
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
-  QCoreApplication::processEvents();
+  return testing::salsaTake("60_01_scaled.bvh");
 }
 
 // What a user does: click into the box, select its text, type, press Enter.
@@ -95,7 +90,7 @@ class CaptureRateTest : public QObject {
     {
       MainWindow window(MainWindow::Options{.useSettings = false});
       window.show();
-      openAndWait(window, {salsaClip()});
+      QVERIFY(openAndWait(window, {salsaClip()}));
       Document* document = window.document();
       const int frames = document->frameCount();
       QCOMPARE(std::lround(1.0 / document->frameTime()), 120L);  // what the header says
@@ -174,7 +169,7 @@ class CaptureRateTest : public QObject {
     // Reopened, the clip still plays at 60, its variation too; "Header" goes back to 120.
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
-    openAndWait(window, {project});
+    QVERIFY(openAndWait(window, {project}));
     Document* document = window.document();
     QCOMPARE(document->clipCount() >= 1, true);
     QCOMPARE(document->captureRateOverride(0), 60.0);

@@ -14,12 +14,14 @@
 
 #include "core/project/variation_generation.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/app/demo_files.h"
 #include "ui/document/training_clips.h"
 #include "ui/main_window.h"
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
@@ -41,17 +43,10 @@ class DemoTourTest : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
-  QByteArray oldState_;
+  testing::ScratchStateHome dir_;  // autosaves go there, never to the user's folder
 
  private slots:
-  void initTestCase() {
-    QVERIFY(dir_.isValid());
-    // Autosaves of this test go to its own folder, never the user's.
-    oldState_ = qgetenv("XDG_STATE_HOME");
-    qputenv("XDG_STATE_HOME", dir_.filePath("state").toLocal8Bit());
-  }
-  void cleanupTestCase() { qputenv("XDG_STATE_HOME", oldState_); }
+  void initTestCase() { QVERIFY(dir_.isValid()); }
 
   void theBundledDanceIsFound() {
     const DemoFiles demo = findDemoFiles();

@@ -24,6 +24,7 @@
 
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/app/dark_theme.h"
 #include "ui/commands/accept_fill_command.h"
 #include "ui/document/project_session.h"
@@ -36,6 +37,7 @@
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
@@ -57,14 +59,7 @@ void wheelUp(QWidget* widget) {
 }
 
 QString salsaClip() {
-  return QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
-}
-
-void openAndWait(MainWindow& window, const QStringList& paths) {
-  window.openFiles(paths);
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
-  QCoreApplication::processEvents();
+  return testing::salsaTake("60_01_scaled.bvh");
 }
 
 // Answers the next message box with `answer`, noting the buttons it offered.
@@ -220,7 +215,7 @@ class FirstHourTest : public QObject {
   void generateAgainKeepsAcceptedFills() {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
-    openAndWait(window, {salsaClip()});
+    QVERIFY(openAndWait(window, {salsaClip()}));
     Document* document = window.document();
     QVERIFY(window.workflow()->generateVariation());  // no fills yet: no question
     window.workflow()->waitForTask();                 // generating runs off the GUI thread
@@ -279,7 +274,7 @@ class FirstHourTest : public QObject {
                             .arg(minimum.height())
                             .arg(dockMinimums(window))));
 
-    openAndWait(window, {salsaClip()});
+    QVERIFY(openAndWait(window, {salsaClip()}));
     QVERIFY(window.workflow()->generateVariation());
     window.workflow()->waitForTask();
     QVERIFY(window.document()->variationCount() == 1);
@@ -318,14 +313,14 @@ class FirstHourTest : public QObject {
     const QString path = folder.filePath("dance.chaoreo");
     {
       MainWindow window(MainWindow::Options{.useSettings = false});
-      openAndWait(window, {salsaClip()});
+      QVERIFY(openAndWait(window, {salsaClip()}));
       QVERIFY(window.project()->save(path));
     }
     MainWindow window(MainWindow::Options{.useSettings = false});
     QStringList failures;
     connect(&window, &MainWindow::filesFailed, this,
             [&failures](const QString& message) { failures << message; });
-    openAndWait(window, {path});
+    QVERIFY(openAndWait(window, {path}));
     QCOMPARE(failures, QStringList{});
     QCOMPARE(window.document()->fileName(), QFileInfo(path).absoluteFilePath());
     QCOMPARE(window.document()->clipCount(), 1);

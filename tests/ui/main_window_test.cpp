@@ -17,31 +17,19 @@
 #include "core/motion/forward_kinematics.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/inspector/inspector_dock.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/scene_builder.h"
 #include "ui/viewer/viewer_widget.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
 QString salsaPath() {
-  return QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_10_scaled.bvh").string());
-}
-
-// Opens files the way the user does and waits until the loader is done.
-void openAndWait(MainWindow& window, const QStringList& paths) {
-  window.openFiles(paths);
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 20000);
-}
-
-// Runs until the viewer has painted again (QOpenGLWidget paints asynchronously).
-bool viewerPainted(MainWindow& window) {
-  const int before = window.viewer()->paintCount();
-  window.viewer()->update();
-  return QTest::qWaitFor([&] { return window.viewer()->paintCount() > before; }, 5000);
+  return testing::salsaTake("60_10_scaled.bvh");
 }
 
 }  // namespace
@@ -50,24 +38,15 @@ class MainWindowTest : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir settingsDir_;
+  testing::ScratchSettings settingsDir_{"main_window_test"};
 
  private slots:
-  void initTestCase() {
-    QVERIFY(settingsDir_.isValid());
-    // Settings go to a throw-away folder, never the user's own.
-    QCoreApplication::setOrganizationName("ChaoreoTests");
-    QCoreApplication::setApplicationName("main_window_test");
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settingsDir_.path());
-  }
+  void initTestCase() { QVERIFY(settingsDir_.isValid()); }
 
   void loadScrubAndSeeTheModelsPosture() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    openAndWait(window, {salsaPath()});
+    QVERIFY(showEditor(window));
+    QVERIFY(openAndWait(window, {salsaPath()}));
     QCOMPARE(window.document()->clipCount(), 1);
     const Clip& clip = *window.document()->activeClip()->clip;
     QCOMPARE(window.document()->frameCount(), 1197);
@@ -124,7 +103,7 @@ class MainWindowTest : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     window.activateWindow();
     QVERIFY(QTest::qWaitForWindowActive(&window));  // shortcuts go to the active window
-    openAndWait(window, {salsaPath()});
+    QVERIFY(openAndWait(window, {salsaPath()}));
     window.document()->setCurrentFrame(50);
     window.viewer()->setFocus();
     QTest::keyClick(&window, Qt::Key_Right);
@@ -173,7 +152,7 @@ class MainWindowTest : public QObject {
       MainWindow window;
       window.show();
       QVERIFY(QTest::qWaitForWindowExposed(&window));
-      openAndWait(window, {salsaPath()});
+      QVERIFY(openAndWait(window, {salsaPath()}));
       ViewOptions options = window.viewer()->options();
       options.onionSkins = true;
       options.onionCount = 7;
@@ -223,7 +202,7 @@ class MainWindowTest : public QObject {
     QCOMPARE(window.document()->clipCount(), 0);
     box->accept();
 
-    openAndWait(window, {salsaPath()});
+    QVERIFY(openAndWait(window, {salsaPath()}));
     QCOMPARE(window.document()->clipCount(), 1);
     window.document()->setCurrentFrame(300);
     QVERIFY(viewerPainted(window));
@@ -241,7 +220,7 @@ class MainWindowTest : public QObject {
     exportClip(source, glb.toStdString(), options);
 
     MainWindow window(MainWindow::Options{.useSettings = false});
-    openAndWait(window, {glb});
+    QVERIFY(openAndWait(window, {glb}));
     QCOMPARE(window.document()->clipCount(), 1);
     const Clip& opened = *window.document()->activeClip()->clip;
     QCOMPARE(opened.motion.frameCount(), 120);

@@ -11,18 +11,19 @@
 #include "core/grammar/vocabulary_file.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/main_window.h"
 #include "ui/vocabulary/vocabulary_dock.h"
 #include "ui/workflow/grammar_dock.h"
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
 QString salsaClip() {
-  return QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string());
+  return testing::salsaTake("60_01_scaled.bvh");
 }
 
 // "... 43 modelled joints (17 moving) ..." -> 17.

@@ -17,12 +17,14 @@
 #include "tests/support/sound_files.h"
 #include "tests/support/synthetic_music.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/audio/sound_track_loader.h"
 #include "ui/document/project_session.h"
 #include "ui/main_window.h"
 #include "ui/timeline/timeline_dock.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 namespace fs = std::filesystem;
 
 namespace {
@@ -43,16 +45,12 @@ class SoundTrackEditorTest : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
+  testing::ScratchSettings dir_{"sound_track_editor_test"};
   fs::path wav_;
 
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
-    QCoreApplication::setOrganizationName("ChaoreoTests");
-    QCoreApplication::setApplicationName("sound_track_editor_test");
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir_.path());
     // 12 s of clicks at 120 bpm, the first beat at 0.5 s.
     const test::SynthTrack music =
         test::synthesizeTrack({.name = "click", .bpm = 120, .seconds = 12});
@@ -63,9 +61,7 @@ class SoundTrackEditorTest : public QObject {
 
   void openPlayScrubMoveTheOneSnapSaveReopen() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showEditor(window));
     openClip(window);
     Document* document = window.document();
     QStringList errors;

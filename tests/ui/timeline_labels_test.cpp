@@ -8,11 +8,13 @@
 
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/main_window.h"
 #include "ui/timeline/ruler_labels.h"
 #include "ui/timeline/timeline_ruler.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
@@ -37,12 +39,6 @@ QString overlapsOrCut(const std::vector<RulerLabel>& labels, int width) {
   return {};
 }
 
-void openSalsa(MainWindow& window) {
-  window.openFiles({QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string())});
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
-}
-
 }  // namespace
 
 class TimelineLabelsTest : public QObject {
@@ -51,7 +47,7 @@ class TimelineLabelsTest : public QObject {
  private slots:
   void frameLabelsAreNeverCutAtTheRightEdge() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    openSalsa(window);
+    QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
     QCOMPARE(window.document()->frameCount(), 2242);  // major ticks up to 2200, near the end
     TimelineRuler ruler(window.document());
     int lastShownAtTheEdge = 0;
@@ -72,7 +68,7 @@ class TimelineLabelsTest : public QObject {
 
   void countLabelsNeverOverlapAt180Bpm() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    openSalsa(window);
+    QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
     TimelineRuler ruler(window.document());
     ruler.setShowCounts(true);
     for (const double bpm : {90.0, 120.0, 180.0, 240.0}) {
@@ -106,12 +102,8 @@ class TimelineLabelsTest : public QObject {
 
   void leftRightStepFramesAfterTypingInTheFrameField() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&window));
-    openSalsa(window);
+    QVERIFY(showEditor(window, /*active=*/true));
+    QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
     auto* field = window.findChild<QSpinBox*>("FrameField");
     QVERIFY(field);
     field->setFocus(Qt::MouseFocusReason);

@@ -13,6 +13,7 @@
 
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/commands/accept_fill_command.h"
 #include "ui/main_window.h"
 #include "ui/timeline/timeline_dock.h"
@@ -21,14 +22,13 @@
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 
 namespace {
 
 // A salsa take with a variation generated from it, shown (the variation's clip is active).
 void openSalsaVariation(MainWindow& window) {
-  window.openFiles({QString::fromStdString(
-      testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string())});
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
+  QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
   QVERIFY(window.workflow()->generateVariation());
   window.workflow()->waitForTask();
   QCOMPARE(window.document()->variationCount(), 1);
@@ -68,9 +68,7 @@ class VariationTrackTest : public QObject {
   // A transition's tick and its frame on the ruler have one x, whatever the window's width.
   void tickSitsUnderItsFrameOnTheRuler() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showEditor(window));
     openSalsaVariation(window);
     const ProjectVariation& v = window.document()->variation(0).variation;
     QCOMPARE(window.document()->frameCount(), static_cast<int>(v.order.size()));
@@ -105,9 +103,7 @@ class VariationTrackTest : public QObject {
   // Hovering a tick shows its frames and score, and whether it is smoothed yet.
   void tickToolTipGivesFramesAndScore() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showEditor(window));
     openSalsaVariation(window);
     Document* document = window.document();
     const ProjectVariation& v = document->variation(0).variation;
@@ -161,9 +157,7 @@ class VariationTrackTest : public QObject {
   // The legend beside the track names every colour the ticks and segments are drawn in.
   void legendNamesTheColours() {
     MainWindow window(MainWindow::Options{.useSettings = false});
-    window.resize(1400, 900);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(showEditor(window));
     openSalsaVariation(window);
     const double threshold = window.document()->variation(0).variation.parameters.jarringThreshold;
     auto* legend = window.variationTrackDock()->findChild<QLabel*>("VariationTrackLegend");

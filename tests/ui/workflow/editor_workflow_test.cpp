@@ -24,6 +24,7 @@
 #include "core/project/project_file.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
+#include "tests/ui/support/editor_harness.h"
 #include "ui/document/project_session.h"
 #include "ui/graph/transition_graph_dock.h"
 #include "ui/graph/transition_graph_view.h"
@@ -39,21 +40,14 @@
 #include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
+using namespace chaoreo::testing;  // the editor harness
 namespace fs = std::filesystem;
 
 namespace {
 
 // Two short CMU salsa takes (one skeleton): quick to train, real dance.
 QStringList salsaClips() {
-  return {
-      QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh").string()),
-      QString::fromStdString(testing::corpusFile("cmu-salsa-beemsoft/61_01_scaled.bvh").string())};
-}
-
-void openAndWait(MainWindow& window, const QStringList& paths) {
-  window.openFiles(paths);
-  QTRY_VERIFY_WITH_TIMEOUT(!window.loader()->isBusy(), 30000);
-  QCoreApplication::processEvents();
+  return {testing::salsaTake("60_01_scaled.bvh"), testing::salsaTake("61_01_scaled.bvh")};
 }
 
 // Answers every project question without a dialog; errors are recorded.
@@ -87,19 +81,12 @@ class EditorWorkflowTest : public QObject {
   Q_OBJECT
 
  private:
-  QTemporaryDir dir_;
-  QByteArray oldState_;
+  testing::ScratchStateHome dir_;  // autosaves go there, never to the user's folder
 
   QString file(const QString& name) const { return dir_.filePath(name); }
 
  private slots:
-  void initTestCase() {
-    QVERIFY(dir_.isValid());
-    // Autosaves of this test go to its own folder, never the user's.
-    oldState_ = qgetenv("XDG_STATE_HOME");
-    qputenv("XDG_STATE_HOME", dir_.filePath("state").toLocal8Bit());
-  }
-  void cleanupTestCase() { qputenv("XDG_STATE_HOME", oldState_); }
+  void initTestCase() { QVERIFY(dir_.isValid()); }
 
   void newUserWalkthrough() {
     QElapsedTimer clock;
@@ -114,7 +101,7 @@ class EditorWorkflowTest : public QObject {
       window.show();
       ScriptedPrompts prompts;
       prompts.install(window.project());
-      openAndWait(window, salsaClips());
+      QVERIFY(openAndWait(window, salsaClips()));
       QCOMPARE(window.document()->clipCount(), 2);
       QVERIFY(window.windowTitle().startsWith("Untitled"));
       window.document()->setActiveClip(0);  // the user double-clicks the lead's take
@@ -235,7 +222,7 @@ class EditorWorkflowTest : public QObject {
   void modelCommandsUndoRedo() {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
-    openAndWait(window, {salsaClips().front()});
+    QVERIFY(openAndWait(window, {salsaClips().front()}));
     Document* session = window.document();
     QUndoStack* stack = window.document()->undoStack();
     QVERIFY(train(window));
@@ -359,7 +346,7 @@ class EditorWorkflowTest : public QObject {
   void graphAndVocabularyEditor() {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
-    openAndWait(window, {salsaClips().front()});
+    QVERIFY(openAndWait(window, {salsaClips().front()}));
     QVERIFY(train(window));
     Document* session = window.document();
     QUndoStack* stack = window.document()->undoStack();
@@ -429,7 +416,7 @@ class EditorWorkflowTest : public QObject {
   void trainingCancelledLeavesTheModel() {
     MainWindow window(MainWindow::Options{.useSettings = false});
     window.show();
-    openAndWait(window, salsaClips());
+    QVERIFY(openAndWait(window, salsaClips()));
     QVERIFY(window.workflow()->startTraining());
     QVERIFY(window.workflow()->runningTask()->isRunning());
     QVERIFY(!window.workflow()->actions().trainGrammar->isEnabled());  // one job at a time
@@ -445,7 +432,7 @@ class EditorWorkflowTest : public QObject {
     window.show();
     ScriptedPrompts prompts;
     prompts.install(window.project());
-    openAndWait(window, {salsaClips().front()});
+    QVERIFY(openAndWait(window, {salsaClips().front()}));
     QVERIFY(window.workflow()->generateVariation());
     window.workflow()->waitForTask();
     const QString good = file("good.chaoreo");
@@ -480,7 +467,7 @@ class EditorWorkflowTest : public QObject {
     const QString project = folder + "/moved.chaoreo";
     {
       MainWindow window(MainWindow::Options{.useSettings = false});
-      openAndWait(window, {before});
+      QVERIFY(openAndWait(window, {before}));
       QVERIFY(window.workflow()->generateVariation());
       window.workflow()->waitForTask();
       QVERIFY(window.project()->save(project));
@@ -506,7 +493,7 @@ class EditorWorkflowTest : public QObject {
       MainWindow window(MainWindow::Options{.useSettings = false});
       ScriptedPrompts prompts;
       prompts.install(window.project());
-      openAndWait(window, {salsaClips().front()});
+      QVERIFY(openAndWait(window, {salsaClips().front()}));
       QVERIFY(window.project()->save(project));
       fs::last_write_time(project.toStdString(),
                           fs::last_write_time(project.toStdString()) - std::chrono::seconds(5));
