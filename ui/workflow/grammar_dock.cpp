@@ -6,7 +6,10 @@
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "ui/document/document.h"
 #include "ui/workflow/workflow_controller.h"
@@ -43,13 +46,30 @@ GrammarDock::GrammarDock(Document* document, WorkflowController* controller, QWi
   summary_ = new QLabel(body);
   summary_->setWordWrap(true);
   layout->addWidget(summary_);
-  table_ = new QTableWidget(0, 6, body);
+  table_ = new QTableWidget(0, 5, body);
   table_->setObjectName("GrammarStats");
-  table_->setHorizontalHeaderLabels({tr("Joint"), tr("States"), tr("p95 error °"),
-                                     tr("Max error °"), tr("Samples"), tr("Edges")});
+  // Words a dancer reads at a glance; the statistician's terms stay in the tooltips. Headers
+  // take two lines and the frame count (the same for every joint) is in the summary, so the
+  // table fits the dock of a 1366 px wide window.
+  const std::array<std::pair<QString, QString>, 5> columns{{
+      {tr("Joint"), tr("The joint of the skeleton")},
+      {tr("Postures"), tr("How many orientations of this joint the grammar learned (its states)")},
+      {tr("Typical\nerror °"),
+       tr("95% of the corpus frames are within this angle of a learned posture (p95)")},
+      {tr("Worst\nerror °"), tr("The largest angle between a corpus frame and its posture")},
+      {tr("Moves"), tr("How many moves between postures the grammar allows (graph edges)")},
+  }};
+  for (int column = 0; column < static_cast<int>(columns.size()); ++column) {
+    auto* header = new QTableWidgetItem(columns[static_cast<std::size_t>(column)].first);
+    header->setToolTip(columns[static_cast<std::size_t>(column)].second);
+    table_->setHorizontalHeaderItem(column, header);
+  }
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  // The numbers take what their header and values need; the joint name takes the rest, so no
+  // column is cut off in a narrow dock (issue 18: the last one was, at 1366 px).
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
   table_->setSortingEnabled(true);
   layout->addWidget(table_);
@@ -72,6 +92,7 @@ void GrammarDock::showModel() {
   long long states = 0;
   double worst = 0;
   std::string worstJoint;
+  long long frames = 0;  // every joint learns from every corpus frame
   for (int joint : model->modelledJoints()) {
     const JointTrainingStats& stats = model->stats(joint);
     const std::string& name = model->skeleton().joints[static_cast<std::size_t>(joint)].name;
@@ -91,22 +112,23 @@ void GrammarDock::showModel() {
     table_->setItem(row, 1, number(model->stateCount(joint), 0));
     table_->setItem(row, 2, number(stats.error.p95Deg, 2));
     table_->setItem(row, 3, number(stats.error.maxDeg, 2));
-    table_->setItem(row, 4, number(static_cast<double>(stats.samples), 0));
-    table_->setItem(row, 5, number(model->graph(joint).edgeCount(), 0));
+    table_->setItem(row, 4, number(model->graph(joint).edgeCount(), 0));
+    frames = std::max(frames, stats.samples);
   }
   table_->setSortingEnabled(true);
   // The richest vocabularies first; the one-state static joints sink to the end.
   table_->sortByColumn(1, Qt::DescendingOrder);
-  summary_->setText(
-      tr("%1 clips · %2 modelled joints (%3 moving) · %4 states · %5 transitions · worst moving "
-         "p95 error %6° (%7)")
-          .arg(model->settings().sourceFiles.size())
-          .arg(model->modelledJoints().size())
-          .arg(moving)
-          .arg(states)
-          .arg(model->edgeCount())
-          .arg(worst, 0, 'f', 2)
-          .arg(QString::fromStdString(worstJoint)));
+  const auto clips = static_cast<int>(model->settings().sourceFiles.size());
+  summary_->setText(tr("%1, %8 frames · %2 modelled joints (%3 moving) · %4 postures · %5 moves · "
+                       "the least exact joint is within %6° on 95% of frames (%7)")
+                        .arg(clips == 1 ? tr("1 clip") : tr("%1 clips").arg(clips))
+                        .arg(model->modelledJoints().size())
+                        .arg(moving)
+                        .arg(states)
+                        .arg(model->edgeCount())
+                        .arg(worst, 0, 'f', 2)
+                        .arg(QString::fromStdString(worstJoint))
+                        .arg(frames));
 }
 
 }  // namespace chaoreo
