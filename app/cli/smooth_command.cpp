@@ -246,8 +246,10 @@ void run(SmoothArgs& args) {
   // The same path as the editor's Smooth (core/project/transition_smoothing.h).
   std::vector<int> indices;
   for (const auto& t : chosen.transitions) indices.push_back(t.index);
+  std::vector<int> otherCuts;  // no seam reads its velocity across one
+  for (const auto& t : record.transitions) otherCuts.push_back(t.index);
   const std::vector<SmoothedTransition> smoothed =
-      smoothTransitions(model, varied, indices, options, chosen.lengths);
+      smoothTransitions(model, varied, indices, options, chosen.lengths, {}, {}, otherCuts);
   std::vector<ProjectFill> fills;
   std::int64_t splicedFrames = varied.motion.frameCount();
   for (const auto& s : smoothed) {

@@ -50,6 +50,47 @@ Eigen::Vector3d seamFloorVelocity(const Motion& motion, int t, std::span<const i
   return v;
 }
 
+// A seam's velocity is read from the context frame beyond each known frame of a fill (the one
+// before gap.before, the one after gap.after). Across a cut that frame belongs to another run,
+// and its jump is no velocity of the dancer's: matched at the seam, a 0.4-unit jump of the
+// root made the fill's last frames dash (and the root-step lengthening, seeing that dash, took
+// a 51-frame fill to 995 frames, over 24 other transitions). There the context frame is
+// replaced by the known frame moved on by the run's own step on its other side, read in
+// `played`, or held (no velocity) when that step is a cut too. `playedAfter` is gap.after's
+// frame in `played` (they differ in insert mode); isCut(f): the step into played frame f is a
+// cut.
+template <typename IsCut>
+void keepContextInRuns(Motion& motion, const Motion& played, const Gap& gap, int playedAfter,
+                       const IsCut& isCut) {
+  const int playedFrames = played.frameCount();
+  // Sets motion frame `to` to motion frame `from` moved by played's step `stepFrom` ->
+  // `stepTo` (nothing: a hold, when `hold`).
+  const auto extrapolate = [&](int to, int from, int stepFrom, int stepTo, bool hold) {
+    for (int j = 0; j < motion.jointCount(); ++j) {
+      const auto pr = played.rotations(j);
+      auto r = motion.rotations(j);
+      const Eigen::Quaterniond step =
+          hold ? Eigen::Quaterniond::Identity() : pr[stepTo] * pr[stepFrom].conjugate();
+      r[to] = (step * r[from]).normalized();
+      if (!motion.hasTranslation(j)) continue;
+      const auto pt = played.translations(j);
+      auto t = motion.translations(j);
+      t[to] =
+          t[from] + (hold ? Eigen::Vector3d::Zero() : Eigen::Vector3d(pt[stepTo] - pt[stepFrom]));
+    }
+  };
+  const int b = gap.before;
+  if (b >= 1 && isCut(b)) {  // frame b-1 lies in the run before b's
+    const bool hold = b + 1 >= playedFrames || isCut(b + 1);
+    extrapolate(b - 1, b, hold ? b : b + 1, b, hold);  // b-1 = b moved back by b -> b+1
+  }
+  const int a = gap.after;
+  if (a + 1 < motion.frameCount() && playedAfter + 1 < playedFrames && isCut(playedAfter + 1)) {
+    const bool hold = playedAfter < 1 || isCut(playedAfter);
+    extrapolate(a + 1, a, hold ? playedAfter : playedAfter - 1, playedAfter, hold);
+  }
+}
+
 }  // namespace
 
 std::string_view fillMethodName(FillMethod method) {
@@ -172,6 +213,13 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
       fill.begin = t;
       fill.end = t;
     }
+    const bool keep = options.mode == SmoothingMode::KeepLength;
+    keepContextInRuns(motion, played->motion, gap, keep ? gap.after : t, [&](int f) {
+      if (f == t) return true;
+      // Keep-length: the fills that bound the window joined their known frames smoothly.
+      if (keep && (f <= earliestFrame || f >= latestFrame)) return false;
+      return std::binary_search(cuts.begin(), cuts.end(), f);
+    });
 
     if (exemplar) {
       // Observed walks need no path: the natural-length search (if any) is what was searched.
@@ -234,15 +282,23 @@ TransitionSmoothingResult TransitionSmoothingJob::run() const {
   out = attempt(length, worstStep);
   // A natural fill takes as long as the dancer needs: when its root would move faster than
   // the dancer ever does (a cut from standing to crouching), it is lengthened in proportion
-  // and made again (at most twice).
+  // and made again (at most twice), to at most twice the length the fill-length rule gave: a
+  // fill is the seam's transition, and a window much longer would swallow the dance around
+  // it. A longer attempt is kept only when it steps less.
+  const int longest = std::min(kMaxFillFrames, 2 * length);
   for (int tries = 0; natural && options.rootStepLimit > 0.0 && tries < 2; ++tries) {
     if (worstStep <= options.rootStepLimit) break;
-    const int longer = std::min(
-        kMaxFillFrames, std::max(length + 1, static_cast<int>(std::ceil(length * 1.1 * worstStep /
-                                                                        options.rootStepLimit))));
-    if (longer == length) break;
+    const int longer =
+        std::min(longest, std::max(length + 1, static_cast<int>(std::ceil(length * 1.1 * worstStep /
+                                                                          options.rootStepLimit))));
+    if (longer <= length) break;
     length = longer;
-    out = attempt(length, worstStep);
+    double step = 0.0;
+    TransitionSmoothingResult next = attempt(length, step);
+    if (step < worstStep) {
+      out = std::move(next);
+      worstStep = step;
+    }
   }
   return out;
 }
@@ -259,7 +315,8 @@ double largestRootStep(const Motion& motion) {
 std::vector<SmoothedTransition> smoothTransitions(
     const GrammarModel& model, const Clip& played, std::vector<int> transitions,
     const SmoothingOptions& options, std::span<const std::pair<int, FillLength>> lengths,
-    const Progress& progress, std::span<const ProjectFill> accepted) {
+    const Progress& progress, std::span<const ProjectFill> accepted,
+    std::span<const int> otherCuts) {
   std::sort(transitions.begin(), transitions.end());
   transitions.erase(std::unique(transitions.begin(), transitions.end()), transitions.end());
   const std::map<int, FillLength> lengthOf(lengths.begin(), lengths.end());
@@ -274,6 +331,9 @@ std::vector<SmoothedTransition> smoothTransitions(
   std::vector<ProjectFill> inserts;
   int inserted = 0;
   std::vector<int> cuts = transitions;
+  cuts.insert(cuts.end(), otherCuts.begin(), otherCuts.end());
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
   for (std::size_t i = 0; i < transitions.size(); ++i) {
     const int t = transitions[i];
     progress.check();

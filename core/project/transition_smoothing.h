@@ -87,8 +87,9 @@ struct TransitionSmoothingJob {
   // made before and after it).
   int earliestFrame = 0;
   int latestFrame = std::numeric_limits<int>::max();
-  // Other transitions (output frames, sorted): the seam's floor speed, which an insert carries
-  // on, is never measured across one of them.
+  // The variation's other cuts (output frames of `played`, sorted): no seam's velocity is
+  // read across one of them (the frame beyond a known frame there belongs to another run), nor
+  // the floor speed an insert carries on.
   std::span<const int> cuts;
   Progress progress;  // cancelling stops the search (run() then throws Cancelled)
 
@@ -120,11 +121,13 @@ struct SmoothedTransition {
 // so that each fill starts from the frames the fills before it left: a keep-length window
 // begins no earlier than the previous fill's end, and a transition inside an earlier fill is
 // reported as covered by it. `accepted` are keep-length fills already in `played` (sorted):
-// windows stay clear of them too. Cancelled propagates; other errors are reported per
-// transition.
+// windows stay clear of them too. `otherCuts` are the variation's transitions that are not
+// smoothed now (output frames, any order): a seam's velocity is never read across one.
+// Cancelled propagates; other errors are reported per transition.
 std::vector<SmoothedTransition> smoothTransitions(
     const GrammarModel& model, const Clip& played, std::vector<int> transitions,
     const SmoothingOptions& options, std::span<const std::pair<int, FillLength>> lengths = {},
-    const Progress& progress = {}, std::span<const ProjectFill> accepted = {});
+    const Progress& progress = {}, std::span<const ProjectFill> accepted = {},
+    std::span<const int> otherCuts = {});
 
 }  // namespace chaoreo

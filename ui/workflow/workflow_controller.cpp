@@ -285,13 +285,21 @@ bool WorkflowController::startSmoothing() {
   }
   const ProjectVariation& variation = document_->variation(active).variation;
   std::vector<int> transitions;
+  int alreadySmoothed = 0;  // selected inside an accepted fill: said in the status, not dropped
   for (int t : document_->selectedTransitions()) {
-    if (!overlapsFill(variation, t, t + 1)) transitions.push_back(t);
+    if (!overlapsFill(variation, t, t + 1)) {
+      transitions.push_back(t);
+    } else {
+      ++alreadySmoothed;
+    }
   }
   if (transitions.empty()) {
     report(tr("Nothing to Smooth"), tr("Select transitions that are not smoothed yet."));
     return false;
   }
+  // The variation's other cuts: no fill's seam reads its velocity across one.
+  std::vector<int> otherCuts;
+  for (const ProjectTransition& t : variation.transitions) otherCuts.push_back(t.index);
   document_->setPreviews({});
   struct Outcome {
     std::vector<ProjectFill> fills;
@@ -316,7 +324,7 @@ bool WorkflowController::startSmoothing() {
   }
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Smoothing %n transition(s)", nullptr, static_cast<int>(transitions.size())),
-      [model, played, transitions, options, source, capture, accepted = variation.fills,
+      [model, played, transitions, options, source, capture, accepted = variation.fills, otherCuts,
        outcome](const Progress& progress) mutable {
         if (source) {
           std::vector<const Clip*> candidates;
@@ -324,8 +332,8 @@ bool WorkflowController::startSmoothing() {
           options.exemplars =
               makeExemplarLibrary(*model, chooseExemplarCorpus(*model, candidates, *source));
         }
-        for (SmoothedTransition& s :
-             smoothTransitions(*model, *played, transitions, options, {}, progress, accepted)) {
+        for (SmoothedTransition& s : smoothTransitions(*model, *played, transitions, options, {},
+                                                       progress, accepted, otherCuts)) {
           if (s.result) {
             outcome->fills.push_back(std::move(s.result->fill));
           } else if (s.coveredBy >= 0) {
@@ -337,7 +345,7 @@ bool WorkflowController::startSmoothing() {
         }
       });
   connect(task_.get(), &BackgroundTask::finished, this,
-          [this, outcome, active](bool cancelled, const QString& error) {
+          [this, outcome, active, alreadySmoothed](bool cancelled, const QString& error) {
             updateActions();
             document_->setSmoothingFailures(outcome->failures);
             const QStringList& failures = document_->smoothingFailures();
@@ -351,6 +359,10 @@ bool WorkflowController::startSmoothing() {
             QString message = tr("%n fill(s) to preview: Accept or Reject", nullptr, found);
             if (outcome->covered > 0) {
               message += tr(" (%n more transition(s) inside them)", nullptr, outcome->covered);
+            }
+            if (alreadySmoothed > 0) {
+              message += tr("; %n selected transition(s) already inside accepted fills", nullptr,
+                            alreadySmoothed);
             }
             if (!failures.isEmpty()) {
               message += tr("; not smoothed: %1").arg(failures.join("; "));
