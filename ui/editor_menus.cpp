@@ -100,6 +100,8 @@ QMenu* createMenus(QMainWindow* window, const EditorActions& a, const WorkflowAc
   }
 
   QMenu* help = window->menuBar()->addMenu(tr("&Help"));
+  help->addAction(a.shortcutSheet);
+  help->addSeparator();
   help->addAction(a.about);
   help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
   return recent;

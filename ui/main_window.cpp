@@ -27,6 +27,7 @@
 #include "ui/document/project_session.h"
 #include "ui/editor_menus.h"
 #include "ui/export/video_export_action.h"
+#include "ui/help/shortcut_sheet.h"
 #include "ui/playback/sound_track_clock.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
@@ -190,6 +191,7 @@ void MainWindow::connectActions() {
   connect(a.zoomOut, &QAction::triggered, viewer_, &ViewerWidget::zoomOut);
   connect(a.resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
   connect(a.about, &QAction::triggered, this, &MainWindow::showAbout);
+  connect(a.shortcutSheet, &QAction::triggered, this, &MainWindow::showShortcutSheet);
 
   // The view toggles mirror the viewer's options both ways.
   auto bindToggle = [this](QAction* action, bool ViewOptions::*field) {
@@ -398,6 +400,18 @@ void MainWindow::showOpenDialog() {
          "BVH motion capture (*.bvh);;Chaoreo project (*.chaoreo);;"
          "glTF, FBX, COLLADA through Assimp (*.gltf *.glb *.fbx *.dae);;All files (*)"));
   openFiles(paths);
+}
+
+void MainWindow::showShortcutSheet() {
+  // One sheet, beside the window: the dancer keeps it open while trying the keys.
+  if (auto* open = findChild<ShortcutSheet*>()) {
+    open->raise();
+    open->activateWindow();
+    return;
+  }
+  auto* sheet = new ShortcutSheet(*menuBar(), this);
+  sheet->setAttribute(Qt::WA_DeleteOnClose);
+  sheet->show();
 }
 
 void MainWindow::showAbout() {

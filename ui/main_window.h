@@ -100,6 +100,7 @@ class MainWindow : public QMainWindow {
   static bool isProjectFile(const QString& path);
   bool saveProjectDialog(bool askForPath);
   void updateTitle();
+  void showShortcutSheet();
   void showAbout();
   void updateStatus();
   void onClipLoaded(const LoadedClip& clip);

@@ -16,7 +16,8 @@ endforeach()
 # These press shortcuts, which reach only the active window. With no window manager, another
 # test's window can take the focus mid-test (seen once in a ctest -j2 run: a numpad key did
 # not turn the view), so they run alone.
-foreach(name camera_views_test first_hour_test main_window_test timeline_labels_test)
+foreach(name camera_views_test first_hour_test main_window_test shortcut_sheet_test
+             timeline_labels_test)
   set_tests_properties(ui.${name} PROPERTIES RUN_SERIAL TRUE)
 endforeach()
 

@@ -99,6 +99,8 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.zoomIn = makeAction(parent, tr("Zoom &In"), "", QKeySequence::ZoomIn);
   a.zoomOut = makeAction(parent, tr("Zoom O&ut"), "", QKeySequence::ZoomOut);
   a.resetLayout = makeAction(parent, tr("Reset &Layout"), "", {});
+  a.shortcutSheet = makeAction(parent, tr("&Keyboard Shortcuts"), "", QKeySequence::HelpContents,
+                               tr("Every key and mouse gesture of the editor"));
   a.about = makeAction(parent, tr("&About Chaoreo"), "", {});
   return a;
 }

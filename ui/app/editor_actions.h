@@ -52,6 +52,7 @@ struct EditorActions {
   QAction* zoomOut = nullptr;
   QAction* resetLayout = nullptr;
   // Help
+  QAction* shortcutSheet = nullptr;
   QAction* about = nullptr;
 };
 
