@@ -1,7 +1,10 @@
-// chaoreo-cli info FILE... [--json]: what a BVH file holds.
+// chaoreo-cli info FILE... [--json]: what a BVH file holds; the clip of a glTF/GLB, FBX or DAE
+// (read through Assimp, as export reads it); a sound file's format.
 
 #include <fmt/format.h>
 
+#include <cctype>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -10,6 +13,7 @@
 #include "core/audio/audio_decoder.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_reader.h"
+#include "core/io/clip_loader.h"
 #include "core/io/file_error.h"
 
 namespace chaoreo::cli {
@@ -52,15 +56,66 @@ nlohmann::json describe(const std::string& path, const BvhDocument& doc,
           {"warnings", doc.warnings}};
 }
 
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+bool isRegularFile(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
+std::string importedFormatName(const std::string& ext) {
+  if (ext == ".gltf") return "glTF";
+  if (ext == ".glb") return "GLB";
+  if (ext == ".fbx") return "FBX";
+  return "COLLADA";
+}
+
+// An imported clip as Chaoreo holds it (what export would write from it): the skeleton and
+// motion Assimp gave, sampled at the rate its keys give. No position-channel convention (that
+// is a BVH question).
+nlohmann::json describe(const std::string& path, const Clip& clip, const std::string& format) {
+  const Skeleton& s = clip.skeleton;
+  nlohmann::json joints = nlohmann::json::array();
+  for (const Joint& j : s.joints) {
+    nlohmann::json channels = nlohmann::json::array();
+    for (Channel c : j.channels) channels.push_back(channelName(c));
+    joints.push_back(
+        {{"name", j.name},
+         {"parent", j.parent < 0 ? nlohmann::json() : nlohmann::json(s.joints[j.parent].name)},
+         {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}},
+         {"channels", channels},
+         {"rotation_order", rotationOrderName(j.channels)}});
+  }
+  const Motion& m = clip.motion;
+  return {{"path", path},
+          {"format", format},
+          {"joints", s.jointCount()},
+          {"end_sites", s.endSites.size()},
+          {"frames", m.frameCount()},
+          {"frame_time", m.frameTime()},
+          {"fps", 1.0 / m.frameTime()},
+          {"duration", m.duration()},
+          {"channels", s.channelCount()},
+          {"joint_list", joints},
+          {"warnings", clip.warnings}};
+}
+
 void printHuman(const nlohmann::json& info) {
   fmt::print("{}\n", info["path"].get<std::string>());
+  if (info.contains("format"))
+    fmt::print("  {}, read through Assimp\n", info["format"].get<std::string>());
   fmt::print("  joints {}, end sites {}, channels {}\n", info["joints"].get<int>(),
              info["end_sites"].get<int>(), info["channels"].get<int>());
   fmt::print("  frames {}, frame time {:.7g} s ({:.4g} fps), duration {:.3f} s\n",
              info["frames"].get<int>(), info["frame_time"].get<double>(), info["fps"].get<double>(),
              info["duration"].get<double>());
-  fmt::print("  position channels: {} ({})\n", info["position_convention"].get<std::string>(),
-             info["position_convention_reason"].get<std::string>());
+  if (info.contains("position_convention"))
+    fmt::print("  position channels: {} ({})\n", info["position_convention"].get<std::string>(),
+               info["position_convention_reason"].get<std::string>());
   std::map<std::string, int> orders;
   for (const auto& j : info["joint_list"]) orders[j["rotation_order"].get<std::string>()]++;
   fmt::print("  rotation orders:");
@@ -90,6 +145,16 @@ int run(const InfoArgs& args) {
                      info["duration"].get<double>());
         continue;
       }
+      if (const std::string ext = lowerExtension(path); ext != ".bvh" && isLoadableClip(path)) {
+        const Clip clip = loadClip(path);
+        nlohmann::json info = describe(path, clip, importedFormatName(ext));
+        for (const auto& w : clip.warnings) std::cerr << "warning: " << w << "\n";
+        if (args.json)
+          all.push_back(std::move(info));
+        else
+          printHuman(info);
+        continue;
+      }
       const BvhDocument doc = readBvhDocument(path);
       const PositionConventionGuess guess = detectPositionConvention(doc);
       const PositionConvention used = args.positions.convention().value_or(guess.convention);
@@ -101,6 +166,13 @@ int run(const InfoArgs& args) {
         printHuman(info);
     } catch (const FileError& e) {
       std::cerr << "chaoreo-cli info: " << e.what() << "\n";
+      // A file of another kind read as BVH: say what info reads rather than only what the
+      // BVH parser expected.
+      if (const std::string ext = lowerExtension(path);
+          ext != ".bvh" && !isLoadableClip(path) && isRegularFile(path))
+        std::cerr << "chaoreo-cli info: " << path
+                  << " was read as BVH; info reads BVH files, .gltf/.glb/.fbx/.dae clips and "
+                     "sound files (.wav .flac .ogg .mp3 ...)\n";
       ++failures;
     }
   }
@@ -114,8 +186,9 @@ void addInfoCommand(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
   CLI::App* cmd = app.add_subcommand("info",
                                      "Joints, frames, frame time, channels and warnings of BVH "
-                                     "files; format, rate, channels and duration of sound files");
-  cmd->add_option("files", args->files, "BVH or sound files")->required();
+                                     "files and glTF/GLB, FBX, DAE clips; format, rate, channels "
+                                     "and duration of sound files");
+  cmd->add_option("files", args->files, "BVH, glTF/GLB, FBX, DAE or sound files")->required();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);
   cmd->callback([args] {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -160,9 +161,11 @@ TEST_F(RobustnessCli, SmoothNoticesASourceChangedSinceTheVariation) {
   r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
           q(dir_ / "s.bvh"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  // The sequence: vary over its own source (forced now), same number of frames.
-  r = cli("vary " + q(source) + " -o " + q(source) + " --force --perturb 0.3,0,0");
+  // The sequence overwrote the source with a vary of it (same number of frames); that
+  // needs --force now, so the replacement is made beside it and copied over (as a user might).
+  r = cli("vary " + q(source) + " -o " + q(dir_ / "other.bvh") + " --perturb 0.3,0,0");
   ASSERT_EQ(r.exitCode, 0) << r.err;
+  fs::copy_file(dir_ / "other.bvh", source, fs::copy_options::overwrite_existing);
   r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
           q(dir_ / "s2.bvh"));
   EXPECT_EQ(r.exitCode, 1) << r.out;
@@ -222,6 +225,44 @@ TEST_F(RobustnessCli, FrameTimesOutsideTheRangeAreRefusedWithFileAndLine) {
       EXPECT_THAT(r.err, HasSubstr("Frame Time"));
       EXPECT_THAT(r.err, Not(HasSubstr("max_size")));
       EXPECT_FALSE(fs::exists(dir_ / "p.gltf"));
+    }
+  }
+}
+
+// The same range for a glTF's key times (they have no line: the file is named, and the frame
+// time). Key times 1e-6 of the exported ones: a frame time of 33 ns; key times stretched to a
+// year: more frames than an import may make.
+TEST_F(RobustnessCli, GltfKeyTimesOutsideTheRangeAreRefusedWithTheFile) {
+  const fs::path gltf = dir_ / "p.gltf";
+  CommandResult r = cli("export " + q(simple_) + " -o " + q(gltf));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(readWholeFile(gltf));
+  const fs::path bin = dir_ / doc["buffers"][0]["uri"].get<std::string>();
+  const std::string original = readWholeFile(bin);
+  for (const double factor : {1e-6, 1e9}) {
+    std::string bytes = original;
+    // Every sampler's input accessor: tightly packed float seconds.
+    for (const auto& sampler : doc["animations"][0]["samplers"]) {
+      const auto& accessor = doc["accessors"][sampler["input"].get<int>()];
+      const auto& view = doc["bufferViews"][accessor["bufferView"].get<int>()];
+      const std::size_t begin =
+          view.value("byteOffset", std::size_t{0}) + accessor.value("byteOffset", std::size_t{0});
+      for (std::size_t k = 0; k < accessor["count"].get<std::size_t>(); ++k) {
+        float t = 0.0f;
+        std::memcpy(&t, bytes.data() + begin + 4 * k, 4);
+        t = static_cast<float>(t * factor);
+        std::memcpy(bytes.data() + begin + 4 * k, &t, 4);
+      }
+    }
+    writeFileAtomically(bin, bytes);
+    for (const std::string& command :
+         {"info " + q(gltf), "export " + q(gltf) + " -o " + q(dir_ / "back.bvh")}) {
+      r = cli(command);
+      EXPECT_EQ(r.exitCode, 1) << factor << " " << command << ": " << r.err;
+      EXPECT_THAT(r.err, HasSubstr(gltf.string())) << factor << " " << command;
+      EXPECT_THAT(r.err, HasSubstr(factor < 1 ? "frame time" : "frames (limit"))
+          << factor << " " << command;
+      EXPECT_FALSE(fs::exists(dir_ / "back.bvh"));
     }
   }
 }
