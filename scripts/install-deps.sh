@@ -16,6 +16,7 @@ packages=(
   ffmpeg  # ffprobe/ffmpeg judge the exported videos in the tests
   xvfb xauth libgl1-mesa-dri assimp-testmodels clang
   dpkg-dev file  # cpack -G DEB (dpkg-shlibdeps) in scripts/check-package.sh
+  strace  # tests/cli/fault_injection: holds or kills an export between its renames
 )
 if [ "${CHAOREO_WITH_CHECKERS:-0}" = 1 ]; then
   # External judges used by the conformance scripts (tests/external): Node for gltf-validator and three.js.

@@ -89,6 +89,17 @@ std::vector<std::string> filesIn(const fs::path& dir) {
   return names;
 }
 
+// The path of strace when it can trace here (installed, ptrace allowed); empty otherwise.
+std::string usableStrace() {
+  const CommandResult which = testing::runCommand("command -v strace");
+  const std::string strace = which.out.substr(0, which.out.find('\n'));
+  if (which.exitCode != 0 || strace.empty() ||
+      testing::runCommand(shellQuote(strace) + " -o /dev/null true").exitCode != 0) {
+    return {};
+  }
+  return strace;
+}
+
 class FaultInjection : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -231,9 +242,44 @@ TEST_F(FaultInjection, ConcurrentExportsToOnePathLeaveAMatchingPair) {
     const auto now = readPair(p);
     ASSERT_TRUE(now) << "round " << round;
     EXPECT_TRUE(*now == a || *now == b) << "round " << round << ": a .gltf with another's .bin";
-    // Each export deleted the .bin it replaced: one .gltf, one .bin, the lock.
-    EXPECT_EQ(filesIn(out_).size(), 3u) << ::testing::PrintToString(filesIn(out_));
+    // Each export deleted the .bin it replaced: one .gltf and one .bin (beside the lock).
+    auto files = filesIn(out_);
+    std::erase(files, ".p.gltf.lock");
+    EXPECT_EQ(files.size(), 2u) << ::testing::PrintToString(files);
   }
+}
+
+// The race above made deterministic: strace holds writer A for half a second between its two
+// renames (the .bin's, then the .gltf's) while writer B exports another clip to the same path.
+// Without a lock and with one fixed .bin name, B's .bin ends up under A's .gltf (seen in 2 of
+// 12 rounds of four racing exports; the free race above rarely hits the window). Skipped where
+// strace cannot trace (not installed, or ptrace not allowed).
+TEST_F(FaultInjection, AWriterHeldBetweenItsRenamesLeavesNoMixedPair) {
+  const std::string strace = usableStrace();
+  if (strace.empty()) GTEST_SKIP() << "strace cannot run here";
+  const GltfPair a = referencePair(small_, root_ / "ref", "a");
+  const GltfPair b = referencePair(medium_, root_ / "ref", "b");
+  const fs::path p = out_ / "p.gltf";
+  GuardedRun held({strace, "-f", "-qq", "-o", "/dev/null", "-e", "trace=rename", "-e",
+                   "inject=rename:delay_enter=500000:when=2", cliPath(), "export", small_.string(),
+                   "-o", p.string()},
+                  {.seconds = 60.0});
+  // B starts once A has renamed its .bin into place (A is then held before its .gltf).
+  const auto binIn = [&] {
+    for (const auto& name : filesIn(out_))
+      if (name.ends_with(".bin")) return true;
+    return false;
+  };
+  for (int waited = 0; waited < 200 && !binIn(); ++waited)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_TRUE(binIn()) << "writer A wrote no .bin within 10 s";
+  const CommandResult r = cli("export " + q(medium_) + " -o " + q(p));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  const auto result = held.wait();
+  EXPECT_EQ(result.exitCode, 0) << result.err;
+  const auto now = readPair(p);
+  ASSERT_TRUE(now) << "the .gltf does not match the .bin it names";
+  EXPECT_TRUE(*now == a || *now == b) << "a .gltf with another export's .bin";
 }
 
 TEST_F(FaultInjection, SigkillDuringAGltfExportLeavesTheOldOrTheNewPair) {
@@ -256,6 +302,27 @@ TEST_F(FaultInjection, SigkillDuringAGltfExportLeavesTheOldOrTheNewPair) {
     sawOld = sawOld || *now == oldPair;
   }
   EXPECT_TRUE(sawOld) << "no kill landed before the export finished";
+}
+
+// The SIGKILL above at the worst moment, every time: strace kills the export right before its
+// second rename (the .bin is in place, the .gltf not yet). The old .gltf must still have its
+// own .bin; before issue 15 the one fixed .bin name had just been replaced under it.
+TEST_F(FaultInjection, ASigkillBetweenTheRenamesLeavesTheOldPair) {
+  const std::string strace = usableStrace();
+  if (strace.empty()) GTEST_SKIP() << "strace cannot run here";
+  const GltfPair oldPair = referencePair(small_, root_ / "ref", "old");
+  const fs::path p = out_ / "p.gltf";
+  ASSERT_EQ(cli("export " + q(small_) + " -o " + q(p)).exitCode, 0);
+  GuardedRun killed({strace, "-f", "-qq", "-o", "/dev/null", "-e", "trace=rename", "-e",
+                     "inject=rename:signal=SIGKILL:when=2", cliPath(), "export", medium_.string(),
+                     "-o", p.string()},
+                    {.seconds = 60.0});
+  const auto result = killed.wait();
+  EXPECT_NE(result.exitCode, 0) << "the export was not killed";
+  const auto now = readPair(p);
+  ASSERT_TRUE(now) << "the .gltf does not match the .bin it names";
+  EXPECT_EQ(*now, oldPair);
+  EXPECT_EQ(loadClip(p).motion.frameCount(), 2);
 }
 
 }  // namespace
