@@ -1,6 +1,6 @@
 // chaoreo-cli render-video PROJECT|CLIP -o OUT.mp4 [--size WxH] [--fps F] [--range A:B]
 //   [--quality CRF] [--preset P] [--audio FILE] [--audio-start S] [--variation N] [--fixed-camera]
-//   [--onion N] [--no-trail] [--json]
+//   [--onion N] [--no-trail] [--force] [--json]
 // A playblast (render/playblast.h): the editor's 3D view of the clip rendered offscreen and
 // encoded to H.264 in MP4. The one command that needs OpenGL: it starts a QGuiApplication
 // (an X display; xvfb-run without one), and is only built with CHAOREO_BUILD_GUI.
@@ -15,8 +15,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "core/io/clip_loader.h"
+#include "core/io/file_error.h"
 #include "core/project/project_file.h"
 #include "core/project/variation_generation.h"
 #include "render/clip_extent.h"
@@ -40,6 +42,7 @@ struct RenderVideoArgs {
   int onion = 0;
   bool noTrail = false;
   bool noAudio = false;
+  bool force = false;
   bool json = false;
   PositionOption positions;
 };
@@ -117,7 +120,23 @@ Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
   return loadProjectClip(shown);
 }
 
+// A file the command reads: missing or a folder is bad input (exit 1, docs/cli.md), said by
+// us rather than by CLI11's ExistingFile (exit 2).
+void requireRegularFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) return;
+  throw FileError(path, 0,
+                  std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
+}
+
 int run(const RenderVideoArgs& args) {
+  // Before Qt starts (which needs a display): what the files and the output allow.
+  requireRegularFile(args.input);
+  if (!args.audio.empty()) requireRegularFile(args.audio);
+  std::vector<std::filesystem::path> inputs{args.input};
+  if (!args.audio.empty()) inputs.emplace_back(args.audio);
+  refuseOverwritingInputs({args.output}, inputs, args.force);
+
   // OpenGL through Qt needs a QGuiApplication; made here so other commands never start Qt.
   int argc = 1;
   char name[] = "chaoreo-cli";
@@ -153,6 +172,7 @@ int run(const RenderVideoArgs& args) {
                       "--no-audio)",
                       args.input, sound->path.string()));
     }
+    refuseOverwritingInputs({args.output}, {sound->path}, args.force);
   }
   if (args.noAudio) job.video.audioFile.clear();
   job.look.onionSkins = args.onion > 0;
@@ -214,8 +234,7 @@ void addRenderVideoCommand(CLI::App& app) {
       "render-video", "Render the 3D view of a clip or project to an MP4 video (H.264)");
   cmd->add_option("input", args->input,
                   "A clip (.bvh, .gltf, .glb, .fbx, .dae) or a project (.chaoreo)")
-      ->required()
-      ->check(CLI::ExistingFile);
+      ->required();
   cmd->add_option("-o,--output", args->output, "The .mp4 to write")->required();
   cmd->add_option("--size", args->size, "Video size WxH (even numbers)")->capture_default_str();
   cmd->add_option("--fps", args->fps, "Video frame rate")->capture_default_str();
@@ -227,16 +246,19 @@ void addRenderVideoCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
                              "slow", "slower", "veryslow"}))
       ->capture_default_str();
-  cmd->add_option("--audio", args->audio, "A sound file to mux in (AAC), cut to the video")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--audio", args->audio, "A sound file to mux in (AAC), cut to the video");
   cmd->add_option("--audio-start", args->audioStart,
                   "Seconds into the sound file that play with the first frame");
   cmd->add_flag("--no-audio", args->noAudio, "Leave out the project's sound track");
   cmd->add_option("--variation", args->variation, "Project: render this variation (0-based)");
   cmd->add_flag("--fixed-camera", args->fixedCamera, "Do not follow the dancer across the floor");
+  // 30 as in the editor's inspector: each ghost is a whole posture drawn every frame (a
+  // count of 2^31 looped for minutes per frame).
   cmd->add_option("--onion", args->onion, "Onion skins on each side (0: none)")
+      ->check(CLI::Range(0, 30))
       ->capture_default_str();
   cmd->add_flag("--no-trail", args->noTrail, "Leave out the root's floor trail");
+  cmd->add_flag("--force", args->force, "Write the output even when it is one of the inputs");
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   args->positions.addTo(*cmd);
   cmd->callback([args] {

@@ -44,6 +44,11 @@ struct ScaleDeleter {
 std::string VideoSettings::validate() const {
   if (width < 16 || height < 16 || width > 8192 || height > 8192)
     return fmt::format("size {}x{} is outside 16x16..8192x8192", width, height);
+  if (static_cast<long long>(width) * height > kMaxVideoPixels)
+    return fmt::format(
+        "size {}x{} has {} pixels, over the limit of {} (3840x2160; docs/limits.md): a frame "
+        "that size needs gigabytes to render and encode",
+        width, height, static_cast<long long>(width) * height, kMaxVideoPixels);
   if (width % 2 != 0) return fmt::format("width {} is odd (H.264 needs even sizes)", width);
   if (height % 2 != 0) return fmt::format("height {} is odd (H.264 needs even sizes)", height);
   if (!(fps >= 1.0 && fps <= 240.0)) return fmt::format("frame rate {} is outside 1..240", fps);

@@ -15,6 +15,12 @@
 
 namespace chaoreo {
 
+// The most pixels one video frame may have: 3840x2160 (4K UHD). A frame this size takes
+// about 1.1 GB resident and 2.0 GiB of address space to render and encode (llvmpipe and
+// libx264 on 2 cores); 4096x4096 took 2.0 GB resident, 8192x8192 7.4 GB and 30 s of CPU for
+// 16 frames, so each side's own bound (16..8192) is not limit enough (docs/limits.md).
+inline constexpr long long kMaxVideoPixels = 3840LL * 2160LL;
+
 struct VideoSettings {
   int width = 1280;  // pixels, even (H.264 in 4:2:0 needs even sizes)
   int height = 720;

@@ -357,6 +357,32 @@ TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
   }
 }
 
+// render-video (which came after the issue) holds to the same rules, checked before Qt starts
+// (no display needed): its output is not one of its inputs, a missing input is exit 1, and
+// --onion is bounded (2^31 ghosts a side looped for minutes on every frame).
+TEST_F(RobustnessCli, RenderVideoRefusesItsInputAsOutputAMissingFileAndEndlessGhosts) {
+  if (cli("render-video --help").out.find("--onion") == std::string::npos)
+    GTEST_SKIP() << "chaoreo-cli built without the GUI (render-video is a stub)";
+  const fs::path source = dir_ / "a.bvh";
+  fs::copy_file(simple_, source);
+  const std::string before = bytesOf(source);
+  CommandResult r = cli("render-video " + q(source) + " -o " + q(source));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--force"));
+  EXPECT_EQ(bytesOf(source), before);
+  r = cli("render-video " + q(dir_ / "missing.bvh") + " -o " + q(dir_ / "v.mp4"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("no such file"));
+  r = cli("render-video " + q(source) + " -o " + q(dir_ / "v.mp4") + " --audio " +
+          q(dir_ / "missing.wav"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("missing.wav: no such file"));
+  r = cli("render-video " + q(source) + " -o " + q(dir_ / "v.mp4") + " --onion 2147483647");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("30"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
+}
+
 TEST_F(RobustnessCli, BadUsageIsExitTwo) {
   for (const std::string& command : std::vector<std::string>{
            "export " + q(simple_), "export " + q(simple_) + " -o x.glb --no-such-option",
