@@ -10,6 +10,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
 #include "core/audio/audio_decoder.h"
 #include "core/audio/beat_tracking.h"
@@ -29,7 +30,8 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 }
 
 void run(const BeatsArgs& args) {
-  if (auto problem = args.settings.validate()) throw std::runtime_error(*problem);
+  if (auto problem = args.settings.validate())
+    throw UsageError(*problem);  // a value outside its range: exit 2
   auto t0 = std::chrono::steady_clock::now();
   const DecodedAudio audio = decodeAudioFile(args.file);
   const double decodeMs = msSince(t0);

@@ -14,8 +14,15 @@ std::optional<std::string> BeatTrackingSettings::validate() const {
   const auto powerOfTwo = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
   if (!powerOfTwo(windowSize) || windowSize < 256 || windowSize > 8192)
     return fmt::format("beat tracking window {} must be a power of two in 256..8192", windowSize);
-  if (hopSize < 32 || hopSize > windowSize)
-    return fmt::format("beat tracking hop {} must be in 32..window ({})", hopSize, windowSize);
+  // At most 16 onset values per window: the work grows with window / hop, and 8192 / 32 took
+  // 3 s of CPU per 10 s of sound (18 minutes for the hour a sound may last, docs/limits.md);
+  // 16 per window is 0.2-0.3 s per 10 s whatever the window, the default (1024 / 256) 0.08 s.
+  const int smallestHop = std::max(32, windowSize / 16);
+  if (hopSize < smallestHop || hopSize > windowSize)
+    return fmt::format(
+        "beat tracking hop {} must be in {}..window ({}) (at most 16 onset values "
+        "per window)",
+        hopSize, smallestHop, windowSize);
   return std::nullopt;
 }
 

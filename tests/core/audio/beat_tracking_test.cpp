@@ -85,6 +85,11 @@ TEST(BeatTracking, RefusesBadSettings) {
   const std::vector<float> s(1000, 0.0f);
   EXPECT_THROW(trackBeats(s, 44100, {.windowSize = 1000}), std::invalid_argument);
   EXPECT_THROW(trackBeats(s, 44100, {.hopSize = 4096}), std::invalid_argument);
+  // More than 16 onset values per window (8192 / 32 took 3 s of CPU per 10 s of sound).
+  EXPECT_THROW(trackBeats(s, 44100, {.windowSize = 8192, .hopSize = 32}), std::invalid_argument);
+  EXPECT_THROW(trackBeats(s, 44100, {.windowSize = 1024, .hopSize = 32}), std::invalid_argument);
+  EXPECT_NO_THROW(trackBeats(s, 44100, {.windowSize = 8192, .hopSize = 512}));
+  EXPECT_NO_THROW(trackBeats(s, 44100, {.windowSize = 256, .hopSize = 32}));
   EXPECT_THROW(trackBeats(s, 10), std::invalid_argument);
 }
 
