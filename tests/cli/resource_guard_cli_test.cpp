@@ -19,9 +19,12 @@
 
 #include "core/io/output_budget.h"
 #include "core/project/fill_length.h"
+#include "core/video/mp4_writer.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"
 #include "tests/support/run_command.h"
+#include "tests/support/sound_files.h"
+#include "tests/support/synthetic_music.h"
 
 namespace chaoreo {
 namespace {
@@ -215,6 +218,63 @@ TEST_F(ResourceGuard, TrainAndFkAtTheirLargestValuesFinishOrRefuseQuickly) {
           {"fk --frame max", {"fk", simple_, "--frame", "2147483647"}, "out of range"},
       },
       2);
+}
+
+// beats: the most costly window and hop allowed on 20 s of sound (its length's own limit, one
+// hour, is measured in docs/limits.md: too long a file for the suite), and the settings just
+// past them refused naming their bounds.
+TEST_F(ResourceGuard, BeatsAtItsLargestWindowFinishesOrRefusesQuickly) {
+  const test::SynthTrack track = test::synthesizeTrack({.name = "guard", .seconds = 20.0});
+  const std::string wav = test::writeSoundFile(dir_ / "click.wav", SF_FORMAT_WAV | SF_FORMAT_PCM_16,
+                                               48000, 1, track.samples)
+                              .string();
+  check(
+      {
+          {"beats --window 8192 --hop 512", {"beats", wav, "--window", "8192", "--hop", "512"}, ""},
+          {"beats --window 8192 --hop 32",
+           {"beats", wav, "--window", "8192", "--hop", "32"},
+           "16 onset values"},
+          {"beats --window 16384", {"beats", wav, "--window", "16384"}, "256..8192"},
+      },
+      2);
+}
+
+// render-video: the largest frame (kMaxVideoPixels, 4K UHD) at the highest rate with the most
+// ghosts on the shortest clip (16 frames of 3840x2160: 3.6 s of CPU, 1.1 GB), a larger frame
+// refused before anything is drawn, and the most ghosts over a real dance. Needs an X display
+// (CI runs the suite in xvfb-run) and the GUI build (elsewhere render-video is a stub).
+// MALLOC_ARENA_MAX=2: glibc reserves 64 MB of address space per thread arena (libx264 and
+// llvmpipe start ~10 threads), which RLIMIT_AS counts but which is not memory: 2.0 GiB of
+// address space peak with the default arenas, 1.6 GiB with two, the same resident memory.
+TEST_F(ResourceGuard, RenderVideoAtItsLargestSizeFinishesOrRefusesQuickly) {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) GTEST_SKIP() << "no X display (run in xvfb-run)";
+  const auto help = testing::runCommand(testing::shellQuote(cliPath()) + " render-video --help");
+  if (help.out.find("--onion") == std::string::npos)
+    GTEST_SKIP() << "chaoreo-cli built without the GUI (render-video is a stub)";
+  const char* arenas = std::getenv("MALLOC_ARENA_MAX");
+  const std::string saved = arenas ? arenas : "";
+  ::setenv("MALLOC_ARENA_MAX", "2", 1);
+  check(
+      {
+          {"render-video --size 3840x2160 --fps 240 --onion 30",
+           {"render-video", simple_, "-o", out("a.mp4"), "--size", "3840x2160", "--fps", "240",
+            "--onion", "30"},
+           "",
+           /*heavy=*/true},
+          {"render-video --size 8192x8192",
+           {"render-video", simple_, "-o", out("b.mp4"), "--size", "8192x8192"},
+           std::to_string(kMaxVideoPixels)},
+          {"render-video dance --onion 30",
+           {"render-video", shortDance_, "-o", out("c.mp4"), "--size", "320x240", "--range", "0:59",
+            "--onion", "30"},
+           ""},
+      },
+      1);
+  if (arenas)
+    ::setenv("MALLOC_ARENA_MAX", saved.c_str(), 1);
+  else
+    ::unsetenv("MALLOC_ARENA_MAX");
 }
 
 }  // namespace
