@@ -72,7 +72,10 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
 
   connect(&loader_, &AsyncClipLoader::clipLoaded, this, &MainWindow::onClipLoaded);
   connect(&loader_, &AsyncClipLoader::loadFailed, this,
-          [this](const QString&, const QString& message) { batchErrors_ << message; });
+          [this](const QString& path, const QString& message) {
+            batchErrors_ << message;
+            batchFailedFiles_ << QFileInfo(path).fileName();
+          });
   connect(&loader_, &AsyncClipLoader::finished, this, &MainWindow::onBatchFinished);
   connect(&loader_, &AsyncClipLoader::progress, this,
           [this](int done, int total, const QString& path) {
@@ -321,6 +324,7 @@ void MainWindow::openFiles(const QStringList& paths) {
     return;
   }
   batchErrors_.clear();
+  batchFailedFiles_.clear();
   if (!progress_) {
     progress_ = new QProgressDialog(this);
     progress_->setWindowTitle(tr("Opening Motion"));
@@ -377,6 +381,8 @@ void MainWindow::onBatchFinished() {
     return;
   }
   const QString message = batchErrors_.join("\n\n");
+  // The status bar said "Reading broken.bvh…"; it must not go on saying so after the error.
+  statusBar()->showMessage(tr("Could not open %1").arg(batchFailedFiles_.join(", ")), 10000);
   // Window-modal and non-blocking: the editor keeps working behind the message.
   auto* box = new QMessageBox(QMessageBox::Warning, tr("Could Not Open"),
                               batchErrors_.size() == 1
@@ -389,6 +395,7 @@ void MainWindow::onBatchFinished() {
   box->open();
   emit filesFailed(message);
   batchErrors_.clear();
+  batchFailedFiles_.clear();
 }
 
 void MainWindow::showOpenDialog() {

@@ -122,6 +122,7 @@ class MainWindow : public QMainWindow {
   QLabel* clipStatus_ = nullptr;
   QProgressDialog* progress_ = nullptr;
   QStringList batchErrors_;
+  QStringList batchFailedFiles_;  // file names, for the status bar
   QByteArray defaultState_;
   DemoTour* demoTour_ = nullptr;  // the latest demo's tour (a child of the window)
 };

@@ -7,6 +7,7 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUrl>
@@ -200,6 +201,9 @@ class MainWindowTest : public QObject {
     QVERIFY2(box->informativeText().contains(":4"),
              qPrintable(box->informativeText()));  // the line
     QCOMPARE(window.document()->clipCount(), 0);
+    // The status bar no longer says it is reading the file (issue 18).
+    const QString status = window.statusBar()->currentMessage();
+    QVERIFY2(!status.startsWith("Reading") && status.contains("broken.bvh"), qPrintable(status));
     box->accept();
 
     QVERIFY(openAndWait(window, {salsaPath()}));
