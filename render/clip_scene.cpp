@@ -6,9 +6,6 @@
 namespace chaoreo {
 namespace {
 
-constexpr glm::vec3 kPastGhost(0.45f, 0.62f, 1.0f);    // where the dancer was: cool blue
-constexpr glm::vec3 kFutureGhost(0.55f, 0.92f, 0.6f);  // where the dancer goes: green
-
 void addGhosts(CharacterView& view, const Clip& clip, int frame, const SceneLook& look,
                const glm::vec3& offset) {
   const int count = std::max(look.onionCount, 0);
@@ -46,8 +43,10 @@ void addTrail(CharacterView& view, const SceneClip& shown, int frame, float floo
 }  // namespace
 
 glm::vec3 characterColor(int character) {
+  // Orange, magenta and violet: hues apart from each other and from the onion skins' blue and
+  // green (the partner used to be cyan, read as one more blue ghost).
   static const glm::vec3 colors[] = {
-      {0.93f, 0.56f, 0.26f}, {0.26f, 0.72f, 0.82f}, {0.78f, 0.48f, 0.86f}};
+      {0.93f, 0.56f, 0.26f}, {0.90f, 0.36f, 0.66f}, {0.66f, 0.44f, 0.92f}};
   return colors[static_cast<std::size_t>(character) % 3];
 }
 

@@ -15,6 +15,9 @@ namespace chaoreo {
 
 // Colours of the characters, in order: the active clip, then the compared one.
 glm::vec3 characterColor(int character);
+// Onion skins: where the dancer was (cool blue) and where she goes (green).
+inline constexpr glm::vec3 kPastGhost(0.45f, 0.62f, 1.0f);
+inline constexpr glm::vec3 kFutureGhost(0.55f, 0.92f, 0.6f);
 
 // Frame of `clip` at the same time as `frame` of a clip with `frameTime` seconds per frame.
 int frameAtSameTime(const Clip& clip, int frame, double frameTime);

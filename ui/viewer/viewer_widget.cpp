@@ -14,6 +14,7 @@
 #include <glm/common.hpp>
 
 #include "render/body_framing.h"
+#include "render/clip_scene.h"
 #include "render/scene_renderer.h"
 #include "ui/viewer/joint_state_label.h"
 #include "ui/viewer/scene_builder.h"
@@ -290,11 +291,6 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
                      .arg(document_->currentFrame())
                      .arg(std::max(document_->frameCount() - 1, 0))
                      .arg(seconds, 0, 'f', 2);
-  if (document_->compareClipIndex() >= 0) {
-    line +=
-        tr("   ·   beside: %1")
-            .arg(QString::fromStdString(document_->clip(document_->compareClipIndex()).clip->name));
-  }
   QFont titleFont = font;
   titleFont.setPointSizeF(font.pointSizeF() * 1.2);
   titleFont.setBold(true);
@@ -303,8 +299,18 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
   painter.drawText(QPoint(16, 16 + QFontMetrics(titleFont).ascent()), title);
   painter.setFont(font);
   painter.setPen(QColor(168, 172, 180));
-  painter.drawText(QPoint(16, 22 + QFontMetrics(titleFont).height() + QFontMetrics(font).ascent()),
-                   line);
+  const int lineY = 22 + QFontMetrics(titleFont).height() + QFontMetrics(font).ascent();
+  painter.drawText(QPoint(16, lineY), line);
+  if (document_->compareClipIndex() >= 0) {
+    // The partner on a line of its own, in its dancer's colour: "beside" only when she stands
+    // beside; otherwise the two share the floor.
+    const QString name =
+        QString::fromStdString(document_->clip(document_->compareClipIndex()).clip->name);
+    const glm::vec3 color = characterColor(1);
+    painter.setPen(QColor::fromRgbF(color.r, color.g, color.b));
+    painter.drawText(QPoint(16, lineY + QFontMetrics(font).lineSpacing()),
+                     options_.sideBySide ? tr("beside: %1").arg(name) : tr("with: %1").arg(name));
+  }
   if (options_.onionSkins) {
     painter.setPen(QColor(140, 170, 230));
     painter.drawText(QPoint(16, height() - 16),
