@@ -352,6 +352,12 @@ Clip loadWithAssimp(const std::filesystem::path& path, const AssimpImportOptions
     }
   }
   clip.motion.makeSignContinuous();
+  // A number no writer could write back (a translation of 1e39 is read as inf): refused here,
+  // naming the file, not later by an exporter that cannot say where it came from (issue 15).
+  if (const std::string what = firstValueOutOfRange(clip); !what.empty()) {
+    throw FileError(name, 0,
+                    fmt::format("{} is not a finite number within ±{:g}", what, kMaxLengthValue));
+  }
   return clip;
 }
 

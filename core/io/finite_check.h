@@ -3,6 +3,8 @@
 // rotation finite and the frame time a real rate. A --scale of 1e39 or a Frame Time of 1e300
 // would otherwise be written as inf/nan/null that no reader (Chaoreo included) reads back.
 
+#include <string>
+
 #include "core/motion/motion.h"
 
 namespace chaoreo {
@@ -17,6 +19,11 @@ inline constexpr double kMaxFrameTimeSeconds = 10.0;
 inline constexpr double kMaxLengthValue = 1e30;
 
 bool frameTimeInRange(double seconds);
+
+// The first offset, rotation or translation of `clip` that is not finite or over
+// kMaxLengthValue, said as "the OFFSET of joint 'End'" or "the position of joint 'Hips' at
+// frame 3"; empty when there is none. (Loaders name their file with it.)
+std::string firstValueOutOfRange(const Clip& clip);
 
 // Throws std::invalid_argument naming the first value that is not finite or over
 // kMaxLengthValue (joint, frame), or the frame time out of range.

@@ -277,6 +277,32 @@ TEST_F(RobustnessCli, ANonFiniteScaleIsRefusedAndNothingIsWritten) {
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+// The second half of --scale 1e39: a glTF holding such a number (a float of 1e39 reads
+// as inf) re-exported to BVH wrote `OFFSET inf -nan -nan`. It is refused when read, naming
+// the file.
+TEST_F(RobustnessCli, AGltfWithANonFiniteOffsetIsRefusedNamingTheFile) {
+  const fs::path gltf = dir_ / "p.gltf";
+  CommandResult r = cli("export " + q(simple_) + " -o " + q(gltf));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  nlohmann::json doc = nlohmann::json::parse(readWholeFile(gltf));
+  bool edited = false;
+  for (auto& node : doc["nodes"]) {
+    if (node.value("name", "") != "End") continue;
+    node["translation"] = {1e39, 0.0, 0.0};
+    edited = true;
+  }
+  ASSERT_TRUE(edited) << "no node 'End' in the export";
+  writeFileAtomically(gltf, doc.dump(1));
+  for (const std::string& command :
+       {"export " + q(gltf) + " -o " + q(dir_ / "back.bvh"), "info " + q(gltf)}) {
+    r = cli(command);
+    EXPECT_EQ(r.exitCode, 1) << command << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(gltf.string() + ": the OFFSET of joint 'End'")) << command;
+    EXPECT_THAT(r.err, HasSubstr("finite")) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "back.bvh"));
+}
+
 TEST_F(RobustnessCli, FrameTimeZeroIsWarnedByEveryCommand) {
   const fs::path in = write("zero.bvh", simpleBvh("0"));
   const std::vector<std::string> commands = {
