@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/io/file_error.h"
+#include "core/io/json_document.h"
 
 namespace chaoreo {
 
@@ -59,8 +60,17 @@ void precheckGltfForAssimp(const std::filesystem::path& path, std::string_view b
     json = bytes;
   }
   if (json.empty()) return;
-  const nlohmann::json document = nlohmann::json::parse(json, nullptr, false);
-  if (!document.is_object()) return;  // Assimp reports JSON it cannot parse
+  // Assimp parses with recursive rapidjson: 2,000,000 nested brackets overflowed the stack
+  // (a crash, issue 15). The JSON kit's bracket scan refuses them, with the line, first;
+  // JSON that is only corrupt is left to Assimp, which reports it.
+  nlohmann::json document;
+  try {
+    document = parseJsonDocument(json, path.string(), {.maxDepth = kMaxGltfJsonDepth}, "glTF");
+  } catch (const FileError& e) {
+    if (std::string_view(e.problem()).find("nested deeper") != std::string_view::npos) throw;
+    return;
+  }
+  if (!document.is_object()) return;
   const auto skins = document.find("skins");
   if (skins == document.end() || !skins->is_array()) return;
   for (std::size_t i = 0; i < skins->size(); ++i) {

@@ -303,6 +303,21 @@ TEST_F(RobustnessCli, AGltfWithANonFiniteOffsetIsRefusedNamingTheFile) {
   EXPECT_FALSE(fs::exists(dir_ / "back.bvh"));
 }
 
+// Found while closing the issue: Assimp's recursive JSON parser overflowed the stack on a
+// .gltf nested 2,000,000 deep (segfault). The glTF precheck refuses it with the line.
+TEST_F(RobustnessCli, ADeeplyNestedGltfIsAnErrorNotACrash) {
+  const fs::path deep =
+      write("deep.gltf", R"({"asset":{"version":"2.0"},"extras":)" + std::string(2000000, '[') +
+                             std::string(2000000, ']') + "}");
+  for (const std::string& command :
+       {"info " + q(deep), "export " + q(deep) + " -o " + q(dir_ / "d.bvh")}) {
+    const CommandResult r = cli(command);
+    EXPECT_EQ(r.exitCode, 1) << command << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(deep.string() + ":1: JSON nested deeper than")) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "d.bvh"));
+}
+
 TEST_F(RobustnessCli, FrameTimeZeroIsWarnedByEveryCommand) {
   const fs::path in = write("zero.bvh", simpleBvh("0"));
   const std::vector<std::string> commands = {

@@ -1,5 +1,6 @@
 #include "core/io/gltf_precheck.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -45,6 +46,24 @@ TEST(GltfPrecheck, ASkinWithoutInverseBindMatricesIsRefusedNotHandedToAssimp) {
   EXPECT_THAT(errorOf("a.glb", glb(json)), HasSubstr("skin 0 has no inverseBindMatrices"));
   EXPECT_THAT(errorOf("a.gltf", json), HasSubstr("a.gltf"));
   EXPECT_THAT(errorOf("a.GLTF", json), HasSubstr("inverseBindMatrices"));
+}
+
+TEST(GltfPrecheck, DeeplyNestedJsonIsRefusedBeforeAssimpsRecursiveParser) {
+  // 2,000,000 nested arrays overflowed Assimp's stack (a segfault in `chaoreo-cli info`).
+  const std::string deep = R"({"asset":{"version":"2.0"},"extras":)" + std::string(2000000, '[') +
+                           std::string(2000000, ']') + "}";
+  for (const std::string& name : {std::string("d.gltf"), std::string("d.glb")}) {
+    const std::string error = errorOf(name, name.ends_with(".glb") ? glb(deep) : deep);
+    EXPECT_THAT(error, HasSubstr(name)) << name;
+    EXPECT_THAT(error, HasSubstr(fmt::format("nested deeper than {} levels", kMaxGltfJsonDepth)))
+        << name;
+  }
+  // As deep as allowed, and corrupt JSON, are Assimp's to judge.
+  const std::string allowed = R"({"asset":{"version":"2.0"},"extras":)" +
+                              std::string(kMaxGltfJsonDepth - 2, '[') +
+                              std::string(kMaxGltfJsonDepth - 2, ']') + "}";
+  EXPECT_EQ(errorOf("ok.gltf", allowed), "");
+  EXPECT_EQ(errorOf("bad.gltf", R"({"asset": @})"), "");
 }
 
 TEST(GltfPrecheck, AChunkLongerThanTheFileIsRefused) {
