@@ -20,5 +20,13 @@ target_link_libraries(chaoreo_core
 target_compile_definitions(chaoreo_core PUBLIC CHAOREO_VERSION="${PROJECT_VERSION}")
 set_target_properties(chaoreo_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 chaoreo_precompile(chaoreo_core ${chaoreo_pch_core})
+if(CHAOREO_SANITIZE)
+  # The sanitizer suite spends most of its time inside core's Eigen loops (fills and training
+  # on the real corpus); unoptimised, those run several times slower under ASan. -O1 keeps
+  # the reports exact (no inlining across the checks that matter) and is what the ASan manual
+  # advises. Only core: the tests stay -O0, where GCC 12 raises false -Wmaybe-uninitialized
+  # errors in libstdc++'s <regex> at -O1 (GCC bug 105562).
+  target_compile_options(chaoreo_core PRIVATE -O1)
+endif()
 
 add_subdirectory(video)

@@ -15,6 +15,7 @@ add_executable(chaoreo_core_tests ${core_test_sources})
 target_link_libraries(chaoreo_core_tests PRIVATE chaoreo_core chaoreo_video chaoreo_test_support GTest::gtest_main
                       GTest::gmock chaoreo_warnings)
 gtest_discover_tests(chaoreo_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+chaoreo_precompile(chaoreo_core_tests ${chaoreo_pch_core} <gtest/gtest.h> <gmock/gmock.h>)
 
 # CLI tests run the real chaoreo-cli binary.
 file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -23,6 +24,7 @@ if(cli_test_sources)
   target_link_libraries(chaoreo_cli_tests PRIVATE chaoreo_core chaoreo_test_support GTest::gtest_main chaoreo_warnings)
   target_compile_definitions(chaoreo_cli_tests PRIVATE CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>")
   add_dependencies(chaoreo_cli_tests chaoreo-cli)
+  chaoreo_precompile(chaoreo_cli_tests ${chaoreo_pch_std} <gtest/gtest.h>)
   gtest_discover_tests(chaoreo_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 endif()
 
