@@ -12,6 +12,11 @@ install(FILES chaoreo-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/demo/salsa-61_10-follow.bvh
               ${PROJECT_SOURCE_DIR}/resources/demo/SOURCE.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/chaoreo/demo)
+# The user guide and the pages it links to, read by Help > User Guide (ui/help/user_guide_window).
+file(GLOB chaoreo_doc_pages ${PROJECT_SOURCE_DIR}/docs/*.md)
+file(GLOB chaoreo_doc_images ${PROJECT_SOURCE_DIR}/docs/images/*.png)
+install(FILES ${chaoreo_doc_pages} DESTINATION ${CMAKE_INSTALL_DATADIR}/chaoreo/docs)
+install(FILES ${chaoreo_doc_images} DESTINATION ${CMAKE_INSTALL_DATADIR}/chaoreo/docs/images)
 
 set(CPACK_PACKAGE_NAME chaoreo)
 set(CPACK_PACKAGE_VENDOR "Chaoreo developers")

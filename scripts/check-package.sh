@@ -22,6 +22,8 @@ test -f /usr/share/man/man1/chaoreo-cli.1
 test -f /usr/share/mime/packages/chaoreo.xml
 test -f /usr/share/chaoreo/demo/salsa-61_10-follow.bvh
 test -f /usr/share/chaoreo/demo/SOURCE.md
+test -f /usr/share/chaoreo/docs/user-guide.md  # Help > User Guide
+test -f /usr/share/chaoreo/docs/images/editor-1366x768.png
 /usr/bin/chaoreo-cli --version
 QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" \
   /usr/bin/chaoreo --smoke-test

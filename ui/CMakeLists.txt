@@ -24,3 +24,10 @@ set_source_files_properties(app/demo_files.cpp PROPERTIES
   COMPILE_DEFINITIONS
     "CHAOREO_DEMO_DIR_FROM_BIN=\"${demo_dir_from_bin}\";CHAOREO_SOURCE_DEMO_DIR=\"${PROJECT_SOURCE_DIR}/resources/demo\""
   SKIP_PRECOMPILE_HEADERS ON)
+# The user guide (docs/*.md and their pictures), found the same way (ui/help/user_guide_window).
+file(RELATIVE_PATH docs_dir_from_bin ${CMAKE_INSTALL_PREFIX}/bin
+     ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DATADIR}/chaoreo/docs)
+set_source_files_properties(help/user_guide_window.cpp PROPERTIES
+  COMPILE_DEFINITIONS
+    "CHAOREO_DOCS_DIR_FROM_BIN=\"${docs_dir_from_bin}\";CHAOREO_SOURCE_DOCS_DIR=\"${PROJECT_SOURCE_DIR}/docs\""
+  SKIP_PRECOMPILE_HEADERS ON)

@@ -100,6 +100,7 @@ QMenu* createMenus(QMainWindow* window, const EditorActions& a, const WorkflowAc
   }
 
   QMenu* help = window->menuBar()->addMenu(tr("&Help"));
+  help->addAction(a.userGuide);
   help->addAction(a.shortcutSheet);
   help->addSeparator();
   help->addAction(a.about);

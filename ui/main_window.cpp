@@ -28,6 +28,7 @@
 #include "ui/editor_menus.h"
 #include "ui/export/video_export_action.h"
 #include "ui/help/shortcut_sheet.h"
+#include "ui/help/user_guide_window.h"
 #include "ui/playback/sound_track_clock.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
@@ -50,6 +51,16 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   setCentralWidget(viewer_);
   workflow_ = new WorkflowController(&document_, this);
   project_ = new ProjectSession(&document_, this);
+  // The project keeps the camera: reopened, the dance is seen from where it was left.
+  project_->setEditorView(
+      {[this] {
+         return nlohmann::json{{"camera", cameraPlacementToJson(viewer_->cameraPlacement())}};
+       },
+       [this](const nlohmann::json& editor) {
+         if (!editor.contains("camera")) return;
+         if (const auto placement = cameraPlacementFromJson(editor["camera"]))
+           viewer_->restoreCamera(*placement);
+       }});
   soundLoader_ = new SoundTrackLoader(&document_, this);
   soundClock_ = new SoundTrackClock(&document_, this);
   playback_.setClock(soundClock_);
@@ -126,7 +137,12 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   updateStatus();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // The docks show document_, a member, but as children they would be deleted by ~QWidget after
+  // the members: a Corpus cell still being edited reads its model while the window closes.
+  // They go first, while the document is alive.
+  for (QDockWidget* dock : findChildren<QDockWidget*>(Qt::FindDirectChildrenOnly)) delete dock;
+}
 
 void MainWindow::connectActions() {
   const EditorActions& a = actions_;
@@ -195,6 +211,7 @@ void MainWindow::connectActions() {
   connect(a.resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
   connect(a.about, &QAction::triggered, this, &MainWindow::showAbout);
   connect(a.shortcutSheet, &QAction::triggered, this, &MainWindow::showShortcutSheet);
+  connect(a.userGuide, &QAction::triggered, this, [this] { UserGuideWindow::showFor(this); });
 
   // The view toggles mirror the viewer's options both ways.
   auto bindToggle = [this](QAction* action, bool ViewOptions::*field) {

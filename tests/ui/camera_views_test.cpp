@@ -6,13 +6,16 @@
 #include <QApplication>
 #include <QMenuBar>
 #include <QSpinBox>
+#include <QTemporaryDir>
 #include <QTest>
 #include <glm/geometric.hpp>
 
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
 #include "tests/ui/support/editor_harness.h"
+#include "ui/document/project_session.h"
 #include "ui/main_window.h"
+#include "ui/viewer/camera_placement.h"
 #include "ui/viewer/viewer_widget.h"
 
 using namespace chaoreo;
@@ -61,6 +64,60 @@ class CameraViewsTest : public QObject {
   Q_OBJECT
 
  private slots:
+  // Issue 18: "The camera is not restored on reopen". A project keeps where the camera was
+  // (angles, distance, target, and where the followed dancer stands in the view).
+  void aReopenedProjectShowsTheDanceFromWhereItWasSaved() {
+    QTemporaryDir folder;
+    const QString project = folder.filePath("camera.chaoreo");
+    CameraPlacement saved;
+    {
+      MainWindow window(MainWindow::Options{.useSettings = false});
+      QVERIFY(showEditor(window, /*active=*/true));
+      QVERIFY(openAndWait(window, {testing::salsaTake("60_01_scaled.bvh")}));
+      QVERIFY(viewerPainted(window));
+      window.viewer()->showView(CameraView::Top);
+      window.viewer()->camera().orbit(30.0f, -20.0f);
+      window.viewer()->camera().zoom(0.6f);
+      window.document()->setCurrentFrame(300);
+      QVERIFY(viewerPainted(window));
+      saved = window.viewer()->cameraPlacement();
+      QVERIFY(window.project()->save(project));
+    }
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    QVERIFY(showEditor(window, /*active=*/true));
+    QVERIFY(openAndWait(window, {project}));
+    QVERIFY(viewerPainted(window));
+    const CameraPlacement reopened = window.viewer()->cameraPlacement();
+    QCOMPARE(reopened.yawDegrees, saved.yawDegrees);
+    QCOMPARE(reopened.pitchDegrees, saved.pitchDegrees);
+    QCOMPARE(reopened.distance, saved.distance);
+    QVERIFY2(glm::length(reopened.target - saved.target) < 1e-4f,
+             qPrintable(vec(reopened.target) + " != " + vec(saved.target)));
+    QCOMPARE(reopened.followOffset.x, saved.followOffset.x);
+    QCOMPARE(reopened.followOffset.y, saved.followOffset.y);
+  }
+
+  // What a project file says is checked like any input: a damaged camera is left out (the view
+  // frames the dancer as for a new clip), never a view of NaNs.
+  void aDamagedCameraInAProjectIsIgnored() {
+    const nlohmann::json good = cameraPlacementToJson(CameraPlacement{});
+    QVERIFY(cameraPlacementFromJson(good).has_value());
+    QCOMPARE(*cameraPlacementFromJson(good), CameraPlacement{});
+    for (const char* key : {"targetX", "yaw", "distance", "followOffsetZ"}) {
+      nlohmann::json bad = good;
+      bad[key] = "left";
+      QVERIFY2(!cameraPlacementFromJson(bad), key);
+      bad.erase(key);
+      QVERIFY2(!cameraPlacementFromJson(bad), key);
+      bad[key] = 1e300;
+      QVERIFY2(!cameraPlacementFromJson(bad), key);
+    }
+    nlohmann::json flat = good;
+    flat["distance"] = 0.0;
+    QVERIFY(!cameraPlacementFromJson(flat));
+    QVERIFY(!cameraPlacementFromJson(nlohmann::json::array()));
+  }
+
   void eachViewLooksAlongItsAxisWithTheDancerInView() {
     MainWindow window(MainWindow::Options{.useSettings = false});
     QVERIFY(showEditor(window, /*active=*/true));

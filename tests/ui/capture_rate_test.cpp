@@ -7,7 +7,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QRegularExpression>
+#include <QSortFilterProxyModel>
 #include <QStandardPaths>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -20,6 +22,8 @@
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
 #include "tests/ui/support/editor_harness.h"
+#include "ui/corpus/clip_table_model.h"
+#include "ui/corpus/corpus_browser_dock.h"
 #include "ui/document/project_session.h"
 #include "ui/export/export_dialog.h"
 #include "ui/export/export_flow.h"
@@ -181,6 +185,66 @@ class CaptureRateTest : public QObject {
     QCOMPARE(document->captureRateOverride(0), 0.0);
     QCOMPARE(document->frameTime(), 1.0 / document->headerFramesPerSecond(0));
     QVERIFY(document->isModified());
+  }
+
+  // The same correction from the Corpus table, where every clip's rate is listed: click the
+  // clip's fps cell, F2, type the rate, Enter. One undo step; the header's rate is no correction.
+  void corpusRateColumnCorrectsTheRate() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    window.show();
+    QVERIFY(openAndWait(window, {salsaClip()}));
+    Document* document = window.document();
+    QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
+    QTableView* view = window.corpusBrowser()->view();
+    auto* proxy = qobject_cast<QSortFilterProxyModel*>(view->model());
+    QVERIFY(proxy);
+    auto rateCell = [&](int clip) {
+      return proxy->mapFromSource(proxy->sourceModel()->index(clip, ClipTableModel::FrameRate));
+    };
+    int derived = -1;
+    for (int i = 0; i < document->clipCount(); ++i) {
+      if (document->isDerived(i)) derived = i;
+    }
+    QVERIFY(derived >= 0);
+    QVERIFY(!(rateCell(derived).flags() & Qt::ItemIsEditable));  // corrected at its source
+    QCOMPARE(rateCell(0).data().toString(), QString("120"));
+
+    auto typeRate = [&](const QString& text) -> bool {
+      const QModelIndex cell = rateCell(0);
+      QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->visualRect(cell).center());
+      QTest::keyClick(view, Qt::Key_F2);
+      // (A click on the already selected row opens the editor too, after the double-click
+      // interval: wait for whichever comes.)
+      if (!QTest::qWaitFor([&] { return view->indexWidget(cell) != nullptr; }, 2000)) return false;
+      auto* editor = qobject_cast<QDoubleSpinBox*>(view->indexWidget(cell));
+      if (!editor || editor->objectName() != "CorpusCaptureRateEditor") return false;
+      QLineEdit* line = editor->findChild<QLineEdit*>();
+      line->selectAll();
+      QTest::keyClicks(line, text);
+      QTest::keyClick(line, Qt::Key_Return);
+      // The delegate commits and closes its editor from the event loop, after the key.
+      return QTest::qWaitFor([&] { return !view->indexWidget(cell); }, 2000);
+    };
+    const int steps = document->undoStack()->count();
+    QVERIFY2(typeRate("60"), "F2 on the fps cell opened no rate editor");
+    QCOMPARE(document->captureRateOverride(0), 60.0);
+    QCOMPARE(document->undoStack()->count(), steps + 1);
+    QCOMPARE(rateCell(0).data().toString(), QString("60"));
+    QVERIFY(rateCell(0).data(Qt::ToolTipRole).toString().contains("header says 120"));
+    document->setActiveClip(0);
+    QCOMPARE(window.inspector()->captureRateBox()->value(), 60.0);  // one rate, two fields
+    // Typing the header's own rate removes the correction: the project follows the file again.
+    QVERIFY(typeRate("120"));
+    QCOMPARE(document->captureRateOverride(0), 0.0);
+    QCOMPARE(document->undoStack()->count(), steps + 2);
+    QCOMPARE(rateCell(0).data().toString(), QString("120"));
+    document->undoStack()->undo();
+    QCOMPARE(document->captureRateOverride(0), 60.0);
+    // Closing the window with a rate being typed: the table must not read a destroyed
+    // document as its editor goes (it did, a crash, while the docks outlived the document).
+    QTest::keyClick(view, Qt::Key_F2);
+    QVERIFY(qobject_cast<QDoubleSpinBox*>(view->indexWidget(rateCell(0))));
   }
 };
 

@@ -4,6 +4,8 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include "ui/app/installed_data.h"
+
 namespace chaoreo {
 namespace {
 
@@ -53,19 +55,8 @@ QStringList DemoFiles::paths() const {
 }
 
 QString bundledDemoFolder() {
-  QStringList folders;
-  // Installed (the .deb, cmake --install): the data folder beside the executable's, so a
-  // relocated install finds its own copy.
-  if (QCoreApplication::instance()) {
-    folders << QDir(QCoreApplication::applicationDirPath())
-                   .absoluteFilePath(QStringLiteral(CHAOREO_DEMO_DIR_FROM_BIN));
-  }
-  // Run from a build tree: the source tree's resources/demo.
-  folders << QStringLiteral(CHAOREO_SOURCE_DEMO_DIR);
-  for (const QString& folder : folders) {
-    if (QFileInfo::exists(folder + "/" + kDanceFile)) return QDir::cleanPath(folder);
-  }
-  return {};
+  return findInstalledData(QStringLiteral(CHAOREO_DEMO_DIR_FROM_BIN),
+                           QStringLiteral(CHAOREO_SOURCE_DEMO_DIR), kDanceFile);
 }
 
 DemoFiles findDemoFiles() {

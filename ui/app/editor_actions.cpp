@@ -101,6 +101,8 @@ EditorActions createEditorActions(QObject* parent, QUndoStack* undoStack) {
   a.resetLayout = makeAction(parent, tr("Reset &Layout"), "", {});
   a.shortcutSheet = makeAction(parent, tr("&Keyboard Shortcuts"), "", QKeySequence::HelpContents,
                                tr("Every key and mouse gesture of the editor"));
+  a.userGuide = makeAction(parent, tr("&User Guide"), "", {},
+                           tr("The guide to the whole loop, with pictures"));
   a.about = makeAction(parent, tr("&About Chaoreo"), "", {});
   return a;
 }

@@ -53,6 +53,7 @@ struct EditorActions {
   QAction* resetLayout = nullptr;
   // Help
   QAction* shortcutSheet = nullptr;
+  QAction* userGuide = nullptr;
   QAction* about = nullptr;
 };
 

@@ -1,6 +1,8 @@
 #include "ui/commands/set_capture_rate_command.h"
 
 #include <QCoreApplication>
+#include <QUndoStack>
+#include <cmath>
 
 namespace chaoreo {
 
@@ -17,6 +19,17 @@ SetCaptureRateCommand::SetCaptureRateCommand(Document* document, int clipIndex,
                 .arg(name)
                 .arg(framesPerSecond, 0, 'g', 6)
           : QCoreApplication::translate("Commands", "Play \"%1\" at its header's rate").arg(name));
+}
+
+bool pushCaptureRateEdit(Document* document, int clipIndex, double framesPerSecond) {
+  if (clipIndex < 0 || clipIndex >= document->clipCount() || document->isDerived(clipIndex)) {
+    return false;
+  }
+  const double header = document->headerFramesPerSecond(clipIndex);
+  if (framesPerSecond > 0.0 && std::abs(framesPerSecond - header) < 0.005) framesPerSecond = 0.0;
+  if (framesPerSecond == document->captureRateOverride(clipIndex)) return false;
+  document->undoStack()->push(new SetCaptureRateCommand(document, clipIndex, framesPerSecond));
+  return true;
 }
 
 }  // namespace chaoreo

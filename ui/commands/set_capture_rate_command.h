@@ -23,4 +23,10 @@ class SetCaptureRateCommand : public QUndoCommand {
   double previous_;
 };
 
+// Pushes the edit of clip `clipIndex`'s capture rate to `framesPerSecond`, unless it changes
+// nothing. The header's own rate (within the 2 decimals the fields show: a header frame time of
+// 0.008333 s is 120.0048 fps) is stored as no correction, so the project follows the file.
+// Shared by the Inspector's field and the Corpus table's fps column. Returns whether it pushed.
+bool pushCaptureRateEdit(Document* document, int clipIndex, double framesPerSecond);
+
 }  // namespace chaoreo

@@ -3,7 +3,9 @@
 #include <QFileInfo>
 #include <QFont>
 
+#include "core/project/project.h"
 #include "ui/commands/change_training_set_command.h"
+#include "ui/commands/set_capture_rate_command.h"
 
 namespace chaoreo {
 
@@ -56,7 +58,8 @@ QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
       case Duration:
         return QString("%1 s").arg(seconds, 0, 'f', 1);
       case FrameRate:
-        return clip.motion.frameTime() > 0 ? QString::number(1.0 / clip.motion.frameTime(), 'f', 0)
+        // 4 significant digits: 120, 59.94, 29.97 (NTSC rates must not read as 60 or 30).
+        return clip.motion.frameTime() > 0 ? QString::number(1.0 / clip.motion.frameTime(), 'g', 4)
                                            : QString("–");
       case Skeleton:
         return clip.skeleton.jointCount();
@@ -64,6 +67,10 @@ QVariant ClipTableModel::data(const QModelIndex& index, int role) const {
         return {};
     }
   }
+  if (role == Qt::EditRole && index.column() == FrameRate && clip.motion.frameTime() > 0) {
+    return 1.0 / clip.motion.frameTime();
+  }
+  if (role == Qt::ToolTipRole && index.column() == FrameRate) return rateToolTip(index.row());
   if (role == Qt::TextAlignmentRole && index.column() >= Frames) {
     return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
   }
@@ -86,6 +93,12 @@ QVariant ClipTableModel::headerData(int section, Qt::Orientation orientation, in
   if (orientation != Qt::Horizontal) return {};
   if (role == Qt::ToolTipRole && section == Training) {
     return tr("Marked clips form the training corpus the grammar is learnt from");
+  }
+  if (role == Qt::ToolTipRole && section == FrameRate) {
+    return tr(
+        "The rate the clip plays at. A wrong header (the CMU salsa takes say 120 for a "
+        "60 fps capture) is corrected here: select the clip, then click its rate or "
+        "press F2");
   }
   if (role != Qt::DisplayRole) return {};
   switch (section) {
@@ -112,15 +125,41 @@ Qt::ItemFlags ClipTableModel::flags(const QModelIndex& index) const {
   if (index.column() == Training && !document_->isDerived(index.row())) {
     flags |= Qt::ItemIsUserCheckable;
   }
+  // A variation plays at its source clip's rate: that one is corrected, not the variation.
+  if (index.column() == FrameRate && !document_->isDerived(index.row())) {
+    flags |= Qt::ItemIsEditable;
+  }
   return flags;
 }
 
 bool ClipTableModel::setData(const QModelIndex& index, const QVariant& value, int role) {
-  if (!index.isValid() || index.column() != Training || role != Qt::CheckStateRole) return false;
+  if (!index.isValid()) return false;
+  if (index.column() == FrameRate && role == Qt::EditRole) {
+    bool number = false;
+    const double framesPerSecond = value.toDouble(&number);
+    if (!number || !(framesPerSecond >= 1.0 && framesPerSecond <= kMaxCaptureFps)) return false;
+    pushCaptureRateEdit(document_, index.row(), framesPerSecond);
+    return true;
+  }
+  if (index.column() != Training || role != Qt::CheckStateRole) return false;
   const bool training = value.toInt() == Qt::Checked;
   if (training == document_->isTraining(index.row())) return false;
   document_->undoStack()->push(new ChangeTrainingSetCommand(document_, index.row(), training));
   return true;
+}
+
+QString ClipTableModel::rateToolTip(int row) const {
+  if (document_->isDerived(row)) return tr("A variation plays at its source clip's rate");
+  const double header = document_->headerFramesPerSecond(row);
+  const double corrected = document_->captureRateOverride(row);
+  if (corrected > 0.0) {
+    return tr("Corrected to %1 fps; the file's header says %2 fps")
+        .arg(corrected, 0, 'g', 6)
+        .arg(header, 0, 'g', 6);
+  }
+  return tr("%1 fps, as the file's header says. Click the selected clip's rate or press F2 "
+            "to correct it")
+      .arg(header, 0, 'g', 6);
 }
 
 }  // namespace chaoreo

@@ -1,6 +1,7 @@
 #pragma once
 // The open clips as a table for the corpus browser: training mark, name, frames, duration,
-// frame rate, skeleton. The training column is checkable; toggling it pushes a command.
+// frame rate, skeleton. The training column is checkable and the frame rate editable (a wrong
+// header corrected); each change pushes one command.
 
 #include <QAbstractTableModel>
 
@@ -24,6 +25,8 @@ class ClipTableModel : public QAbstractTableModel {
   bool setData(const QModelIndex& index, const QVariant& value, int role) override;
 
  private:
+  QString rateToolTip(int row) const;
+
   Document* document_;
 };
 

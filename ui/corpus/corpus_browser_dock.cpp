@@ -12,6 +12,7 @@
 
 #include "ui/app/dock_body.h"
 #include "ui/commands/change_training_set_command.h"
+#include "ui/corpus/capture_rate_delegate.h"
 #include "ui/corpus/clip_table_model.h"
 
 namespace chaoreo {
@@ -45,6 +46,10 @@ CorpusBrowserDock::CorpusBrowserDock(Document* document, QAction* openAction, QW
   view_->sortByColumn(-1, Qt::AscendingOrder);
   view_->setSelectionBehavior(QAbstractItemView::SelectRows);
   view_->setSelectionMode(QAbstractItemView::SingleSelection);
+  // Double-click views a clip, so editing (the fps column) starts with a click on the selected
+  // row or F2.
+  view_->setEditTriggers(QAbstractItemView::SelectedClicked | QAbstractItemView::EditKeyPressed);
+  view_->setItemDelegateForColumn(ClipTableModel::FrameRate, new CaptureRateDelegate(view_));
   view_->setAlternatingRowColors(true);
   view_->setShowGrid(false);
   view_->setWordWrap(false);
@@ -57,7 +62,7 @@ CorpusBrowserDock::CorpusBrowserDock(Document* document, QAction* openAction, QW
   const std::pair<int, int> widths[] = {{ClipTableModel::Training, 48},
                                         {ClipTableModel::Frames, 58},
                                         {ClipTableModel::Duration, 60},
-                                        {ClipTableModel::FrameRate, 40},
+                                        {ClipTableModel::FrameRate, 48},
                                         {ClipTableModel::Skeleton, 50}};
   for (const auto& [section, width] : widths) header->resizeSection(section, width);
   view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);

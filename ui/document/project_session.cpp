@@ -116,6 +116,7 @@ Project ProjectSession::capture() const {
   view.selectedTransitions = document_->selectedTransitions();
   view.editor["showingVariation"] =
       document_->activeClipIndex() >= 0 && document_->isDerived(document_->activeClipIndex());
+  if (editorView_.capture) view.editor.update(editorView_.capture());
   return project;
 }
 
@@ -200,6 +201,7 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   const bool showVariation = view.editor.value("showingVariation", false);
   if (!showVariation && view.activeClip >= 0) document_->setActiveClip(view.activeClip);
   document_->setCurrentFrame(view.currentFrame);
+  if (editorView_.restore) editorView_.restore(view.editor);
   document_->undoStack()->clear();
   document_->setFileName(path);
   if (modified) {

@@ -42,6 +42,14 @@ class ProjectSession : public QObject {
   ProjectSession(Document* document, QWidget* window);
 
   Prompts& prompts() { return prompts_; }
+  // What the editor's windows keep in a project beyond the document (the camera): merged into
+  // ViewState.editor when the project is captured, handed back once an open has replaced the
+  // document (so it wins over the framing a new clip gets).
+  struct EditorView {
+    std::function<nlohmann::json()> capture;
+    std::function<void(const nlohmann::json& editor)> restore;
+  };
+  void setEditorView(EditorView view) { editorView_ = std::move(view); }
   // The document as a project (paths absolute; the model path "" if not saved anywhere yet).
   Project capture() const;
 
@@ -74,6 +82,7 @@ class ProjectSession : public QObject {
   Document* document_;
   QWidget* window_;
   Prompts prompts_;
+  EditorView editorView_;
   QTimer autosave_;
   bool autosaveCurrent_ = true;
 };

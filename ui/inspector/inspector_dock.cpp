@@ -13,7 +13,6 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
-#include <cmath>
 
 #include "ui/commands/set_capture_rate_command.h"
 
@@ -138,14 +137,7 @@ int InspectorDock::rateClip() const {
 }
 
 void InspectorDock::editCaptureRate(double framesPerSecond) {
-  const int index = rateClip();
-  if (index < 0) return;
-  // The header's own rate is no correction: stored as none, so the project follows the file.
-  const double header = document_->headerFramesPerSecond(index);
-  // (Within the box's 2 decimals: a header frame time of 0.008333 s is 120.0048 fps.)
-  if (framesPerSecond > 0.0 && std::abs(framesPerSecond - header) < 0.005) framesPerSecond = 0.0;
-  if (framesPerSecond == document_->captureRateOverride(index)) return;
-  document_->undoStack()->push(new SetCaptureRateCommand(document_, index, framesPerSecond));
+  pushCaptureRateEdit(document_, rateClip(), framesPerSecond);
 }
 
 void InspectorDock::showClip() {

@@ -91,6 +91,20 @@ QString ViewerWidget::selectionLabel() const {
   return jointStateLabel(clip, selection_.joint, frame, model_.get());
 }
 
+CameraPlacement ViewerWidget::cameraPlacement() const {
+  return {camera_.target(), camera_.yawDegrees(), camera_.pitchDegrees(), camera_.distance(),
+          followOffset_};
+}
+
+void ViewerWidget::restoreCamera(const CameraPlacement& placement) {
+  camera_.setTarget(placement.target);
+  camera_.setAngles(placement.yawDegrees, placement.pitchDegrees);
+  camera_.setDistance(placement.distance);
+  followOffset_ = placement.followOffset;
+  frameOnNextPaint_ = false;
+  redraw();
+}
+
 void ViewerWidget::setFollowRoot(bool follow) {
   ViewOptions options = options_;
   options.followRoot = follow;

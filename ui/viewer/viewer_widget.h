@@ -20,6 +20,7 @@
 #include "render/orbit_camera.h"
 #include "render/render_scene.h"
 #include "ui/document/document.h"
+#include "ui/viewer/camera_placement.h"
 #include "ui/viewer/view_options.h"
 
 class QPainter;
@@ -39,6 +40,10 @@ class ViewerWidget : public QWidget {
   const ViewOptions& options() const { return options_; }
   void setOptions(const ViewOptions& options);
   OrbitCamera& camera() { return camera_; }
+  // The camera as a project keeps it; restoring it replaces the framing the next paint would
+  // do (a project opened shows the dance from where it was saved, not re-framed).
+  CameraPlacement cameraPlacement() const;
+  void restoreCamera(const CameraPlacement& placement);
 
   // The trained grammar whose states a picked joint's label shows (null: names only). The
   // clip's joints are matched to the model's by name.
