@@ -8,17 +8,26 @@ namespace chaoreo {
 
 AcceptFillCommand::AcceptFillCommand(Document* document, int variation, ProjectFill fill,
                                      QUndoCommand* parent)
-    : QUndoCommand(parent), document_(document), variation_(variation), fill_(std::move(fill)) {
-  setText(QCoreApplication::translate("AcceptFillCommand", "Smooth transition at frame %1")
-              .arg(fill_.transitionIndex));
+    : AcceptFillCommand(document, variation, std::vector<ProjectFill>{std::move(fill)}, parent) {}
+
+AcceptFillCommand::AcceptFillCommand(Document* document, int variation,
+                                     std::vector<ProjectFill> fills, QUndoCommand* parent)
+    : QUndoCommand(parent), document_(document), variation_(variation), fills_(std::move(fills)) {
+  if (fills_.size() == 1) {
+    setText(QCoreApplication::translate("AcceptFillCommand", "Smooth transition at frame %1")
+                .arg(fills_.front().transitionIndex));
+  } else {
+    setText(QCoreApplication::translate("AcceptFillCommand", "Smooth %n transition(s)", nullptr,
+                                        static_cast<int>(fills_.size())));
+  }
 }
 
 void AcceptFillCommand::redo() {
-  position_ = document_->insertFill(variation_, fill_);
+  positions_ = document_->insertFills(variation_, fills_);
 }
 
 void AcceptFillCommand::undo() {
-  document_->removeFill(variation_, position_);
+  document_->removeFills(variation_, positions_);
 }
 
 RemoveFillCommand::RemoveFillCommand(Document* document, int variation, int position)

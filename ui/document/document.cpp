@@ -3,6 +3,7 @@
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 namespace chaoreo {
@@ -382,6 +383,54 @@ ProjectFill Document::removeFill(int variation, int position) {
   auto& fills = entry.data.variation.fills;
   ProjectFill removed = fills.at(position);
   fills.erase(fills.begin() + position);
+  replay(entry);
+  emit variationChanged(variation);
+  return removed;
+}
+
+std::vector<int> Document::insertFills(int variation, std::vector<ProjectFill> fills) {
+  DocumentVariation& entry = variations_.at(variation);
+  // Into a copy first, so that an overlap found half way leaves the variation as it was.
+  ProjectVariation changed = entry.data.variation;
+  std::vector<int> begins;
+  for (ProjectFill& fill : fills) {
+    begins.push_back(fill.begin);
+    chaoreo::insertFill(changed, std::move(fill));
+  }
+  // Fills never share a first frame (an insert fill occupies its seam's frame), so each is
+  // found again by it once all are in.
+  std::vector<int> positions;
+  for (int begin : begins) {
+    const auto& all = changed.fills;
+    const auto at = std::find_if(all.begin(), all.end(),
+                                 [begin](const ProjectFill& f) { return f.begin == begin; });
+    positions.push_back(static_cast<int>(at - all.begin()));
+  }
+  std::sort(positions.begin(), positions.end());
+  std::swap(entry.data.variation.fills, changed.fills);
+  try {
+    replay(entry);
+  } catch (...) {
+    std::swap(entry.data.variation.fills, changed.fills);
+    throw;
+  }
+  emit variationChanged(variation);
+  return positions;
+}
+
+std::vector<ProjectFill> Document::removeFills(int variation, const std::vector<int>& positions) {
+  DocumentVariation& entry = variations_.at(variation);
+  auto& fills = entry.data.variation.fills;
+  std::vector<int> descending = positions;
+  std::sort(descending.begin(), descending.end(), std::greater<>());
+  descending.erase(std::unique(descending.begin(), descending.end()), descending.end());
+  for (int p : descending) (void)fills.at(p);  // all valid before anything is taken out
+  std::vector<ProjectFill> removed;
+  for (int p : descending) {
+    removed.push_back(std::move(fills[p]));
+    fills.erase(fills.begin() + p);
+  }
+  std::reverse(removed.begin(), removed.end());
   replay(entry);
   emit variationChanged(variation);
   return removed;

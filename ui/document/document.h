@@ -166,6 +166,14 @@ class Document : public QObject {
   // --- fills of one variation (positions into its sorted fill list) ---
   int insertFill(int variation, ProjectFill fill);  // returns the position
   ProjectFill removeFill(int variation, int position);
+  // Many fills at once (an Accept of every preview): the variation is replayed once, not once
+  // per fill, and variationChanged is emitted once. Returns the positions the fills hold after
+  // the insertion, sorted; throws std::invalid_argument (changing nothing) if one overlaps
+  // another or an accepted fill.
+  std::vector<int> insertFills(int variation, std::vector<ProjectFill> fills);
+  // Takes out the fills at `positions` (as insertFills returned them); returns them in
+  // position order.
+  std::vector<ProjectFill> removeFills(int variation, const std::vector<int>& positions);
 
   // --- selection of transitions of the active variation (output frames) ---
   const std::vector<int>& selectedTransitions() const { return selection_; }

@@ -254,21 +254,20 @@ bool WorkflowController::generateVariation() {
         progress.check();
         *result = chaoreo::generateVariation(*clip, source, parameters, name);
       });
-  connect(
-      task_.get(), &BackgroundTask::finished, this,
-      [this, result, replacing](bool cancelled, const QString& error) {
-        updateActions();
-        if (cancelled) {
-          emit statusMessage(tr("Generate cancelled"));
-          return;
-        }
-        if (!error.isEmpty() || !*result) {
-          report(tr("Could Not Make the Variation"), error);
-          return;
-        }
-        document_->undoStack()->push(
-            new GenerateVariationCommand(document_, std::move(**result), replacing));
-      });
+  connect(task_.get(), &BackgroundTask::finished, this,
+          [this, result, replacing](bool cancelled, const QString& error) {
+            updateActions();
+            if (cancelled) {
+              emit statusMessage(tr("Generate cancelled"));
+              return;
+            }
+            if (!error.isEmpty() || !*result) {
+              report(tr("Could Not Make the Variation"), error);
+              return;
+            }
+            document_->undoStack()->push(
+                new GenerateVariationCommand(document_, std::move(**result), replacing));
+          });
   task_->start();
   updateActions();
   return true;
@@ -366,14 +365,19 @@ bool WorkflowController::startSmoothing() {
 int WorkflowController::acceptPreviews() {
   const int active = document_->activeVariation();
   if (active < 0) return 0;
-  std::vector<ProjectFill> fills = document_->previews();
-  document_->setPreviews({});
-  int accepted = 0;
-  for (ProjectFill& fill : fills) {
-    if (overlapsFill(document_->variation(active).variation, fill.begin, fill.end)) continue;
-    document_->undoStack()->push(new AcceptFillCommand(document_, active, std::move(fill)));
-    ++accepted;
+  // The previews that fit (none overlaps an accepted fill or one taken before it), as one
+  // edit: one command, one replay of the variation.
+  ProjectVariation taken = document_->variation(active).variation;
+  std::vector<ProjectFill> fills;
+  for (const ProjectFill& fill : document_->previews()) {
+    if (overlapsFill(taken, fill.begin, fill.end)) continue;
+    insertFill(taken, fill);
+    fills.push_back(fill);
   }
+  document_->setPreviews({});
+  const int accepted = static_cast<int>(fills.size());
+  if (accepted > 0)
+    document_->undoStack()->push(new AcceptFillCommand(document_, active, std::move(fills)));
   document_->setSelectedTransitions({});
   emit statusMessage(tr("Accepted %n smoothing(s)", nullptr, accepted));
   return accepted;

@@ -61,7 +61,7 @@ class WorkflowController : public QObject {
   // Searches a fill for every selected transition (not already filled) in the background;
   // the fills found become the previews. False if nothing to smooth.
   bool startSmoothing();
-  // Accepts every preview, one undoable command each; returns how many.
+  // Accepts every preview that fits as one undoable command; returns how many.
   int acceptPreviews();
   void rejectPreviews();
 

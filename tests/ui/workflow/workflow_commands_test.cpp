@@ -18,6 +18,7 @@
 #include "ui/commands/generate_variation_command.h"
 #include "ui/document/document.h"
 #include "ui/workflow/variation_track.h"
+#include "ui/workflow/workflow_controller.h"
 
 namespace chaoreo {
 namespace {
@@ -56,6 +57,21 @@ ProjectFill fillAt(int begin) {
 
 bool sameRotation(const Clip& a, int frameA, const Clip& b, int frameB, int joint) {
   return a.motion.rotation(joint, frameA).angularDistance(b.motion.rotation(joint, frameB)) < 1e-9;
+}
+
+// Every frame of every joint, bit for bit: "" or the first difference.
+QString firstDifference(const Clip& a, const Clip& b) {
+  if (a.motion.frameCount() != b.motion.frameCount())
+    return QString("%1 frames, %2").arg(a.motion.frameCount()).arg(b.motion.frameCount());
+  for (int f = 0; f < a.motion.frameCount(); ++f) {
+    for (int j = 0; j < a.skeleton.jointCount(); ++j) {
+      if (a.motion.rotation(j, f).coeffs() != b.motion.rotation(j, f).coeffs() ||
+          a.motion.localTranslation(a.skeleton, j, f) !=
+              b.motion.localTranslation(b.skeleton, j, f))
+        return QString("frame %1 joint %2").arg(f).arg(j);
+    }
+  }
+  return {};
 }
 
 }  // namespace
@@ -113,6 +129,74 @@ class WorkflowCommandsTest : public QObject {
     // Undo everything, back to no variation.
     while (stack.canUndo()) stack.undo();
     QCOMPARE(document.variationCount(), 0);
+  }
+
+  // Accepting N fills is one edit: one command, the variation replayed once (not once per
+  // fill), and its undo gives back the frames as they were, exactly.
+  void acceptManyFillsIsOneEditUndoneExactly() {
+    Document document;
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    stack.push(new GenerateVariationCommand(&document, makeOne("v")));
+    stack.push(new AcceptFillCommand(&document, 0, fillAt(100)));  // accepted earlier
+    const Clip before = *document.playedVariation(0);
+    QSignalSpy changed(&document, &Document::variationChanged);
+    stack.push(new AcceptFillCommand(&document, 0,
+                                     std::vector<ProjectFill>{fillAt(60), fillAt(10), fillAt(30)}));
+    QCOMPARE(stack.count(), 3);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(stack.text(2), QString("Smooth 3 transition(s)"));
+    std::vector<int> begins;
+    for (const ProjectFill& f : document.variation(0).variation.fills) begins.push_back(f.begin);
+    QCOMPARE(begins, (std::vector<int>{10, 30, 60, 100}));
+    const Clip after = *document.playedVariation(0);
+    for (int frame : {11, 31, 61, 101}) QVERIFY(sameRotation(after, frame, *danceClip(), 0, 3));
+    stack.undo();
+    QCOMPARE(changed.count(), 2);
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(firstDifference(*document.playedVariation(0), before), QString());
+    stack.redo();
+    QCOMPARE(firstDifference(*document.playedVariation(0), after), QString());
+    stack.undo();
+    stack.undo();  // and the one before it, on its own
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{0});
+    // Fills that overlap (each other or an accepted one) change nothing.
+    const Clip bare = *document.playedVariation(0);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             document.insertFills(0, {fillAt(10), fillAt(11)}));
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{0});
+    QCOMPARE(firstDifference(*document.playedVariation(0), bare), QString());
+  }
+
+  // The editor's Accept (every preview) through the controller: one undo step for all, and its
+  // undo restores the shown variation's frames exactly.
+  void acceptPreviewsUndoRestoresExactFrames() {
+    QWidget window;
+    Document document;
+    WorkflowController workflow(&document, &window);
+    document.addClip(danceLoaded());
+    QUndoStack& stack = *document.undoStack();
+    stack.push(new GenerateVariationCommand(&document, makeOne("v")));
+    const int steps = stack.count();
+    const Clip before = *document.playedVariation(0);
+    const int shown = document.shownVariationClip();
+    QVERIFY(shown >= 0);
+    const Clip shownBefore = *document.clip(shown).clip;
+    // Five previews; the sixth overlaps the first and is left out, as before.
+    document.setPreviews(
+        {fillAt(20), fillAt(50), fillAt(80), fillAt(110), fillAt(140), fillAt(21)});
+    QCOMPARE(workflow.acceptPreviews(), 5);
+    QCOMPARE(stack.count(), steps + 1);
+    QVERIFY(document.previews().empty());
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{5});
+    for (int frame : {21, 51, 81, 111, 141})
+      QVERIFY(sameRotation(*document.clip(shown).clip, frame, *danceClip(), 0, 3));
+    stack.undo();
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{0});
+    QCOMPARE(firstDifference(*document.playedVariation(0), before), QString());
+    QCOMPARE(firstDifference(*document.clip(shown).clip, shownBefore), QString());
+    stack.redo();
+    QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{5});
   }
 
   void removeFillPushUndoRedo() {
@@ -191,8 +275,14 @@ class WorkflowCommandsTest : public QObject {
     document.setSelectedTransitions({document.variation(1).variation.transitions.front().index});
 
     Project project;
-    project.clips.push_back(
-        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount(), 0.0, {}, {}});
+    project.clips.push_back({"dance",
+                             danceClip()->sourcePath,
+                             true,
+                             240,
+                             danceClip()->skeleton.jointCount(),
+                             0.0,
+                             {},
+                             {}});
     project.variations = document.projectVariations();
     project.view.activeVariation = document.activeVariation();
     project.view.selectedTransitions = document.selectedTransitions();
@@ -224,8 +314,14 @@ class WorkflowCommandsTest : public QObject {
     fs::create_directories(folder);
     const fs::path projectPath = folder / "dance.chaoreo";
     Project saved;
-    saved.clips.push_back(
-        {"dance", danceClip()->sourcePath, true, 240, danceClip()->skeleton.jointCount(), 0.0, {}, {}});
+    saved.clips.push_back({"dance",
+                           danceClip()->sourcePath,
+                           true,
+                           240,
+                           danceClip()->skeleton.jointCount(),
+                           0.0,
+                           {},
+                           {}});
     saveProject(projectPath, saved);
     fs::last_write_time(projectPath, fs::last_write_time(projectPath) - std::chrono::seconds(5));
 
