@@ -14,12 +14,26 @@
 #include "core/project/project_file.h"
 #include "core/project/sound_track_relocation.h"
 #include "ui/document/document.h"
+#include "ui/document/modal_job.h"
 
 namespace chaoreo {
 namespace {
 
 namespace fs = std::filesystem;
 constexpr int kDefaultAutosaveMs = 3 * 60 * 1000;
+
+// Marks the session busy for a scope: a save or an open waiting for its file work runs the
+// event loop, and nothing in there may start another one.
+class BusyScope {
+ public:
+  explicit BusyScope(bool& busy) : busy_(busy) { busy_ = true; }
+  ~BusyScope() { busy_ = false; }
+  BusyScope(const BusyScope&) = delete;
+  BusyScope& operator=(const BusyScope&) = delete;
+
+ private:
+  bool& busy_;
+};
 
 QString text(const std::exception& e) {
   return QString::fromStdString(e.what());
@@ -120,28 +134,39 @@ Project ProjectSession::capture() const {
 }
 
 bool ProjectSession::save(const QString& path) {
-  if (path.isEmpty()) return false;
+  if (path.isEmpty() || busy_) return false;
+  const BusyScope busy(busy_);
   try {
     Project project = capture();
     const fs::path file = fs::absolute(path.toStdString());
     // A model trained here and never saved is the project's own: it goes beside the file,
     // written with the project as one set (both old files stay whole if either write fails).
-    std::string modelText;
+    std::shared_ptr<const GrammarModel> ownModel;
     if (document_->model() && project.model.path.empty()) {
       fs::path modelFile = file;
       modelFile.replace_extension(".model");
-      modelText = formatGrammarModel(*document_->model());
+      ownModel = document_->sharedModel();  // immutable: safe to read on the pool thread
       project.model = {modelFile, true};
     }
-    saveProjectWithModel(file, project, modelText);
-    if (!modelText.empty())
-      document_->setModelPath(QString::fromStdString(project.model.path.string()));
+    const int savedIndex = document_->undoStack()->index();
+    // Formatting and writing off the GUI thread (a quarter of a second for two takes and their
+    // grammar); the document is read above and changed below, on this thread only.
+    runModalJob(window_, {tr("Saving %1").arg(QFileInfo(path).fileName())},
+                [&project, &file, &ownModel](const Progress&) {
+                  const std::string modelText = ownModel ? formatGrammarModel(*ownModel) : "";
+                  saveProjectWithModel(file, project, modelText);
+                });
+    if (ownModel) document_->setModelPath(QString::fromStdString(project.model.path.string()));
     if (document_->fileName().isEmpty())
       discardAutosave({});  // the untitled autosave is now a real project
     document_->setFileName(QString::fromStdString(file.string()));
     discardAutosave(file);
-    document_->undoStack()->setClean();
-    autosaveCurrent_ = true;
+    // An edit that arrived while the file was written (a training that finished) is not in it:
+    // the document stays modified then.
+    if (document_->undoStack()->index() == savedIndex) {
+      document_->undoStack()->setClean();
+      autosaveCurrent_ = true;
+    }
     emit statusMessage(tr("Saved %1").arg(document_->fileName()));
     return true;
   } catch (const std::exception& e) {
@@ -150,21 +175,42 @@ bool ProjectSession::save(const QString& path) {
   }
 }
 
-void ProjectSession::apply(const Project& project, const QString& path, bool modified) {
+ProjectSession::Loaded ProjectSession::load(const Project& project, const Progress& progress) {
   // Everything is read before anything is replaced, so a failure changes nothing.
-  std::vector<LoadedClip> clips;
-  for (const ProjectClip& clip : project.clips) {
+  Loaded out;
+  const double steps = static_cast<double>(project.clips.size()) + 2.0;
+  for (std::size_t i = 0; i < project.clips.size(); ++i) {
+    const ProjectClip& clip = project.clips[i];
+    progress.check();
+    progress.report(static_cast<double>(i) / steps,
+                    tr("Reading %1").arg(QString::fromStdString(clip.name)).toStdString());
     Clip loaded = loadClip(clip.path);  // BVH, or glTF/FBX/DAE through Assimp
     if (auto mismatch = relocatedClipMismatch(clip, loaded)) {
       throw FileError(clip.path.string(), 0, *mismatch);
     }
-    clips.push_back(makeLoadedClip(std::move(loaded)));
+    out.clips.push_back(makeLoadedClip(std::move(loaded)));
   }
-  std::shared_ptr<const GrammarModel> model;
+  progress.check();
   if (!project.model.path.empty()) {
-    model = std::make_shared<const GrammarModel>(loadGrammarModel(project.model.path));
+    progress.report((steps - 2.0) / steps, tr("Reading the grammar").toStdString());
+    out.model = std::make_shared<const GrammarModel>(loadGrammarModel(project.model.path));
   }
-  std::vector<DocumentVariation> variations = replayVariations(project.variations, clips);
+  progress.check();
+  progress.report((steps - 1.0) / steps, tr("Replaying the variations").toStdString());
+  out.variations = replayVariations(project.variations, out.clips);
+  progress.check();
+  return out;
+}
+
+void ProjectSession::apply(const Project& project, const QString& path, bool modified) {
+  // Reading the clips, the grammar and the variations runs off the GUI thread (half a second
+  // for two takes), with Cancel; replacing the document's content stays on it.
+  Loaded loaded;
+  runModalJob(window_, {tr("Opening %1").arg(QFileInfo(path).fileName()), /*cancellable=*/true},
+              [&loaded, &project](const Progress& progress) { loaded = load(project, progress); });
+  std::vector<LoadedClip>& clips = loaded.clips;
+  std::shared_ptr<const GrammarModel>& model = loaded.model;
+  std::vector<DocumentVariation>& variations = loaded.variations;
 
   document_->clear();
   for (std::size_t i = 0; i < clips.size(); ++i) {
@@ -211,8 +257,14 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
 }
 
 bool ProjectSession::open(const QString& path) {
+  if (busy_) return false;
+  const BusyScope busy(busy_);
   try {
-    Project project = loadProject(path.toStdString());
+    Project project;
+    runModalJob(window_, {tr("Opening %1").arg(QFileInfo(path).fileName()), true},
+                [&project, file = fs::path(path.toStdString())](const Progress&) {
+                  project = loadProject(file);  // reading and parsing a few megabytes of JSON
+                });
     const QString absolute = QString::fromStdString(fs::absolute(path.toStdString()).string());
     // Clips that moved: ask where they are; a relocated folder finds its neighbours too.
     bool relocated = false;
@@ -239,6 +291,9 @@ bool ProjectSession::open(const QString& path) {
     emit statusMessage(soundNote.isEmpty() ? tr("Opened %1").arg(absolute)
                                            : tr("Opened %1. %2").arg(absolute, soundNote));
     return true;
+  } catch (const Cancelled&) {
+    emit statusMessage(tr("Opening %1 cancelled; nothing changed").arg(path));
+    return false;
   } catch (const std::exception& e) {
     error(tr("Could Not Open the Project"), text(e));
     return false;
@@ -278,6 +333,8 @@ void ProjectSession::newProject() {
 }
 
 bool ProjectSession::offerRecovery() {
+  if (busy_) return false;
+  const BusyScope busy(busy_);
   for (const RecoveryCandidate& candidate : findOrphanedAutosaves()) {
     if (!prompts_.offerRecovery || !prompts_.offerRecovery(candidate)) continue;
     try {
@@ -286,6 +343,9 @@ bool ProjectSession::offerRecovery() {
       fs::remove(candidate.autosavePath, ignored);  // this session autosaves under its own name
       emit statusMessage(tr("Recovered the autosaved work"));
       return true;
+    } catch (const Cancelled&) {
+      emit statusMessage(tr("Recovery cancelled; the autosave is kept"));
+      return false;
     } catch (const std::exception& e) {
       error(tr("Could Not Recover"), text(e));
     }
@@ -302,7 +362,8 @@ void ProjectSession::setAutosaveInterval(int milliseconds) {
 }
 
 QString ProjectSession::autosaveNow() {
-  if (autosaveCurrent_ || document_->clipCount() == 0) return {};
+  // Not while a save or an open waits for its file work (the autosave timer fires in there).
+  if (busy_ || autosaveCurrent_ || document_->clipCount() == 0) return {};
   try {
     Project project = capture();
     const std::string path = document_->fileName().toStdString();

@@ -17,12 +17,12 @@
 #include "core/project/autosave.h"
 #include "core/project/clip_relocation.h"
 #include "core/project/project.h"
+#include "core/util/progress.h"
+#include "ui/document/document.h"
 
 class QWidget;
 
 namespace chaoreo {
-
-class Document;
 
 class ProjectSession : public QObject {
   Q_OBJECT
@@ -45,8 +45,9 @@ class ProjectSession : public QObject {
   // The document as a project (paths absolute; the model path "" if not saved anywhere yet).
   Project capture() const;
 
-  // Each returns false after telling the user why (through Prompts::showError); a failed
-  // open changes nothing.
+  // Each returns false after telling the user why (through Prompts::showError); a failed or
+  // cancelled open changes nothing. The file work runs off the GUI thread (runModalJob: the
+  // window keeps painting, input waits); while it runs, another save or open returns false.
   bool save(const QString& path);
   bool open(const QString& path);
   void newProject();
@@ -63,8 +64,17 @@ class ProjectSession : public QObject {
   void statusMessage(const QString& message);
 
  private:
+  // What a project needs read from disk before it replaces the document's content.
+  struct Loaded {
+    std::vector<LoadedClip> clips;
+    std::shared_ptr<const GrammarModel> model;
+    std::vector<DocumentVariation> variations;
+  };
+  // Reads it; touches no Document (it runs on a pool thread). Throws FileError/std::exception,
+  // Cancelled.
+  static Loaded load(const Project& project, const Progress& progress);
   // Replaces the document's content with `project` (clips loaded, model loaded). Throws
-  // FileError/std::exception, leaving the editor as it was.
+  // FileError/std::exception, Cancelled, leaving the editor as it was.
   void apply(const Project& project, const QString& path, bool modified);
   void error(const QString& title, const QString& message);
   // Asks where a missing sound track went and points the project there (relocated = true);
@@ -76,6 +86,7 @@ class ProjectSession : public QObject {
   Prompts prompts_;
   QTimer autosave_;
   bool autosaveCurrent_ = true;
+  bool busy_ = false;  // a save, an open or a recovery is running (and waits in the event loop)
 };
 
 }  // namespace chaoreo
