@@ -5,6 +5,7 @@
 #include <QPainterPath>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/chaos/voronoi_cells.h"
 #include "ui/document/document.h"
@@ -35,6 +36,11 @@ void AttractorView::setProjection(Projection projection) {
 
 void AttractorView::setThreeD(bool threeD) {
   threeD_ = threeD;
+  invalidateBackdrop();
+}
+
+void AttractorView::invalidateBackdrop() {
+  backdrop_ = QPixmap();
   update();
 }
 
@@ -64,11 +70,11 @@ void AttractorView::rebuild() {
     centre3d_ = (lo + hi) / 2;
     radius3d_ = std::max(1e-9, (hi - lo).norm() / 2);
   }
-  update();
+  invalidateBackdrop();
 }
 
 void AttractorView::resizeEvent(QResizeEvent*) {
-  update();
+  invalidateBackdrop();
 }
 
 // Keeps the aspect ratio of the data: one unit is as long across as it is up.
@@ -124,8 +130,21 @@ int AttractorView::currentCell() const {
   return order.empty() ? -1 : order[std::clamp<std::size_t>(frame_, 0, order.size() - 1)];
 }
 
-void AttractorView::paintEvent(QPaintEvent*) {
-  QPainter p(this);
+namespace {
+QPainterPath polyline(std::size_t count, const std::function<QPointF(std::size_t)>& toPoint) {
+  QPainterPath path;
+  for (std::size_t i = 0; i < count; ++i) {
+    const QPointF w = toPoint(i);
+    if (i == 0)
+      path.moveTo(w);
+    else
+      path.lineTo(w);
+  }
+  return path;
+}
+}  // namespace
+
+void AttractorView::paintBackdrop(QPainter& p) const {
   p.setRenderHint(QPainter::Antialiasing);
   p.fillRect(rect(), QColor(24, 26, 32));
   const int active = document_->activeVariation();
@@ -136,59 +155,26 @@ void AttractorView::paintEvent(QPaintEvent*) {
     return;
   }
   const GeneratedVariation& g = document_->variation(active);
-  const int cell = currentCell();
-  const int sample = std::clamp(frame_, 0, static_cast<int>(g.trajectory.size()) - 1);
-
-  auto polyline = [&](auto&& toPoint, std::size_t count) {
-    QPainterPath path;
-    for (std::size_t i = 0; i < count; ++i) {
-      const QPointF w = toPoint(i);
-      if (i == 0)
-        path.moveTo(w);
-      else
-        path.lineTo(w);
-    }
-    return path;
-  };
-
   if (!threeD_) {
-    // Voronoi cells: faint outlines, the current one filled, the clicked one outlined.
+    // Voronoi cells: faint outlines, all in one path (one stroke, not one call per cell).
+    QPainterPath outlines;
+    for (const Polygon2& cell : cells_) {
+      if (cell.empty()) continue;
+      QPolygonF poly;
+      for (const auto& v : cell) poly << toWidget(v);
+      outlines.addPolygon(poly);
+      outlines.closeSubpath();
+    }
     p.setPen(QPen(QColor(70, 76, 90), 0.7));
     p.setBrush(Qt::NoBrush);
-    for (int i = 0; i < static_cast<int>(cells_.size()); ++i) {
-      if (cells_[i].empty()) continue;
-      QPolygonF poly;
-      for (const auto& v : cells_[i]) poly << toWidget(v);
-      if (i == cell) {
-        p.setBrush(QColor(255, 210, 80, 150));
-        p.setPen(QPen(QColor(255, 220, 120), 1.5));
-      } else if (i == clickedCell_) {
-        p.setBrush(QColor(120, 200, 255, 90));
-        p.setPen(QPen(QColor(160, 220, 255), 1.5));
-      }
-      p.drawPolygon(poly);
-      p.setBrush(Qt::NoBrush);
-      p.setPen(QPen(QColor(70, 76, 90), 0.7));
-    }
+    p.drawPath(outlines);
     p.setPen(QPen(kReference, 1.4));
     p.drawPath(
-        polyline([&](std::size_t i) { return toWidget(reference2d_[i]); }, reference2d_.size()));
+        polyline(reference2d_.size(), [this](std::size_t i) { return toWidget(reference2d_[i]); }));
     // Translucent, so the reference shows through where the two run together.
     p.setPen(QPen(QColor(kVariation.red(), kVariation.green(), kVariation.blue(), 150), 1.0));
-    p.drawPath(
-        polyline([&](std::size_t i) { return toWidget(trajectory2d_[i]); }, trajectory2d_.size()));
-    // Markers: the variation sample now and the reference point of the posture it plays.
-    p.setPen(QPen(Qt::white, 1.5));
-    p.setBrush(kVariation);
-    p.drawEllipse(toWidget(trajectory2d_[sample]), 5, 5);
-    if (cell >= 0) {
-      p.setBrush(kReference);
-      p.drawEllipse(toWidget(reference2d_[cell]), 5, 5);
-      // The current cell can be a sliver: a ring marks where it is.
-      p.setBrush(Qt::NoBrush);
-      p.setPen(QPen(QColor(255, 220, 120), 2));
-      p.drawEllipse(toWidget(reference2d_[cell]), 11, 11);
-    }
+    p.drawPath(polyline(trajectory2d_.size(),
+                        [this](std::size_t i) { return toWidget(trajectory2d_[i]); }));
   } else {
     // 3D: axes, then both trajectories projected through the drag rotation.
     p.setPen(QPen(QColor(80, 86, 100), 1));
@@ -201,25 +187,16 @@ void AttractorView::paintEvent(QPaintEvent*) {
       p.drawLine(QPointF(o.x(), o.y()), QPointF(e.x(), e.y()));
       p.drawText(QPointF(e.x() + 3, e.y() - 3), names[a]);
     }
-    auto at = [&](const std::vector<Eigen::Vector3d>& pts) {
-      return [&](std::size_t i) {
+    auto at = [this](const std::vector<Eigen::Vector3d>& pts) {
+      return [this, &pts](std::size_t i) {
         const auto v = view3d(pts[i]);
         return QPointF(v.x(), v.y());
       };
     };
     p.setPen(QPen(kReference, 1.2));
-    p.drawPath(polyline(at(g.reference), g.reference.size()));
+    p.drawPath(polyline(g.reference.size(), at(g.reference)));
     p.setPen(QPen(kVariation, 1.2));
-    p.drawPath(polyline(at(g.trajectory), g.trajectory.size()));
-    p.setPen(QPen(Qt::white, 1.5));
-    p.setBrush(kVariation);
-    const auto s = view3d(g.trajectory[sample]);
-    p.drawEllipse(QPointF(s.x(), s.y()), 5, 5);
-    if (cell >= 0) {
-      p.setBrush(kReference);
-      const auto r = view3d(g.reference[cell]);
-      p.drawEllipse(QPointF(r.x(), r.y()), 5, 5);
-    }
+    p.drawPath(polyline(g.trajectory.size(), at(g.trajectory)));
   }
   // Legend.
   p.setPen(Qt::NoPen);
@@ -235,6 +212,61 @@ void AttractorView::paintEvent(QPaintEvent*) {
   p.drawText(QPointF(30, 16), tr("reference (source postures)"));
   p.drawText(QPointF(30, 32), tr("variation trajectory"));
   p.drawText(QPointF(10, 48), plane);
+}
+
+void AttractorView::paintEvent(QPaintEvent*) {
+  const qreal ratio = devicePixelRatioF();
+  if (backdrop_.isNull() || backdrop_.size() != size() * ratio) {
+    backdrop_ = QPixmap(size() * ratio);
+    backdrop_.setDevicePixelRatio(ratio);
+    QPainter b(&backdrop_);
+    paintBackdrop(b);
+  }
+  QPainter p(this);
+  p.drawPixmap(0, 0, backdrop_);
+  const int active = document_->activeVariation();
+  if (active < 0) return;
+  p.setRenderHint(QPainter::Antialiasing);
+  const GeneratedVariation& g = document_->variation(active);
+  const int cell = currentCell();
+  const int sample = std::clamp(frame_, 0, static_cast<int>(g.trajectory.size()) - 1);
+  if (!threeD_) {
+    // The clicked cell outlined, the current one filled, over the faint outlines.
+    const auto drawCell = [&](int i, const QColor& fill, const QColor& edge) {
+      if (i < 0 || i >= static_cast<int>(cells_.size()) || cells_[i].empty()) return;
+      QPolygonF poly;
+      for (const auto& v : cells_[i]) poly << toWidget(v);
+      p.setBrush(fill);
+      p.setPen(QPen(edge, 1.5));
+      p.drawPolygon(poly);
+    };
+    if (clickedCell_ != cell)
+      drawCell(clickedCell_, QColor(120, 200, 255, 90), QColor(160, 220, 255));
+    drawCell(cell, QColor(255, 210, 80, 150), QColor(255, 220, 120));
+    // Markers: the variation sample now and the reference point of the posture it plays.
+    p.setPen(QPen(Qt::white, 1.5));
+    p.setBrush(kVariation);
+    p.drawEllipse(toWidget(trajectory2d_[sample]), 5, 5);
+    if (cell >= 0) {
+      p.setBrush(kReference);
+      p.drawEllipse(toWidget(reference2d_[cell]), 5, 5);
+      // The current cell can be a sliver: a ring marks where it is.
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(QColor(255, 220, 120), 2));
+      p.drawEllipse(toWidget(reference2d_[cell]), 11, 11);
+    }
+  } else {
+    p.setPen(QPen(Qt::white, 1.5));
+    p.setBrush(kVariation);
+    const auto s = view3d(g.trajectory[sample]);
+    p.drawEllipse(QPointF(s.x(), s.y()), 5, 5);
+    if (cell >= 0) {
+      p.setBrush(kReference);
+      const auto r = view3d(g.reference[cell]);
+      p.drawEllipse(QPointF(r.x(), r.y()), 5, 5);
+    }
+  }
+  p.setPen(QColor(220, 220, 225));
   p.drawText(QRectF(0, height() - 20, width() - 10, 18), Qt::AlignRight,
              tr("frame %1 plays source posture %2").arg(frame_).arg(cell));
 }
@@ -255,7 +287,7 @@ void AttractorView::mouseMoveEvent(QMouseEvent* event) {
   dragStart_ = event->position();
   yaw_ += d.x() * 0.01;
   pitch_ = std::clamp(pitch_ + d.y() * 0.01, -1.5, 1.5);
-  update();
+  invalidateBackdrop();
 }
 
 }  // namespace chaoreo

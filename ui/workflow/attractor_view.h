@@ -5,6 +5,7 @@
 // rotatable by dragging. The current frame's variation sample and its cell are highlighted;
 // clicking a cell (2D) emits the source posture it stands for.
 
+#include <QPixmap>
 #include <QWidget>
 #include <vector>
 
@@ -43,6 +44,11 @@ class AttractorView : public QWidget {
 
  private:
   void rebuild();
+  // What stays while the playhead moves (cells, both trajectories, the legend) is drawn once
+  // into backdrop_, the moving marks over it on every paint: a 9000-posture variation's cells
+  // and curves took 60-160 ms to draw, and every frame change repainted them all.
+  void paintBackdrop(QPainter& p) const;
+  void invalidateBackdrop();
   QPointF toWidget(const Eigen::Vector2d& p) const;
   Eigen::Vector2d fromWidget(const QPointF& p) const;
   Eigen::Vector2d view3d(const Eigen::Vector3d& p) const;
@@ -62,6 +68,7 @@ class AttractorView : public QWidget {
   Eigen::Vector3d centre3d_ = Eigen::Vector3d::Zero();
   double radius3d_ = 1.0;
   int clickedCell_ = -1;
+  QPixmap backdrop_;  // null when stale
 };
 
 }  // namespace chaoreo

@@ -185,17 +185,21 @@ class EditorWorkflowTest : public QObject {
       const int undoBefore = window.document()->undoStack()->count();
       window.workflow()->actions().acceptFills->trigger();
       QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{2});
-      QCOMPARE(window.document()->undoStack()->count(), undoBefore + 2);
+      // Accept is one edit, however many fills it takes.
+      QCOMPARE(window.document()->undoStack()->count(), undoBefore + 1);
       QVERIFY(session->previews().empty());
 
-      // Play the result a little, then undo one smoothing.
+      // Play the result a little, then undo the smoothing and redo it.
       window.document()->setCurrentFrame(first - 8);
       window.playback()->play();
       QTest::qWait(150);
       window.playback()->pause();
       window.document()->undoStack()->undo();
-      QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{1});
-      fillBegins = {session->variation(0).variation.fills[0].begin};
+      QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{0});
+      window.document()->undoStack()->redo();
+      QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{2});
+      for (const ProjectFill& f : session->variation(0).variation.fills)
+        fillBegins.push_back(f.begin);
       session->setSelectedTransitions({second});
       QVERIFY(window.windowTitle().contains("[*]") || window.isWindowModified());
       QVERIFY(window.isWindowModified());
@@ -224,8 +228,9 @@ class EditorWorkflowTest : public QObject {
     QCOMPARE(session->variationCount(), 1);
     QCOMPARE(session->variation(0).variation.order, order);
     QCOMPARE(static_cast<int>(session->variation(0).variation.transitions.size()), transitions);
-    QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{1});
+    QCOMPARE(session->variation(0).variation.fills.size(), std::size_t{2});
     QCOMPARE(session->variation(0).variation.fills[0].begin, fillBegins[0]);
+    QCOMPARE(session->variation(0).variation.fills[1].begin, fillBegins[1]);
     QCOMPARE(session->selectedTransitions().size(), std::size_t{1});
     QCOMPARE(window.document()->activeClipIndex(), window.document()->shownVariationClip());
     QVERIFY(!window.isWindowModified());
