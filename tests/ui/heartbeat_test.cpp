@@ -1,10 +1,10 @@
 // A heartbeat on the GUI thread (a QTimer every 10 ms, recording the gaps between its ticks)
 // through a session on two salsa takes as a user runs it: open, train, generate, smooth 40
-// transitions, accept, save and reopen the project. A gap over 100 ms is a stall: the window
-// did not repaint or answer input for that long. The stalls are printed with the step and the
-// document signals that fell inside them (where they come from), not asserted away: some
-// steps still run on the GUI thread today (see the report this prints). What is asserted
-// holds: the background steps (train, generate, smooth) let the heartbeat run while they
+// transitions, accept, the autosave timer's save, save and reopen the project. A gap over
+// 100 ms is a stall: the window did not repaint or answer input for that long. The stalls are
+// printed with the step and the document signals that fell inside them (where they come
+// from), not asserted away (timings belong in reports, not assertions; see the report this
+// prints). What is asserted holds: training and smoothing let the heartbeat run while they
 // work, every step gives the right result, and the reopened project is the saved one.
 
 #include <QElapsedTimer>
@@ -13,9 +13,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <filesystem>
 #include <map>
 #include <vector>
 
+#include "core/project/autosave.h"
 #include "tests/support/corpus.h"
 #include "tests/ui/gui_test_main.h"
 #include "ui/document/project_session.h"
@@ -246,6 +248,17 @@ class HeartbeatTest : public QObject {
     QCOMPARE(workflow->acceptPreviews(), static_cast<int>(fills));
     heart.mark("acceptPreviews returned");
     QTest::qWait(50);  // the repaint that follows belongs here
+
+    // The autosave timer's save, written on a pool thread while the user works on.
+    heart.startStep("autosave");
+    QSignalSpy status(window.project(), &ProjectSession::statusMessage);
+    window.project()->setAutosaveInterval(1);
+    QTRY_VERIFY_WITH_TIMEOUT(status.count() > 0, 30000);
+    window.project()->setAutosaveInterval(0);
+    heart.mark("autosaved");
+    QCOMPARE(status.front().front().toString(), QString("Autosaved"));
+    QVERIFY(std::filesystem::exists(untitledAutosavePath()));
+    QTest::qWait(50);
 
     heart.startStep("save");
     const QString path = dir_.filePath("two-takes.chaoreo");

@@ -2,8 +2,10 @@
 
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFutureWatcher>
 #include <QMessageBox>
 #include <QWidget>
+#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 #include <map>
 
@@ -37,6 +39,23 @@ class BusyScope {
 
 QString text(const std::exception& e) {
   return QString::fromStdString(e.what());
+}
+
+// Writes `project` as the autosave of the project file `projectPath` ("" while untitled), with
+// `ownModel` (a model not saved anywhere yet, or null) beside it so that recovery finds it.
+// Returns the autosave written; throws what the writes throw. Touches no Document.
+fs::path writeAutosaveWithModel(Project project, const std::string& projectPath,
+                                const std::shared_ptr<const GrammarModel>& ownModel) {
+  const fs::path target =
+      projectPath.empty() ? untitledAutosavePath() : autosavePathBeside(projectPath);
+  if (ownModel) {
+    fs::create_directories(target.parent_path());
+    fs::path modelFile = target;
+    modelFile += ".model";
+    saveGrammarModel(modelFile, *ownModel);
+    project.model = {modelFile, true};
+  }
+  return writeAutosave(project, projectPath);
 }
 
 }  // namespace
@@ -78,10 +97,20 @@ ProjectSession::ProjectSession(Document* document, QWidget* window)
   prompts_.showError = [this](const QString& title, const QString& message) {
     QMessageBox::warning(window_, title, message);
   };
-  connect(document_->undoStack(), &QUndoStack::indexChanged, this,
-          [this] { autosaveCurrent_ = false; });
-  connect(&autosave_, &QTimer::timeout, this, [this] { autosaveNow(); });
+  connect(document_->undoStack(), &QUndoStack::indexChanged, this, [this] {
+    autosaveCurrent_ = false;
+    ++edits_;
+  });
+  connect(&autosave_, &QTimer::timeout, this, [this] { autosaveInBackground(); });
   autosave_.start(kDefaultAutosaveMs);
+}
+
+ProjectSession::~ProjectSession() {
+  waitForAutosave();
+}
+
+void ProjectSession::waitForAutosave() {
+  autosaveJob_.waitForFinished();
 }
 
 void ProjectSession::error(const QString& title, const QString& message) {
@@ -136,6 +165,8 @@ Project ProjectSession::capture() const {
 bool ProjectSession::save(const QString& path) {
   if (path.isEmpty() || busy_) return false;
   const BusyScope busy(busy_);
+  waitForAutosave();
+  ++sessions_;
   try {
     Project project = capture();
     const fs::path file = fs::absolute(path.toStdString());
@@ -259,6 +290,8 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
 bool ProjectSession::open(const QString& path) {
   if (busy_) return false;
   const BusyScope busy(busy_);
+  waitForAutosave();
+  ++sessions_;
   try {
     Project project;
     runModalJob(window_, {tr("Opening %1").arg(QFileInfo(path).fileName()), true},
@@ -325,6 +358,8 @@ QString ProjectSession::locateSoundTrack(Project& project, bool& relocated) {
 }
 
 void ProjectSession::newProject() {
+  waitForAutosave();
+  ++sessions_;
   discardAutosave(document_->fileName().toStdString());
   document_->clear();
   document_->setFileName({});
@@ -335,6 +370,8 @@ void ProjectSession::newProject() {
 bool ProjectSession::offerRecovery() {
   if (busy_) return false;
   const BusyScope busy(busy_);
+  waitForAutosave();
+  ++sessions_;
   for (const RecoveryCandidate& candidate : findOrphanedAutosaves()) {
     if (!prompts_.offerRecovery || !prompts_.offerRecovery(candidate)) continue;
     try {
@@ -363,20 +400,14 @@ void ProjectSession::setAutosaveInterval(int milliseconds) {
 
 QString ProjectSession::autosaveNow() {
   // Not while a save or an open waits for its file work (the autosave timer fires in there).
+  waitForAutosave();
   if (busy_ || autosaveCurrent_ || document_->clipCount() == 0) return {};
   try {
     Project project = capture();
-    const std::string path = document_->fileName().toStdString();
-    const fs::path target = path.empty() ? untitledAutosavePath() : autosavePathBeside(path);
-    // A model not saved anywhere yet is kept beside the autosave, so recovery finds it.
-    if (document_->model() && project.model.path.empty()) {
-      fs::create_directories(target.parent_path());
-      fs::path modelFile = target;
-      modelFile += ".model";
-      saveGrammarModel(modelFile, *document_->model());
-      project.model = {modelFile, true};
-    }
-    const fs::path written = writeAutosave(project, path);
+    const std::shared_ptr<const GrammarModel> ownModel =
+        project.model.path.empty() ? document_->sharedModel() : nullptr;
+    const fs::path written =
+        writeAutosaveWithModel(std::move(project), document_->fileName().toStdString(), ownModel);
     autosaveCurrent_ = true;
     emit statusMessage(tr("Autosaved"));
     return QString::fromStdString(written.string());
@@ -386,7 +417,45 @@ QString ProjectSession::autosaveNow() {
   }
 }
 
+void ProjectSession::autosaveInBackground() {
+  if (busy_ || autosaveCurrent_ || document_->clipCount() == 0 || autosaveJob_.isRunning()) return;
+  Project project;
+  try {
+    project = capture();
+  } catch (const std::exception& e) {
+    emit statusMessage(tr("Autosave failed: %1").arg(text(e)));
+    return;
+  }
+  // The model is immutable and shared: the pool thread reads it while the document moves on.
+  std::shared_ptr<const GrammarModel> ownModel =
+      project.model.path.empty() ? document_->sharedModel() : nullptr;
+  auto failure = std::make_shared<QString>();
+  auto* watcher = new QFutureWatcher<void>(this);
+  connect(watcher, &QFutureWatcher<void>::finished, this,
+          [this, watcher, failure, edits = edits_, sessions = sessions_] {
+            watcher->deleteLater();
+            if (sessions != sessions_) return;  // a save, open or close came after it
+            if (!failure->isEmpty()) {
+              emit statusMessage(tr("Autosave failed: %1").arg(*failure));
+              return;
+            }
+            if (edits == edits_) autosaveCurrent_ = true;  // no edit since it was captured
+            emit statusMessage(tr("Autosaved"));
+          });
+  autosaveJob_ = QtConcurrent::run([project = std::move(project),
+                                    path = document_->fileName().toStdString(), ownModel, failure] {
+    try {
+      writeAutosaveWithModel(project, path, ownModel);
+    } catch (const std::exception& e) {
+      *failure = text(e);
+    }
+  });
+  watcher->setFuture(autosaveJob_);
+}
+
 void ProjectSession::discardAutosaveOnClose() {
+  waitForAutosave();
+  ++sessions_;
   discardAutosave(document_->fileName().toStdString());
 }
 

@@ -8,6 +8,7 @@
 // Questions to the user (where is this clip? recover this autosave?) and error messages go
 // through `Prompts`, dialogs by default, so tests and scripts can answer them.
 
+#include <QFuture>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -40,6 +41,7 @@ class ProjectSession : public QObject {
   };
 
   ProjectSession(Document* document, QWidget* window);
+  ~ProjectSession() override;  // waits for an autosave being written
 
   Prompts& prompts() { return prompts_; }
   // The document as a project (paths absolute; the model path "" if not saved anywhere yet).
@@ -54,8 +56,11 @@ class ProjectSession : public QObject {
   // Offers the newest autosave left by an editor that did not stop cleanly; true if restored.
   bool offerRecovery();
 
+  // The timer's autosave is written on a pool thread (the document is captured on this one),
+  // so the window does not stop every few minutes while the user works.
   void setAutosaveInterval(int milliseconds);  // 0 turns autosave off
-  // Writes the autosave now if anything changed since the last one; returns the file or "".
+  // Writes the autosave now, on this thread, if anything changed since the last one; returns
+  // the file or "" (scripts and tests).
   QString autosaveNow();
   // A clean close: the autosave is not needed any more.
   void discardAutosaveOnClose();
@@ -80,12 +85,22 @@ class ProjectSession : public QObject {
   // Asks where a missing sound track went and points the project there (relocated = true);
   // returns a sentence for the status bar ("" when the track is where it was).
   QString locateSoundTrack(Project& project, bool& relocated);
+  // The timer's autosave: captured here, written on a pool thread.
+  void autosaveInBackground();
+  // Every other file operation first lets a running autosave end: one writer at a time, and no
+  // autosave lands after the save, open or close that made it stale.
+  void waitForAutosave();
 
   Document* document_;
   QWidget* window_;
   Prompts prompts_;
   QTimer autosave_;
   bool autosaveCurrent_ = true;
+  QFuture<void> autosaveJob_;
+  // Counts the undo stack's moves and the saves, opens and closes: an autosave finished on the
+  // pool thread is current only if neither changed while it was written.
+  unsigned long long edits_ = 0;
+  unsigned long long sessions_ = 0;
   bool busy_ = false;  // a save, an open or a recovery is running (and waits in the event loop)
 };
 
