@@ -14,6 +14,8 @@ print('| $label | \`$*\` | ' + ' | '.join('%.3f'%r[n]['l2p'] for n in (15,30,45)
 run "defaults"
 run "no exemplar detail on joints" --detail-gain 0
 run "no root walk rotation (turns SLERPed)" --root-gain 0
+run "root walk rotation as before (gain 0.3)" --root-gain 0.3
+run "root walk rotation without its heading" --root-yaw-gain 0
 run "no root travel from the walk" --root-travel-gain 0
 run "no residual form (full walk)" --detail-gain 1 --root-gain 1 --root-travel-gain 1
 run "no seams" --seam-half-life 0

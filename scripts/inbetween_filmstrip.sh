@@ -4,8 +4,8 @@
 # editor (xvfb, software GL) and tiled with ffmpeg.
 #   scripts/inbetween_filmstrip.sh EDITOR DIR LENGTH METHOD OUT.png [STEP]
 # DIR holds truth_LENGTH.bvh and METHOD_LENGTH.bvh from `eval-inbetween --write-window`.
-# CROP (ffmpeg w:h:x:y) cuts the 3D view out of each window grab (the default fits the main
-# window's layout at its minimum size, 1225x986).
+# CROP (ffmpeg w:h:x:y) cuts the 3D view out of each window grab of SIZE (the defaults fit the
+# main window's layout at 1200x1000: the view spans x 424-836, y 62-725).
 set -eu
 editor=$1 dir=$2 n=$3 method=$4 out=$5 step=${6:-5}
 tmp=$(mktemp -d)
@@ -18,11 +18,11 @@ for name in truth "$method"; do
   while [ "$f" -le "$last" ]; do
     k=$((k + 1))
     QT_QPA_PLATFORM=xcb LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1920x1080x24" \
-      "$editor" --screenshot "$tmp/$(printf %03d $k).png" --size 300x420 --frame "$f" "$dir/${name}_$n.bvh" >/dev/null 2>&1
+      "$editor" --screenshot "$tmp/$(printf %03d $k).png" --size "${SIZE:-1200x1000}" --frame "$f" "$dir/${name}_$n.bvh" >/dev/null 2>&1
     f=$((f + step))
   done
 done
-crop=${CROP:-318:560:503:125}
+crop=${CROP:-300:560:480:130}
 for shot in "$tmp"/*.png; do
   ffmpeg -loglevel error -y -i "$shot" -vf "crop=$crop" "$tmp/c_$(basename "$shot")"
 done

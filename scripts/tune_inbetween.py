@@ -23,7 +23,8 @@ import tempfile
 
 GRID = {
     "detail-gain": [0.1, 0.2, 0.3, 0.5, 0.75],
-    "root-gain": [0.3, 0.5, 0.7, 1.0],
+    "root-gain": [0.0, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0],
+    "root-yaw-gain": [-1, 0.0, 0.1, 0.3],  # -1: the root's turn takes root-gain too
     "root-travel-gain": [0.0, 0.2, 0.3, 0.5, 1.0],
     "seam-half-life": [0.1, 0.2, 0.4],
     "body-weight": [0, 0.3, 1, 3],
@@ -32,6 +33,7 @@ GRID = {
     "velocity-weight": [30, 100, 300],
     "likelihood-weight": [0, 0.03, 0.1],
     "coordination-weight": [0, 0.1, 0.3],
+    "straight-weight": [0, 0.3, 1],
 }
 
 

@@ -57,6 +57,10 @@ void FillOptions::addTo(CLI::App& command) {
   command.add_option("--root-gain", exemplar.rootGain, "The same for the root's rotation")
       ->capture_default_str();
   command
+      .add_option("--root-yaw-gain", exemplar.rootYawGain,
+                  "The same for the root's turn about the vertical alone (< 0 = --root-gain)")
+      ->capture_default_str();
+  command
       .add_option("--root-travel-gain", exemplar.rootTravelGain,
                   "Root translation: 0 = LERP, 1 = the walk's own travel")
       ->capture_default_str();

@@ -428,11 +428,26 @@ ExemplarFillResult fillGapFromExemplars(const GrammarModel& model, const Exempla
       const double falloff =
           options.gainFalloffFrames > 0.0 ? 1.0 + gap.length() / options.gainFalloffFrames : 1.0;
       const double gain = (j == kRoot ? options.rootGain : options.detailGain) / falloff;
+      const double yawGain =
+          j == kRoot && options.rootYawGain >= 0.0 ? options.rootYawGain / falloff : gain;
       for (int f = gap.before + 1; f < gap.after; ++f) {
         const double w = gap.weight(f);
         const Quat s = walk.align * sampleAt(source, walk.frame + w * walk.length);
         const Quat bent = (startOffset.slerp(w, endOffset) * s).normalized();
-        r[f] = gain >= 1.0 ? bent : before.slerp(w, after).slerp(gain, bent).normalized();
+        const Quat line = before.slerp(w, after);
+        if (yawGain == gain) {
+          r[f] = gain >= 1.0 ? bent : line.slerp(gain, bent).normalized();
+        } else {
+          // The root's residual split about the vertical: its turn (twist about y, the
+          // heading) and the rest (swing: tilt, bounce), each with its own gain.
+          const Quat delta = alignedTo(bent * line.conjugate(), Quat::Identity());
+          Quat twist(delta.w(), 0.0, delta.y(), 0.0);
+          twist = twist.norm() < 1e-12 ? Quat::Identity() : twist.normalized();
+          const Quat swing = delta * twist.conjugate();
+          r[f] =
+              (Quat::Identity().slerp(gain, swing) * Quat::Identity().slerp(yawGain, twist) * line)
+                  .normalized();
+        }
       }
       const auto& states = take.states[j];
       if (model.isModelled(j)) {

@@ -42,9 +42,13 @@ struct ExemplarFillOptions {
   bool shortTurns = false;
   // Residual form: 0 = SLERP line, 1 = the bent walk. The root's rotation has its own gain
   // (turns: a SLERP root turns the short way round).
-  // Defaults chosen by cross-validation inside the salsa training clips (docs/search.md).
+  // Defaults chosen by cross-validation inside the salsa training clips (docs/search.md); the
+  // root's gain was 0.3 while the grid started there, and is 0.1 since the grid reaches 0.
   double detailGain = 0.1;
-  double rootGain = 0.3;
+  double rootGain = 0.1;
+  // >= 0: the root's turn about the vertical (its heading) has this gain instead of rootGain,
+  // which then applies to the rest of the root's residual (tilt, bounce); < 0: rootGain for all.
+  double rootYawGain = -1.0;
   // Longer gaps trust the walk less: both gains are divided by (1 + gap frames / this); <= 0 = off.
   double gainFalloffFrames = 0.0;
   // Root translation: 0 = LERP, 1 = the walk's own travel (turned to the fill's heading,

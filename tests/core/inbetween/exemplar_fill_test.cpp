@@ -89,6 +89,41 @@ TEST(ExemplarFill, MeetsBothKnownFramesAndRejectsABadGap) {
 // The bar on the shared salsa split (train one couple, test the other, LaFAN1
 // protocol): the default fill is closer to the truth than SLERP on L2P at 30 frames, by a
 // margin larger than the difference between the two dancers' halves of the table.
+// rootYawGain splits the root's residual about the vertical: at 0 the fill's root turns as the
+// SLERP line does (no twist about y left in fill * line^-1) while its tilt still follows the
+// walk; without the split the same walk also turns the root.
+TEST(ExemplarFill, RootYawGainZeroKeepsTheLinesHeadingButNotItsTilt) {
+  const SalsaGrammar& g = salsa();
+  const Gap gap{.before = 200, .after = 246};
+  double turned = 0.0;  // largest y part of fill * line^-1 without the split
+  for (const double yaw : {-1.0, 0.0}) {
+    ExemplarFillOptions options;
+    options.rootGain = 1.0;
+    options.rootYawGain = yaw;
+    options.seams.halfLifeSeconds = 0.0;  // seams add their own offset to the root
+    options.plantTolerance = 0.0;
+    Motion motion = g.training[1].motion;
+    fillGapFromExemplars(g.model, g.library, motion, gap, options);
+    const auto r = motion.rotations(0);
+    double twist = 0.0;
+    double swing = 0.0;
+    for (int f = gap.before + 1; f < gap.after; ++f) {
+      const Eigen::Quaterniond line = r[gap.before].slerp(gap.weight(f), r[gap.after]);
+      Eigen::Quaterniond delta = r[f] * line.conjugate();
+      if (delta.w() < 0.0) delta.coeffs() *= -1.0;
+      twist = std::max(twist, std::abs(delta.y()));
+      swing = std::max(swing, std::hypot(delta.x(), delta.z()));
+    }
+    if (yaw < 0.0) {
+      turned = twist;
+    } else {
+      EXPECT_LT(twist, 1e-9);
+      EXPECT_GT(swing, 1e-3) << "the root's tilt no longer follows the walk";
+    }
+  }
+  EXPECT_GT(turned, 1e-3) << "this gap's walk does not turn the root: pick another";
+}
+
 TEST(ExemplarFillCorpus, DefaultFillBeatsSlerpOnSalsaAtThirtyFrames) {
   const SalsaGrammar& g = salsa();
   const std::vector<Clip> test = salsaAt30({"60_10_scaled.bvh", "61_10_scaled.bvh"});
