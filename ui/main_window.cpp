@@ -27,6 +27,7 @@
 #include "ui/document/project_session.h"
 #include "ui/editor_menus.h"
 #include "ui/export/video_export_action.h"
+#include "ui/help/shortcut_sheet.h"
 #include "ui/playback/sound_track_clock.h"
 #include "ui/timeline/timeline_dock.h"
 #include "ui/viewer/viewer_widget.h"
@@ -71,7 +72,10 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
 
   connect(&loader_, &AsyncClipLoader::clipLoaded, this, &MainWindow::onClipLoaded);
   connect(&loader_, &AsyncClipLoader::loadFailed, this,
-          [this](const QString&, const QString& message) { batchErrors_ << message; });
+          [this](const QString& path, const QString& message) {
+            batchErrors_ << message;
+            batchFailedFiles_ << QFileInfo(path).fileName();
+          });
   connect(&loader_, &AsyncClipLoader::finished, this, &MainWindow::onBatchFinished);
   connect(&loader_, &AsyncClipLoader::progress, this,
           [this](int done, int total, const QString& path) {
@@ -190,6 +194,7 @@ void MainWindow::connectActions() {
   connect(a.zoomOut, &QAction::triggered, viewer_, &ViewerWidget::zoomOut);
   connect(a.resetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
   connect(a.about, &QAction::triggered, this, &MainWindow::showAbout);
+  connect(a.shortcutSheet, &QAction::triggered, this, &MainWindow::showShortcutSheet);
 
   // The view toggles mirror the viewer's options both ways.
   auto bindToggle = [this](QAction* action, bool ViewOptions::*field) {
@@ -319,6 +324,7 @@ void MainWindow::openFiles(const QStringList& paths) {
     return;
   }
   batchErrors_.clear();
+  batchFailedFiles_.clear();
   if (!progress_) {
     progress_ = new QProgressDialog(this);
     progress_->setWindowTitle(tr("Opening Motion"));
@@ -375,6 +381,8 @@ void MainWindow::onBatchFinished() {
     return;
   }
   const QString message = batchErrors_.join("\n\n");
+  // The status bar said "Reading broken.bvh…"; it must not go on saying so after the error.
+  statusBar()->showMessage(tr("Could not open %1").arg(batchFailedFiles_.join(", ")), 10000);
   // Window-modal and non-blocking: the editor keeps working behind the message.
   auto* box = new QMessageBox(QMessageBox::Warning, tr("Could Not Open"),
                               batchErrors_.size() == 1
@@ -387,6 +395,7 @@ void MainWindow::onBatchFinished() {
   box->open();
   emit filesFailed(message);
   batchErrors_.clear();
+  batchFailedFiles_.clear();
 }
 
 void MainWindow::showOpenDialog() {
@@ -398,6 +407,18 @@ void MainWindow::showOpenDialog() {
          "BVH motion capture (*.bvh);;Chaoreo project (*.chaoreo);;"
          "glTF, FBX, COLLADA through Assimp (*.gltf *.glb *.fbx *.dae);;All files (*)"));
   openFiles(paths);
+}
+
+void MainWindow::showShortcutSheet() {
+  // One sheet, beside the window: the dancer keeps it open while trying the keys.
+  if (auto* open = findChild<ShortcutSheet*>()) {
+    open->raise();
+    open->activateWindow();
+    return;
+  }
+  auto* sheet = new ShortcutSheet(*menuBar(), this);
+  sheet->setAttribute(Qt::WA_DeleteOnClose);
+  sheet->show();
 }
 
 void MainWindow::showAbout() {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -160,9 +161,11 @@ TEST_F(RobustnessCli, SmoothNoticesASourceChangedSinceTheVariation) {
   r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
           q(dir_ / "s.bvh"));
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  // The issue's sequence: vary over its own source (forced now), same number of frames.
-  r = cli("vary " + q(source) + " -o " + q(source) + " --force --perturb 0.3,0,0");
+  // The issue's sequence overwrote the source with a vary of it (same number of frames); that
+  // needs --force now, so the replacement is made beside it and copied over (as a user might).
+  r = cli("vary " + q(source) + " -o " + q(dir_ / "other.bvh") + " --perturb 0.3,0,0");
   ASSERT_EQ(r.exitCode, 0) << r.err;
+  fs::copy_file(dir_ / "other.bvh", source, fs::copy_options::overwrite_existing);
   r = cli("smooth " + q(dir_ / "v.bvh") + " --model " + q(dir_ / "m.model") + " -o " +
           q(dir_ / "s2.bvh"));
   EXPECT_EQ(r.exitCode, 1) << r.out;
@@ -226,6 +229,44 @@ TEST_F(RobustnessCli, FrameTimesOutsideTheRangeAreRefusedWithFileAndLine) {
   }
 }
 
+// The same range for a glTF's key times (they have no line: the file is named, and the frame
+// time). Key times 1e-6 of the exported ones: a frame time of 33 ns; key times stretched to a
+// year: more frames than an import may make.
+TEST_F(RobustnessCli, GltfKeyTimesOutsideTheRangeAreRefusedWithTheFile) {
+  const fs::path gltf = dir_ / "p.gltf";
+  CommandResult r = cli("export " + q(simple_) + " -o " + q(gltf));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const nlohmann::json doc = nlohmann::json::parse(readWholeFile(gltf));
+  const fs::path bin = dir_ / doc["buffers"][0]["uri"].get<std::string>();
+  const std::string original = readWholeFile(bin);
+  for (const double factor : {1e-6, 1e9}) {
+    std::string bytes = original;
+    // Every sampler's input accessor: tightly packed float seconds.
+    for (const auto& sampler : doc["animations"][0]["samplers"]) {
+      const auto& accessor = doc["accessors"][sampler["input"].get<int>()];
+      const auto& view = doc["bufferViews"][accessor["bufferView"].get<int>()];
+      const std::size_t begin =
+          view.value("byteOffset", std::size_t{0}) + accessor.value("byteOffset", std::size_t{0});
+      for (std::size_t k = 0; k < accessor["count"].get<std::size_t>(); ++k) {
+        float t = 0.0f;
+        std::memcpy(&t, bytes.data() + begin + 4 * k, 4);
+        t = static_cast<float>(t * factor);
+        std::memcpy(bytes.data() + begin + 4 * k, &t, 4);
+      }
+    }
+    writeFileAtomically(bin, bytes);
+    for (const std::string& command :
+         {"info " + q(gltf), "export " + q(gltf) + " -o " + q(dir_ / "back.bvh")}) {
+      r = cli(command);
+      EXPECT_EQ(r.exitCode, 1) << factor << " " << command << ": " << r.err;
+      EXPECT_THAT(r.err, HasSubstr(gltf.string())) << factor << " " << command;
+      EXPECT_THAT(r.err, HasSubstr(factor < 1 ? "frame time" : "frames (limit"))
+          << factor << " " << command;
+      EXPECT_FALSE(fs::exists(dir_ / "back.bvh"));
+    }
+  }
+}
+
 TEST_F(RobustnessCli, ANonFiniteScaleIsRefusedAndNothingIsWritten) {
   for (const char* out : {"s.gltf", "s.bvh", "s.glb"}) {
     const CommandResult r = cli("export " + q(dance_) + " -o " + q(dir_ / out) + " --scale 1e39");
@@ -234,6 +275,47 @@ TEST_F(RobustnessCli, ANonFiniteScaleIsRefusedAndNothingIsWritten) {
     EXPECT_FALSE(fs::exists(dir_ / out));
   }
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// The issue's second half of --scale 1e39: a glTF holding such a number (a float of 1e39 reads
+// as inf) re-exported to BVH wrote `OFFSET inf -nan -nan`. It is refused when read, naming
+// the file.
+TEST_F(RobustnessCli, AGltfWithANonFiniteOffsetIsRefusedNamingTheFile) {
+  const fs::path gltf = dir_ / "p.gltf";
+  CommandResult r = cli("export " + q(simple_) + " -o " + q(gltf));
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  nlohmann::json doc = nlohmann::json::parse(readWholeFile(gltf));
+  bool edited = false;
+  for (auto& node : doc["nodes"]) {
+    if (node.value("name", "") != "End") continue;
+    node["translation"] = {1e39, 0.0, 0.0};
+    edited = true;
+  }
+  ASSERT_TRUE(edited) << "no node 'End' in the export";
+  writeFileAtomically(gltf, doc.dump(1));
+  for (const std::string& command :
+       {"export " + q(gltf) + " -o " + q(dir_ / "back.bvh"), "info " + q(gltf)}) {
+    r = cli(command);
+    EXPECT_EQ(r.exitCode, 1) << command << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(gltf.string() + ": the OFFSET of joint 'End'")) << command;
+    EXPECT_THAT(r.err, HasSubstr("finite")) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "back.bvh"));
+}
+
+// Found while closing the issue: Assimp's recursive JSON parser overflowed the stack on a
+// .gltf nested 2,000,000 deep (segfault). The glTF precheck refuses it with the line.
+TEST_F(RobustnessCli, ADeeplyNestedGltfIsAnErrorNotACrash) {
+  const fs::path deep =
+      write("deep.gltf", R"({"asset":{"version":"2.0"},"extras":)" + std::string(2000000, '[') +
+                             std::string(2000000, ']') + "}");
+  for (const std::string& command :
+       {"info " + q(deep), "export " + q(deep) + " -o " + q(dir_ / "d.bvh")}) {
+    const CommandResult r = cli(command);
+    EXPECT_EQ(r.exitCode, 1) << command << ": " << r.err;
+    EXPECT_THAT(r.err, HasSubstr(deep.string() + ":1: JSON nested deeper than")) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "d.bvh"));
 }
 
 TEST_F(RobustnessCli, FrameTimeZeroIsWarnedByEveryCommand) {
@@ -314,6 +396,32 @@ TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
           << command;
     }
   }
+}
+
+// render-video (which came after the issue) holds to the same rules, checked before Qt starts
+// (no display needed): its output is not one of its inputs, a missing input is exit 1, and
+// --onion is bounded (2^31 ghosts a side looped for minutes on every frame).
+TEST_F(RobustnessCli, RenderVideoRefusesItsInputAsOutputAMissingFileAndEndlessGhosts) {
+  if (cli("render-video --help").out.find("--onion") == std::string::npos)
+    GTEST_SKIP() << "chaoreo-cli built without the GUI (render-video is a stub)";
+  const fs::path source = dir_ / "a.bvh";
+  fs::copy_file(simple_, source);
+  const std::string before = bytesOf(source);
+  CommandResult r = cli("render-video " + q(source) + " -o " + q(source));
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("--force"));
+  EXPECT_EQ(bytesOf(source), before);
+  r = cli("render-video " + q(dir_ / "missing.bvh") + " -o " + q(dir_ / "v.mp4"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("no such file"));
+  r = cli("render-video " + q(source) + " -o " + q(dir_ / "v.mp4") + " --audio " +
+          q(dir_ / "missing.wav"));
+  EXPECT_EQ(r.exitCode, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("missing.wav: no such file"));
+  r = cli("render-video " + q(source) + " -o " + q(dir_ / "v.mp4") + " --onion 2147483647");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("30"));
+  EXPECT_FALSE(fs::exists(dir_ / "v.mp4"));
 }
 
 TEST_F(RobustnessCli, BadUsageIsExitTwo) {
