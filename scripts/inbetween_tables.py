@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
 """README's in-betweening tables: salsa (train 60_01 + 61_01, test 60_10 + 61_10) and the four
 modern-dance folds (train on three clips, test on the fourth) and their mean, every row of
-`chaoreo-cli eval-inbetween` as a markdown table (L2P and NPSS at 5/15/30/45 frames).
+`chaoreo-cli eval-inbetween` as a markdown table (L2P and NPSS at 5/15/30/45 frames); with
+--dancer also what a dancer sees (docs/search.md: foot skate, seam velocity jump, jerk, nearest
+training posture, each beside the ground truth's), salsa and the mean of the modern-dance folds.
 
-  scripts/inbetween_tables.py --cli build/ci/app/chaoreo-cli [--corpus /work/shared/corpus] [-- extra eval options]
+  scripts/inbetween_tables.py --cli build/ci/app/chaoreo-cli [--corpus /work/shared/corpus] [--dancer] [-- extra eval options]
 """
 import argparse
 import json
@@ -39,10 +41,34 @@ def table(title, results):
         print(f"| {m} | " + " | ".join(cells) + " |")
 
 
+DANCER = [("foot_skate", "skate", "{:.3f}"), ("seam_velocity_jump", "seam jump", "{:.3f}"),
+          ("jerk", "jerk", "{:.0f}"), ("nearest_training_deg", "NN°", "{:.1f}")]
+
+
+def dancer_table(title, results, methods=("zero-velocity", "interpolation", "interpolation+seams",
+                                          "chaoreo")):
+    """Dancer metrics per method and length, beside the truth's, averaged over `results`."""
+    print(f"\n{title}\n")
+    print("| method | n | " + " | ".join(f"{h} | truth" for _, h, _ in DANCER) + " |")
+    print("|---" * (2 + 2 * len(DANCER)) + "|")
+    for n in LENGTHS:
+        for m in methods:
+            rows = [row for res in results for row in res["rows"]
+                    if row["method"] == m and row["length"] == n]
+            if not rows:
+                continue
+            cells = []
+            for key, _, fmt in DANCER:
+                cells.append(fmt.format(sum(r[key] for r in rows) / len(rows)))
+                cells.append(fmt.format(sum(r["truth"][key] for r in rows) / len(rows)))
+            print(f"| {m} | {n} | " + " | ".join(cells) + " |")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--cli", required=True)
     p.add_argument("--corpus", default=os.environ.get("CHAOREO_CORPUS", "../shared/corpus"))
+    p.add_argument("--dancer", action="store_true", help="also the dancer-metric tables")
     p.add_argument("extra", nargs="*")
     a = p.parse_args()
     s = os.path.join(a.corpus, "cmu-salsa-beemsoft")
@@ -57,6 +83,9 @@ def main():
         table(f"Modern dance, test {held} ({out['rows'][0]['windows']} windows)", [out])
         folds.append(out)
     table("Modern dance, mean of the four folds", folds)
+    if a.dancer:
+        dancer_table("Salsa, what a dancer sees", [salsa])
+        dancer_table("Modern dance, what a dancer sees (mean of the four folds)", folds)
 
 
 if __name__ == "__main__":
