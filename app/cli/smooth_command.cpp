@@ -27,7 +27,6 @@
 #include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
-#include "core/io/clip_loader.h"
 #include "core/io/output_budget.h"
 #include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
@@ -173,24 +172,6 @@ void checkFillLengths(const VariationRecord& record, const Chosen& chosen,
                                   record.order.size(), chosen.transitions.size()));
 }
 
-// The model's source files as the exemplar fill's candidates (the source clip, already loaded,
-// stands for its own path); files that are gone or fail to load are left out, and the corpus
-// lists them as missing.
-std::vector<Clip> loadTrainingClips(const GrammarModel& model, const Clip& source,
-                                    const PositionOption& positions) {
-  std::vector<Clip> clips;
-  for (const std::string& file : model.settings().sourceFiles) {
-    if (sameClipPath(file, source.sourcePath) || !std::filesystem::exists(file)) continue;
-    try {
-      clips.push_back(
-          loadClip(file, {.positionConvention = positions.convention(), .framesPerSecond = {}}));
-    } catch (const std::exception&) {
-      // Reported as missing by chooseExemplarCorpus.
-    }
-  }
-  return clips;
-}
-
 void run(SmoothArgs& args) {
   SmoothingOptions options;
   options.mode = *smoothingModeFromName(args.mode);
@@ -232,8 +213,12 @@ void run(SmoothArgs& args) {
   options.rootStepLimit = largestRootStep(source.motion);
   options.method = *fillMethodFromName(args.fillMethod);
   options.exemplarFill = args.fill.exemplar;
-  const std::vector<Clip> training = loadTrainingClips(model, source, args.positions);
+  // The exemplar fill's candidates: the source clip, already loaded, stands for its own path;
+  // the model's other source files are read from disk, as the editor does for those not open.
   std::vector<const Clip*> candidates{&source};
+  const std::vector<Clip> training = loadMissingTrainingClips(
+      model, candidates,
+      {.positionConvention = args.positions.convention(), .framesPerSecond = {}});
   for (const Clip& clip : training) candidates.push_back(&clip);
   const ExemplarCorpus exemplarCorpus = chooseExemplarCorpus(model, candidates, source);
   if (options.method == FillMethod::Exemplar) {

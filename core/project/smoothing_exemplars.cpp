@@ -1,5 +1,7 @@
 #include "core/project/smoothing_exemplars.h"
 
+#include <algorithm>
+#include <exception>
 #include <filesystem>
 #include <system_error>
 
@@ -37,6 +39,25 @@ ExemplarCorpus chooseExemplarCorpus(const GrammarModel& model,
     corpus.sourceOnly = true;
   }
   return corpus;
+}
+
+std::vector<Clip> loadMissingTrainingClips(const GrammarModel& model,
+                                           std::span<const Clip* const> candidates,
+                                           const ClipLoadOptions& options) {
+  std::vector<Clip> clips;
+  for (const std::string& file : model.settings().sourceFiles) {
+    const bool atHand = std::any_of(candidates.begin(), candidates.end(), [&](const Clip* clip) {
+      return clip && sameClipPath(clip->sourcePath, file);
+    });
+    std::error_code error;
+    if (atHand || !std::filesystem::exists(file, error)) continue;
+    try {
+      clips.push_back(loadClip(file, options));
+    } catch (const std::exception&) {
+      // Listed as missing by chooseExemplarCorpus; the fill uses the clips at hand.
+    }
+  }
+  return clips;
 }
 
 std::shared_ptr<const ExemplarLibrary> makeExemplarLibrary(const GrammarModel& model,

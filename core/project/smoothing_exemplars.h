@@ -5,6 +5,8 @@
 // source files, loaded) give the fill the same frames and so the same motion. When none of
 // them is at hand (a model trained elsewhere, files moved), the variation's own source clip
 // is the corpus: it is motion of the same dancer and skeleton, and the caller says so.
+// Both callers read the source files that are not among their clips from disk
+// (loadMissingTrainingClips), so one editor with a single take open and the CLI fill alike.
 
 #include <memory>
 #include <span>
@@ -13,6 +15,7 @@
 
 #include "core/grammar/grammar_model.h"
 #include "core/inbetween/exemplar_library.h"
+#include "core/io/clip_loader.h"
 #include "core/motion/motion.h"
 
 namespace chaoreo {
@@ -30,6 +33,14 @@ bool sameClipPath(const std::string& a, const std::string& b);
 // and whose skeleton has the model's joint count; `source` is used when none matches.
 ExemplarCorpus chooseExemplarCorpus(const GrammarModel& model,
                                     std::span<const Clip* const> candidates, const Clip& source);
+
+// The model's source files that no candidate's sourcePath names, read from disk with
+// `options`: what the exemplar corpus takes from files that are not open. Files that are gone
+// or fail to load are left out (chooseExemplarCorpus then lists them as missing: a smoothing
+// still works from the clips at hand).
+std::vector<Clip> loadMissingTrainingClips(const GrammarModel& model,
+                                           std::span<const Clip* const> candidates,
+                                           const ClipLoadOptions& options = {});
 
 // The library built once per smoothing call (shared: the editor hands it to a background task).
 std::shared_ptr<const ExemplarLibrary> makeExemplarLibrary(const GrammarModel& model,

@@ -316,7 +316,8 @@ bool WorkflowController::startSmoothing() {
   const std::shared_ptr<const Clip> source = document_->sourceClip(variation.sourceClip);
   if (source) options.rootStepLimit = largestRootStep(source->motion);
   // The exemplar fill reads the clips the grammar was trained on, as chaoreo-cli smooth does
-  // (smoothing_exemplars.h); the open capture clips are the candidates.
+  // (smoothing_exemplars.h): the open capture clips, and those of its source files that are
+  // not open read from disk, so that the fill does not depend on which takes are open.
   std::vector<std::shared_ptr<const Clip>> capture;
   for (int c = 0; c < document_->clipCount(); ++c) {
     if (!document_->isDerived(c) && document_->clip(c).clip)
@@ -329,6 +330,9 @@ bool WorkflowController::startSmoothing() {
         if (source) {
           std::vector<const Clip*> candidates;
           for (const auto& clip : capture) candidates.push_back(clip.get());
+          const std::vector<Clip> notOpen = loadMissingTrainingClips(*model, candidates);
+          for (const Clip& clip : notOpen) candidates.push_back(&clip);
+          progress.check();
           options.exemplars =
               makeExemplarLibrary(*model, chooseExemplarCorpus(*model, candidates, *source));
         }

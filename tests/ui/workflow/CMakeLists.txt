@@ -9,3 +9,8 @@ foreach(source ${workflow_test_sources})
   set_tests_properties(ui.workflow.${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1" LABELS ui TIMEOUT 120)
 endforeach()
+
+# editor_cli_smoothing_test runs chaoreo-cli (train, vary, smooth) beside the editor's Smooth.
+target_compile_definitions(editor_cli_smoothing_test PRIVATE
+                           CHAOREO_CLI="$<TARGET_FILE:chaoreo-cli>")
+add_dependencies(editor_cli_smoothing_test chaoreo-cli)
