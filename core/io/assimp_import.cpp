@@ -12,6 +12,7 @@
 #include <set>
 
 #include "core/io/bvh_document.h"
+#include "core/io/fbx_precheck.h"
 #include "core/io/file_error.h"
 #include "core/io/finite_check.h"
 #include "core/io/gltf_precheck.h"
@@ -205,8 +206,13 @@ Clip loadWithAssimp(const std::filesystem::path& path, const AssimpImportOptions
     throw FileError(
         name, 0, fmt::format("file is {} bytes, over the limit of {}", bytes, kMaxInputFileBytes));
   }
-  // What Assimp would crash on is refused first (gltf_precheck.h).
-  precheckGltfForAssimp(path, readWholeFile(path));
+  // What Assimp would crash on is refused first (gltf_precheck.h, fbx_precheck.h); the copy
+  // is freed before Assimp reads the file again.
+  {
+    const std::string contents = readWholeFile(path);
+    precheckGltfForAssimp(path, contents);
+    precheckFbxForAssimp(path, contents);
+  }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
   const aiScene* scene = importer.ReadFile(name, aiProcess_ValidateDataStructure);
