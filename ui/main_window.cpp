@@ -16,6 +16,7 @@
 #include <QUrl>
 #include <algorithm>
 
+#include "core/io/clip_loader.h"
 #include "ui/app/app_icon.h"
 #include "ui/app/demo_files.h"
 #include "ui/app/demo_tour.h"
@@ -24,6 +25,7 @@
 #include "ui/audio/sound_track_loader.h"
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
+#include "ui/document/cut_clip_question.h"
 #include "ui/document/project_session.h"
 #include "ui/editor_menus.h"
 #include "ui/export/video_export_action.h"
@@ -365,10 +367,18 @@ DemoTour* MainWindow::openDemo() {
 }
 
 void MainWindow::onClipLoaded(const LoadedClip& clip) {
-  const int index = document_.addClip(clip);
-  recentFiles_->add(QString::fromStdString(clip.clip->sourcePath));
-  // A newly opened clip is shown at once, like opening a document anywhere else.
-  document_.setActiveClip(index);
+  const auto add = [this, clip] {
+    const int index = document_.addClip(clip);
+    recentFiles_->add(QString::fromStdString(clip.clip->sourcePath));
+    // A newly opened clip is shown at once, like opening a document anywhere else.
+    document_.setActiveClip(index);
+  };
+  // Of a file cut inside a frame, the complete frames, when the user says so.
+  if (!isCutShort(*clip.clip)) return add();
+  const QString name = QFileInfo(QString::fromStdString(clip.clip->sourcePath)).fileName();
+  askToOpenCutClip(this, clip, add, [this, name] {
+    statusBar()->showMessage(tr("Did not open %1 (cut short)").arg(name), 8000);
+  });
 }
 
 void MainWindow::onBatchFinished() {

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <iostream>
 
+#include "core/io/clip_loader.h"
+#include "core/io/file_error.h"
 #include "core/io/output_budget.h"
 #include "core/io/same_file.h"
 
@@ -36,6 +39,18 @@ void checkExactSearchSize(const GrammarModel& model, long long steps, const std:
         "frames or --free-length)",
         what, steps, states, bytes >> 20, kMaxOutputBytes >> 20));
   }
+}
+
+void requireBvhInput(const std::filesystem::path& path, std::string_view command) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".bvh" || !isLoadableClip(path)) return;
+  std::filesystem::path bvh = path;
+  bvh.replace_extension(".bvh");
+  throw FileError(path.string(), 0,
+                  fmt::format("a {} clip; {} reads BVH files only: convert it first with "
+                              "`chaoreo-cli export {} -o {}`",
+                              ext.substr(1), command, path.string(), bvh.string()));
 }
 
 void printWarnings(const Clip& clip) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/grammar/grammar_model.h"
@@ -27,6 +28,11 @@ void refuseOverwritingInputs(const std::vector<std::filesystem::path>& outputs,
 // would need a heuristic table over the output limit (docs/limits.md): one double per state
 // of every modelled joint and step (core/search/synchronised_heuristic.h).
 void checkExactSearchSize(const GrammarModel& model, long long steps, const std::string& what);
+
+// Throws FileError (exit 1) when `path` is a clip of another format by its extension (.gltf,
+// .glb, .fbx, .dae): `command` reads BVH only, and the message says how to convert the clip
+// (the BVH reader would only say what it expected).
+void requireBvhInput(const std::filesystem::path& path, std::string_view command);
 
 // The clip's load warnings (a Frame Time of 0 read as 1/30 s, ...) on stderr, one per line.
 void printWarnings(const Clip& clip);

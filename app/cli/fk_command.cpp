@@ -23,6 +23,7 @@ struct FkArgs {
 };
 
 void run(const FkArgs& args) {
+  requireBvhInput(args.file, "fk");
   const Clip clip = loadBvh(args.file, {.positionConvention = args.positions.convention()});
   printWarnings(clip);
   const int frames = clip.motion.frameCount();

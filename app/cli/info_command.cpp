@@ -155,7 +155,8 @@ int run(const InfoArgs& args) {
           printHuman(info);
         continue;
       }
-      const BvhDocument doc = readBvhDocument(path);
+      // A file cut inside a frame is described by its complete frames, with a warning.
+      const BvhDocument doc = readBvhDocument(path, {.keepCompleteFrames = true});
       const PositionConventionGuess guess = detectPositionConvention(doc);
       const PositionConvention used = args.positions.convention().value_or(guess.convention);
       nlohmann::json info = describe(path, doc, guess, used);

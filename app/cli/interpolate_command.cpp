@@ -59,6 +59,7 @@ FrameRef parseFrameRef(const std::string& text, const char* option) {
 }
 
 Clip loadChecked(const FrameRef& ref, const GrammarModel& model, const PositionOption& positions) {
+  requireBvhInput(ref.file, "interpolate");
   Clip clip = loadBvh(ref.file, {.positionConvention = positions.convention()});
   printWarnings(clip);
   if (ref.frame >= clip.motion.frameCount()) {

@@ -118,6 +118,7 @@ void run(TrainArgs& args) {
   BvhImportOptions import;
   import.positionConvention = args.positions.convention();
   for (const std::string& path : args.files) {
+    requireBvhInput(path, "train");
     clips.push_back(loadBvh(path, import));
     printWarnings(clips.back());
     // As vary: a clip without frames has nothing to learn from (and would train a model

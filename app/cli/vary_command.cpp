@@ -159,6 +159,7 @@ void run(const VaryArgs& args) {
   const VariationSettings settings = settingsFrom(args);
   const std::filesystem::path sidecar = variationSidecarPath(args.output);
   refuseOverwritingInputs({args.output, sidecar}, {args.file, args.audio}, args.force);
+  requireBvhInput(args.file, "vary");
   const std::string sourceBytes = readWholeFile(args.file);
   Clip clip = clipFromBvh(parseBvh(sourceBytes, args.file),
                           {.positionConvention = args.positions.convention()});

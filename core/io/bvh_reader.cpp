@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/io/cut_motion_error.h"
 #include "core/io/file_error.h"
+#include "core/io/file_signature.h"
 #include "core/io/finite_check.h"
 #include "core/io/text_file.h"
 
@@ -199,7 +201,14 @@ void parseChannels(Lexer& lex, Joint& joint) {
 
 Eigen::Vector3d parseOffset(Lexer& lex) {
   Eigen::Vector3d o;
-  for (int i = 0; i < 3; ++i) o[i] = lex.number("an OFFSET coordinate");
+  for (int i = 0; i < 3; ++i) {
+    o[i] = lex.number("an OFFSET coordinate");
+    // Lengths past kMaxLengthValue cannot be written back (glTF floats, world positions):
+    // refused here with the line rather than by an exporter that cannot say where (issue 15).
+    if (std::fabs(o[i]) > kMaxLengthValue) {
+      lex.fail(fmt::format("OFFSET coordinate {:g} is over ±{:g}", o[i], kMaxLengthValue));
+    }
+  }
   return o;
 }
 
@@ -266,7 +275,33 @@ void parseJointTree(Lexer& lex, Skeleton& skeleton, int parentOfFirst) {
   }
 }
 
-void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
+// Whether only blanks and line ends remain: the row being read is the file's last.
+bool onlyBlanksFrom(const char* p, const char* end) {
+  return std::all_of(p, end, [](char c) { return isBlank(c) || c == '\n'; });
+}
+
+// The file ends inside frame rows + 1 (at `line`): refused as CutMotionError, or, when asked,
+// that frame's values dropped and the `rows` complete frames kept with a warning.
+void endInsideFrame(BvhDocument& doc, std::string_view source, const BvhReadOptions& options,
+                    int line, int rows, std::string_view what) {
+  const std::string problem =
+      fmt::format("{}: the file ends inside frame {} ({})", kMotionBlockCutShort, rows + 1, what);
+  if (!options.keepCompleteFrames || rows == 0) {
+    throw CutMotionError(std::string(source), line,
+                         fmt::format("{}; {} complete frame{} of {} declared", problem, rows,
+                                     rows == 1 ? "" : "s", doc.frameCount),
+                         rows, doc.frameCount);
+  }
+  doc.values.resize(static_cast<std::size_t>(rows) *
+                    static_cast<std::size_t>(doc.skeleton.channelCount()));
+  doc.warnings.push_back(fmt::format("{}:{}: {}; kept the {} complete frame{} of {} declared",
+                                     source, line, problem, rows, rows == 1 ? "" : "s",
+                                     doc.frameCount));
+  doc.frameCount = rows;
+}
+
+void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source,
+                     const BvhReadOptions& options) {
   const int channels = doc.skeleton.channelCount();
   // Never trust the header's count for an allocation: a row needs at least 2 bytes per value.
   const std::size_t bytesLeft = static_cast<std::size_t>(lex.end() - lex.cursor());
@@ -288,6 +323,8 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
   const long long maxRows =
       std::min<long long>(kMaxBvhFrames, kMaxBvhJointFrames / doc.skeleton.jointCount());
   int rows = 0;
+  // The line of a last row whose last digit is the file's last byte: that value may be cut.
+  int rowEndingTheFile = 0;
   while (p != end) {
     ++p;  // the '\n'
     lex.countLine();
@@ -308,9 +345,18 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
       if (!ok || (next != end && !isBlankFast(*next) && *next != '\n')) {
         const char* stop = p;
         while (stop != end && !isBlank(*stop) && *stop != '\n') ++stop;
+        const std::string token = Lexer::printable({p, static_cast<std::size_t>(stop - p)});
+        if (found < channels && onlyBlanksFrom(stop, end)) {
+          return endInsideFrame(doc, source, options, line, rows,
+                                fmt::format("value {} of {} is '{}'", found + 1, channels, token));
+        }
         throw FileError(std::string(source), line,
-                        fmt::format("motion value {} is not a number: '{}'", found + 1,
-                                    Lexer::printable({p, static_cast<std::size_t>(stop - p)})));
+                        fmt::format("motion value {} is not a number: '{}'", found + 1, token));
+      }
+      if (std::fabs(v) > kMaxLengthValue) {
+        throw FileError(
+            std::string(source), line,
+            fmt::format("motion value {} is {:g}, over ±{:g}", found + 1, v, kMaxLengthValue));
       }
       if (found == channels) {
         throw FileError(
@@ -320,9 +366,14 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
       doc.values.push_back(v);
       ++found;
       p = next;
+      if (p == end) rowEndingTheFile = line;
     }
     if (found == 0) continue;  // blank line (typically at the end)
     if (found != channels) {
+      if (onlyBlanksFrom(p, end)) {
+        return endInsideFrame(doc, source, options, line, rows,
+                              fmt::format("{} of its {} values", found, channels));
+      }
       throw FileError(
           std::string(source), line,
           fmt::format("motion row has {} values, the hierarchy declares {}", found, channels));
@@ -332,6 +383,12 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
                       fmt::format("more than {} frames (limits: {} frames, {} frames x joints)",
                                   maxRows, kMaxBvhFrames, kMaxBvhJointFrames));
     }
+  }
+  // A file that stops right after a digit, short of the frames it declares, may have lost the
+  // rest of that number: that frame is not known to be complete.
+  if (rowEndingTheFile > 0 && rows < doc.frameCount) {
+    return endInsideFrame(doc, source, options, rowEndingTheFile, rows - 1,
+                          "its last value may be cut: no line end follows it");
   }
   if (rows != doc.frameCount) {
     doc.warnings.push_back(
@@ -344,9 +401,14 @@ void parseMotionRows(Lexer& lex, BvhDocument& doc, std::string_view source) {
 
 }  // namespace
 
-BvhDocument parseBvh(std::string_view text, std::string_view source) {
+BvhDocument parseBvh(std::string_view text, std::string_view source,
+                     const BvhReadOptions& options) {
   if (text.empty()) throw FileError(std::string(source), 0, "empty file");
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte-order mark
+  // Another kind of file (a clip through the wrong command, a sound, an image): said so.
+  if (const std::string_view kind = recognisedFileKind(text.substr(0, 4096)); !kind.empty()) {
+    throw FileError(std::string(source), 0, fmt::format("this is {}, not a BVH file", kind));
+  }
   const std::size_t nul = text.substr(0, 1 << 16).find('\0');
   if (nul != std::string_view::npos) {
     throw FileError(std::string(source), 0,
@@ -404,13 +466,13 @@ BvhDocument parseBvh(std::string_view text, std::string_view source) {
                                        source, lex.line(), doc.frameTime));
     doc.frameTime = 1.0 / 30.0;
   }
-  parseMotionRows(lex, doc, source);
+  parseMotionRows(lex, doc, source, options);
   return doc;
 }
 
-BvhDocument readBvhDocument(const std::filesystem::path& path) {
+BvhDocument readBvhDocument(const std::filesystem::path& path, const BvhReadOptions& options) {
   const std::string text = readWholeFile(path);
-  return parseBvh(text, path.string());
+  return parseBvh(text, path.string(), options);
 }
 
 }  // namespace chaoreo

@@ -7,6 +7,8 @@
 
 #include "core/io/assimp_import.h"
 #include "core/io/bvh_import.h"
+#include "core/io/bvh_reader.h"
+#include "core/io/cut_motion_error.h"
 #include "core/io/file_error.h"
 
 namespace chaoreo {
@@ -41,13 +43,27 @@ Clip loadClip(const std::filesystem::path& path, const ClipLoadOptions& options)
                     std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
   }
   const std::string ext = lowerExtension(path);
-  if (ext == ".bvh") return loadBvh(path, {.positionConvention = options.positionConvention});
+  if (ext == ".bvh") {
+    // loadBvh's steps, with the reader's option.
+    Clip clip =
+        clipFromBvh(readBvhDocument(path, {.keepCompleteFrames = options.keepCompleteFrames}),
+                    {.positionConvention = options.positionConvention});
+    clip.name = path.stem().string();
+    clip.sourcePath = path.string();
+    return clip;
+  }
   if (!isLoadableClip(path)) {
     throw FileError(
         path.string(), 0,
         "unsupported file type '" + ext + "' (supported: .bvh, .gltf, .glb, .fbx, .dae)");
   }
   return loadWithAssimp(path, {.framesPerSecond = options.framesPerSecond, .animation = 0});
+}
+
+bool isCutShort(const Clip& clip) {
+  return std::any_of(clip.warnings.begin(), clip.warnings.end(), [](const std::string& w) {
+    return w.find(kMotionBlockCutShort) != std::string::npos;
+  });
 }
 
 }  // namespace chaoreo

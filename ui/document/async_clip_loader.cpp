@@ -39,7 +39,11 @@ bool AsyncClipLoader::load(const QStringList& paths) {
       LoadedClip loaded;
       try {
         if (!QFileInfo(path).isFile()) throw FileError(path.toStdString(), 0, "no such file");
-        loaded = makeLoadedClip(loadClip(path.toStdString()));  // BVH, or Assimp by extension
+        // BVH, or Assimp by extension. Of a file cut inside a frame, the complete frames:
+        // the window asks before opening them (cut_clip_question.h).
+        ClipLoadOptions options;
+        options.keepCompleteFrames = true;
+        loaded = makeLoadedClip(loadClip(path.toStdString(), options));
       } catch (const std::exception& e) {
         // Anything a reader throws (FileError, bad_alloc on absurd sizes) becomes a message.
         error = QString::fromStdString(e.what());

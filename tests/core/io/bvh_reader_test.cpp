@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/io/cut_motion_error.h"
 #include "core/io/file_error.h"
 
 namespace chaoreo {
@@ -102,7 +103,16 @@ std::vector<MalformedCase> malformedCases() {
        "found 'abc'"},
       {"NonNumericMotion", replaceAll(m, "1 2 3 4 5 6 7 8 9", "1 2 3 4 x5 6 7 8 9"), 20,
        "motion value 5 is not a number"},
-      {"ShortRow", replaceAll(m, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8"), 20, "has 8 values"},
+      {"ShortRow", replaceAll(m, "0 0 0 0 0 0 0 0 0", "0 0 0 0 0 0 0 0"), 19, "has 8 values"},
+      // A short last row is where a cut file ends (CutMotionError, tested below).
+      {"CutLastRow", replaceAll(m, "1 2 3 4 5 6 7 8 9\n", "1 2 3 4 5 6 7 8"), 20,
+       "the motion block is cut short: the file ends inside frame 2 (8 of its 9 values); 1 "
+       "complete frame of 2 declared"},
+      {"AGlbFile", std::string("glTF\x02\0\0\0\x40\0\0\0", 12), 0,
+       "this is a binary glTF (GLB) file, not a BVH file"},
+      {"APngImage", std::string("\x89PNG\r\n\x1a\n\0\0", 10), 0,
+       "this is a PNG image, not a BVH file"},
+      {"AGltfJson", "{\n  \"asset\": {\"version\": \"2.0\"}\n}\n", 0, "a glTF (JSON) file"},
       {"LongRow", replaceAll(m, "1 2 3 4 5 6 7 8 9", "1 2 3 4 5 6 7 8 9 10"), 20, "more than the 9 values"},
       {"UnknownChannel", replaceAll(m, "Zrotation Xrotation Yrotation\n    End", "Zrotation Xrot Yrotation\n    End"),
        9, "unknown channel 'Xrot'"},
@@ -116,6 +126,11 @@ std::vector<MalformedCase> malformedCases() {
       {"NegativeFrameCount", replaceAll(m, "Frames: 2", "Frames: -3"), 17, "whole number"},
       {"MissingFrames", replaceAll(m, "Frames: 2\n", ""), 17, "expected 'Frames:'"},
       {"NanValue", replaceAll(m, "1 2 3 4 5 6 7 8 9", "1 2 3 nan 5 6 7 8 9"), 20, "motion value 4 is not a number: 'nan'"},
+      // Finite but past what any file can hold back (kMaxLengthValue): refused with the line.
+      {"HugeOffset", replaceAll(m, "OFFSET 0 5 0\n    CHANNELS", "OFFSET 0 1e39 0\n    CHANNELS"), 8,
+       "OFFSET coordinate 1e+39 is over"},
+      {"HugeMotionValue", replaceAll(m, "1 2 3 4 5 6 7 8 9", "1 2 3e35 4 5 6 7 8 9"), 20,
+       "motion value 3 is 3e+35, over"},
       {"TruncatedHierarchy", m.substr(0, 60), 5, "end of file"},
       {"NoMotion", m.substr(0, m.find("MOTION")), 16, "end of file before MOTION"},
       {"DeepNesting", [] {
@@ -124,6 +139,65 @@ std::vector<MalformedCase> malformedCases() {
          return s;
        }(), 515, "nested deeper than 256"},
   };
+}
+
+// A file cut inside its motion block: frame 5 of 6 cut after its 4th value.
+std::string cutFile() {
+  std::string text = replaceAll(kMinimal, "Frames: 2", "Frames: 6");
+  text += "2 2 2 2 2 2 2 2 2\n3 3 3 3 3 3 3 3 3\n4 4 4 4";
+  return text;
+}
+
+TEST(BvhReader, AFileCutInsideAFrameIsRefusedSayingHowManyFramesAreComplete) {
+  try {
+    parseBvh(cutFile(), "cut.bvh");
+    FAIL() << "parsed without error";
+  } catch (const CutMotionError& e) {
+    EXPECT_EQ(e.line(), 23);
+    EXPECT_EQ(e.completeFrames(), 4);
+    EXPECT_EQ(e.declaredFrames(), 6);
+    EXPECT_THAT(e.what(), HasSubstr("cut.bvh:23: the motion block is cut short: the file ends "
+                                    "inside frame 5 (4 of its 9 values); 4 complete frames of 6 "
+                                    "declared"));
+  }
+}
+
+TEST(BvhReader, AskedToItKeepsTheCompleteFramesOfACutFileWithAWarning) {
+  const BvhDocument doc = parseBvh(cutFile(), "cut.bvh", {.keepCompleteFrames = true});
+  EXPECT_EQ(doc.frameCount, 4);
+  ASSERT_EQ(doc.values.size(), 4u * 9u);
+  EXPECT_DOUBLE_EQ(doc.value(3, 8), 3.0);
+  ASSERT_EQ(doc.warnings.size(), 1u);
+  EXPECT_EQ(doc.warnings[0],
+            "cut.bvh:23: the motion block is cut short: the file ends inside frame 5 (4 of its 9 "
+            "values); kept the 4 complete frames of 6 declared");
+}
+
+TEST(BvhReader, WhereTheCutFallsTheFrameIsNotTakenForComplete) {
+  const BvhReadOptions keep{.keepCompleteFrames = true};
+  // Inside a number: "-" or "1e" at the end of the file.
+  for (const char* end : {"4 4 4 -", "4 4 4 1e", "4 4 4 4 4 4 4 4 4.5e"}) {
+    const std::string text = cutFile().substr(0, cutFile().rfind('\n') + 1) + end;
+    const BvhDocument doc = parseBvh(text, "cut.bvh", keep);
+    EXPECT_EQ(doc.frameCount, 4) << end;
+    ASSERT_EQ(doc.warnings.size(), 1u) << end;
+    EXPECT_THAT(doc.warnings[0], HasSubstr("cut.bvh:23: the motion block is cut short")) << end;
+  }
+  // After a digit of the last value, with no line end and frames missing: that value may
+  // have lost digits, so its frame is dropped too.
+  const std::string lastDigit = cutFile() + " 4 4 4 4 4";
+  EXPECT_THROW(parseBvh(lastDigit, "cut.bvh"), CutMotionError);
+  const BvhDocument doc = parseBvh(lastDigit, "cut.bvh", keep);
+  EXPECT_EQ(doc.frameCount, 4);
+  EXPECT_THAT(doc.warnings.at(0), HasSubstr("its last value may be cut"));
+  // A whole file without a final line end is not cut.
+  std::string whole = kMinimal;
+  whole.pop_back();
+  EXPECT_TRUE(parseBvh(whole, "whole.bvh").warnings.empty());
+  // Nothing complete to keep: refused all the same.
+  std::string first = kMinimal;
+  first = first.substr(0, first.find("0 0 0 0 0 0 0 0 0")) + "0 0 0";
+  EXPECT_THROW(parseBvh(first, "first.bvh", keep), CutMotionError);
 }
 
 class BvhMalformed : public ::testing::TestWithParam<MalformedCase> {};
