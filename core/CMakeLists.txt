@@ -1,4 +1,4 @@
-# The model library: motion, file I/O, quantization, grammar, search, chaos, project.
+# The model library: motion, file I/O, quantization, grammar, search, chaos, variation, project.
 # No Qt. Each subfolder is one module; sources are picked up per folder so that modules
 # can grow without everyone editing one list.
 file(GLOB_RECURSE chaoreo_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -18,7 +18,7 @@
 #include "app/cli/commands.h"
 #include "core/io/clip_loader.h"
 #include "core/project/project_file.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 #include "render/clip_extent.h"
 #include "render/playblast.h"
 

@@ -3,7 +3,7 @@
 // exemplar|state-path] [search and exemplar fill options] -o OUT.bvh [--json]: fills abrupt
 // transitions of a variation (chaoreo-cli vary) with motion from a trained grammar and the
 // clips it was trained on, through the same core path as the editor's Smooth
-// (core/project/transition_smoothing.h, docs/chaos.md "Smoothing").
+// (core/variation/transition_smoothing.h, docs/chaos.md "Smoothing").
 
 #include <fmt/format.h>
 
@@ -23,15 +23,15 @@
 #include "app/cli/commands.h"
 #include "app/cli/fill_options.h"
 #include "app/cli/search_options.h"
-#include "core/chaos/variation.h"
 #include "core/grammar/model_file.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_writer.h"
 #include "core/io/clip_loader.h"
 #include "core/io/output_budget.h"
-#include "core/project/smoothing_exemplars.h"
-#include "core/project/transition_smoothing.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/smoothing_exemplars.h"
+#include "core/variation/transition_smoothing.h"
+#include "core/variation/variation.h"
+#include "core/variation/variation_generation.h"
 #include "core/variation/variation_record.h"
 
 namespace chaoreo::cli {
@@ -243,7 +243,7 @@ void run(SmoothArgs& args) {
   for (const Clip* clip : exemplarCorpus.clips) exemplarClips.push_back(clip->sourcePath);
   checkFillLengths(record, chosen, options, source, model);
 
-  // The same path as the editor's Smooth (core/project/transition_smoothing.h).
+  // The same path as the editor's Smooth (core/variation/transition_smoothing.h).
   std::vector<int> indices;
   for (const auto& t : chosen.transitions) indices.push_back(t.index);
   const std::vector<SmoothedTransition> smoothed =

@@ -18,8 +18,6 @@
 #include "core/audio/audio_decoder.h"
 #include "core/audio/beat_grid.h"
 #include "core/audio/beat_tracking.h"
-#include "core/chaos/beat_aligned_order.h"
-#include "core/chaos/variation.h"
 #include "core/io/bvh_document.h"
 #include "core/io/bvh_import.h"
 #include "core/io/bvh_reader.h"
@@ -28,6 +26,8 @@
 #include "core/io/output_budget.h"
 #include "core/io/text_file.h"
 #include "core/util/checksum.h"
+#include "core/variation/beat_aligned_order.h"
+#include "core/variation/variation.h"
 #include "core/variation/variation_record.h"
 
 namespace chaoreo::cli {

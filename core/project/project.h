@@ -72,8 +72,8 @@ struct TrainingParameters {
 };
 
 // A variation's settings as plain values (names as in chaoreo-cli vary). The defaults are
-// VariationSettings' own (core/chaos/variation.h), so the editor, the project file and the CLI
-// start from one set; tests/core/project/variation_generation_test.cpp holds them equal.
+// VariationSettings' own (core/variation/variation.h), so the editor, the project file and the CLI
+// start from one set; tests/core/variation/variation_generation_test.cpp holds them equal.
 struct VariationParameters {
   std::string system = "rossler";  // "rossler" | "lorenz"
   std::array<double, 3> systemParameters = {0.398, 2.0, 4.0};

@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/chaos/abrupt_transition.h"
-#include "core/chaos/variation.h"
+#include "core/variation/abrupt_transition.h"
+#include "core/variation/variation.h"
 
 namespace chaoreo {
 

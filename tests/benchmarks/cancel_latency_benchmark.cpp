@@ -22,9 +22,9 @@
 #include "core/io/bvh_import.h"
 #include "core/io/export_clip.h"
 #include "core/motion/motion.h"
-#include "core/project/transition_smoothing.h"
 #include "core/search/body_state_search.h"
 #include "core/util/progress.h"
+#include "core/variation/transition_smoothing.h"
 #include "tests/support/corpus.h"
 #include "tests/support/genre_corpus.h"
 

@@ -10,9 +10,9 @@
 #include <numeric>
 
 #include "core/chaos/projection.h"
-#include "core/chaos/variation.h"
 #include "core/chaos/voronoi_cells.h"
 #include "core/io/bvh_import.h"
+#include "core/variation/variation.h"
 #include "tests/support/corpus.h"
 
 namespace {

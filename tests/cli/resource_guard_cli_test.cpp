@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/io/output_budget.h"
-#include "core/project/fill_length.h"
+#include "core/variation/fill_length.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"
 #include "tests/support/run_command.h"

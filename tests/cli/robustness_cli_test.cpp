@@ -17,7 +17,7 @@
 #include "core/io/bvh_import.h"
 #include "core/io/output_budget.h"
 #include "core/io/text_file.h"
-#include "core/project/fill_length.h"
+#include "core/variation/fill_length.h"
 #include "core/variation/variation_record.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"

@@ -12,7 +12,7 @@
 #include <QUndoStack>
 #include <algorithm>
 
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 #include "tests/ui/gui_test_main.h"
 #include "ui/app/demo_files.h"
 #include "ui/document/training_clips.h"

@@ -5,7 +5,7 @@
 
 #include <QUndoCommand>
 
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 
 namespace chaoreo {
 

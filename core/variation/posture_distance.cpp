@@ -1,4 +1,4 @@
-#include "core/chaos/posture_distance.h"
+#include "core/variation/posture_distance.h"
 
 #include <algorithm>
 #include <cassert>

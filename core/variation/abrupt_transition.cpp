@@ -1,4 +1,4 @@
-#include "core/chaos/abrupt_transition.h"
+#include "core/variation/abrupt_transition.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "core/chaos/variation.h"
+#include "core/variation/variation.h"
 
 #include <fmt/format.h>
 

@@ -7,9 +7,9 @@
 
 #include "core/grammar/training_job.h"
 #include "core/inbetween/baseline_fill.h"
-#include "core/project/smoothing_exemplars.h"
-#include "core/project/transition_smoothing.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/smoothing_exemplars.h"
+#include "core/variation/transition_smoothing.h"
+#include "core/variation/variation_generation.h"
 #include "tests/support/genre_corpus.h"
 
 namespace chaoreo {

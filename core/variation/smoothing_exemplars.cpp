@@ -1,4 +1,4 @@
-#include "core/project/smoothing_exemplars.h"
+#include "core/variation/smoothing_exemplars.h"
 
 #include <filesystem>
 #include <system_error>

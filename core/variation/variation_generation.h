@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/chaos/variation.h"
 #include "core/motion/motion.h"
 #include "core/project/project.h"
+#include "core/variation/variation.h"
 
 namespace chaoreo {
 

@@ -1,11 +1,11 @@
-#include "core/chaos/run_placement.h"
+#include "core/variation/run_placement.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-#include "core/chaos/variation.h"
 #include "core/io/bvh_import.h"
+#include "core/variation/variation.h"
 #include "tests/support/corpus.h"
 
 namespace chaoreo {

@@ -26,11 +26,11 @@
 #include "core/inbetween/exemplar_library.h"
 #include "core/inbetween/state_path_fill.h"
 #include "core/motion/motion.h"
-#include "core/project/fill_length.h"
 #include "core/project/project.h"
 #include "core/search/search_result.h"
 #include "core/search/search_settings.h"
 #include "core/util/progress.h"
+#include "core/variation/fill_length.h"
 
 namespace chaoreo {
 

@@ -15,12 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "core/chaos/abrupt_transition.h"
 #include "core/chaos/cell_lookup.h"
 #include "core/chaos/chaotic_system.h"
-#include "core/chaos/run_placement.h"
 #include "core/chaos/trajectory.h"
 #include "core/motion/motion.h"
+#include "core/variation/abrupt_transition.h"
+#include "core/variation/run_placement.h"
 
 namespace chaoreo {
 

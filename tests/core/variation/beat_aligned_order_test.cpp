@@ -1,10 +1,10 @@
-#include "core/chaos/beat_aligned_order.h"
+#include "core/variation/beat_aligned_order.h"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "core/chaos/variation.h"
+#include "core/variation/variation.h"
 
 namespace chaoreo {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/project/fill_length.h"
+#include "core/variation/fill_length.h"
 
 #include <fmt/format.h>
 

@@ -5,8 +5,8 @@
 #include <span>
 #include <vector>
 
-#include "core/chaos/posture_distance.h"
 #include "core/motion/motion.h"
+#include "core/variation/posture_distance.h"
 
 namespace chaoreo {
 

@@ -1,4 +1,4 @@
-#include "core/chaos/beat_aligned_order.h"
+#include "core/variation/beat_aligned_order.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 
 #include <gtest/gtest.h>
 

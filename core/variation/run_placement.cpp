@@ -1,4 +1,4 @@
-#include "core/chaos/run_placement.h"
+#include "core/variation/run_placement.h"
 
 #include <cmath>
 

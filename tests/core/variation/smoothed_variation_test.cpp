@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "core/grammar/training_job.h"
-#include "core/project/smoothing_exemplars.h"
-#include "core/project/transition_smoothing.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/smoothing_exemplars.h"
+#include "core/variation/transition_smoothing.h"
+#include "core/variation/variation_generation.h"
 #include "tests/support/genre_corpus.h"
 
 namespace chaoreo {

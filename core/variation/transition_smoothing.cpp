@@ -1,4 +1,4 @@
-#include "core/project/transition_smoothing.h"
+#include "core/variation/transition_smoothing.h"
 
 #include <fmt/format.h>
 
@@ -11,8 +11,8 @@
 
 #include "core/inbetween/baseline_fill.h"
 #include "core/inbetween/gap.h"
-#include "core/project/variation_generation.h"
 #include "core/search/body_state_search.h"
+#include "core/variation/variation_generation.h"
 
 namespace chaoreo {
 

@@ -1,4 +1,4 @@
-#include "core/project/transition_smoothing.h"
+#include "core/variation/transition_smoothing.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 
 #include "core/grammar/training_job.h"
 #include "core/io/bvh_import.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 #include "tests/support/corpus.h"
 
 namespace chaoreo {
