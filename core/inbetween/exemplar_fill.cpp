@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "core/inbetween/leg_ik.h"
@@ -35,6 +36,23 @@ Quat alignedTo(const Quat& q, const Quat& reference) {
 // Rotation per frame from a to b, in the parent's frame (b = step * a).
 Vec stepOf(const Quat& a, const Quat& b) {
   return rotationStep(a, b);
+}
+
+// q^t for a residual q kept sign-continuous over the gap: the rotation by t times q's angle
+// about q's axis while that angle is at most half a turn (Identity().slerp(t, q) then), and by
+// t times (a whole turn less the angle) past it. Slerp takes the shorter of q and -q, so a
+// residual that passes half a turn mid-gap jumped by t turns there (a hand flicked out in one
+// frame on modern dance); scaled along its own arc it would end a gap whose walk turns a limb a
+// whole turn more than the line at t turns, not at the known frame. Folded, it is continuous
+// and vanishes at both ends.
+Quat foldedPower(const Quat& q, double t) {
+  const Vec v = q.vec();
+  const double s = v.norm();
+  if (s < 1e-12) return Quat::Identity();
+  const double angle = 2.0 * std::atan2(s, q.w());  // in [0, 2 pi]: q's sign is kept
+  const double half = 0.5 * t * std::min(angle, 2.0 * std::numbers::pi - angle);
+  const Vec axis = v / s * std::sin(half);
+  return Quat(std::cos(half), axis.x(), axis.y(), axis.z());
 }
 
 Quat sampleAt(const std::vector<Quat>& r, double x) {
@@ -430,23 +448,27 @@ ExemplarFillResult fillGapFromExemplars(const GrammarModel& model, const Exempla
       const double gain = (j == kRoot ? options.rootGain : options.detailGain) / falloff;
       const double yawGain =
           j == kRoot && options.rootYawGain >= 0.0 ? options.rootYawGain / falloff : gain;
+      // The residual from the SLERP line to the bent walk, sign-continuous over the gap (it
+      // starts at the identity at the known frame before), scaled by foldedPower: it never
+      // jumps where it passes half a turn.
+      Quat delta = Quat::Identity();
       for (int f = gap.before + 1; f < gap.after; ++f) {
         const double w = gap.weight(f);
         const Quat s = walk.align * sampleAt(source, walk.frame + w * walk.length);
         const Quat bent = (startOffset.slerp(w, endOffset) * s).normalized();
         const Quat line = before.slerp(w, after);
-        if (yawGain == gain) {
-          r[f] = gain >= 1.0 ? bent : line.slerp(gain, bent).normalized();
+        delta = alignedTo((bent * line.conjugate()).normalized(), delta);
+        if (gain >= 1.0 && yawGain == gain) {
+          r[f] = bent;
+        } else if (yawGain == gain) {
+          r[f] = (foldedPower(delta, gain) * line).normalized();
         } else {
           // The root's residual split about the vertical: its turn (twist about y, the
           // heading) and the rest (swing: tilt, bounce), each with its own gain.
-          const Quat delta = alignedTo(bent * line.conjugate(), Quat::Identity());
           Quat twist(delta.w(), 0.0, delta.y(), 0.0);
           twist = twist.norm() < 1e-12 ? Quat::Identity() : twist.normalized();
           const Quat swing = delta * twist.conjugate();
-          r[f] =
-              (Quat::Identity().slerp(gain, swing) * Quat::Identity().slerp(yawGain, twist) * line)
-                  .normalized();
+          r[f] = (foldedPower(swing, gain) * foldedPower(twist, yawGain) * line).normalized();
         }
       }
       const auto& states = take.states[j];

@@ -1,11 +1,17 @@
 // A smoothed variation of each shared genre, as the editor and chaoreo-cli smooth make it with
 // their defaults (travel placement, keep-length fills of the natural length, at least 1/3 s):
 // the dancer never moves faster on the floor than in the source clip (issue 13, "a variation
-// that travels like a dancer").
+// that travels like a dancer"), and no limb moves faster inside a fill than it ever does in the
+// source (the kick issue 13 saw: a leg thrown out and back within a few frames).
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
 #include "core/grammar/training_job.h"
+#include "core/motion/forward_kinematics.h"
 #include "core/project/smoothing_exemplars.h"
 #include "core/project/transition_smoothing.h"
 #include "core/project/variation_generation.h"
@@ -18,6 +24,37 @@ struct Genre {
   const char* folder;
   const char* clip;
 };
+
+// How fast and how suddenly limbs move in frames [begin, end) of `clip`: the largest step
+// from frame f - 1 to f and the largest change of step (second difference) at f, of any joint
+// or end site relative to the root's position, whatever the dancer's travel over the floor.
+struct LimbMotion {
+  double step = 0.0;
+  double jolt = 0.0;
+};
+LimbMotion largestLimbMotion(const Clip& clip, int begin, int end) {
+  LimbMotion largest;
+  std::vector<Eigen::Vector3d> previous;
+  std::vector<Eigen::Vector3d> previousStep;
+  for (int f = std::max(begin - 1, 0); f < std::min(end, clip.motion.frameCount()); ++f) {
+    const WorldPose pose = forwardKinematics(clip.skeleton, clip.motion.posture(clip.skeleton, f));
+    std::vector<Eigen::Vector3d> points;
+    for (const Eigen::Vector3d& p : pose.jointPositions)
+      points.push_back(p - pose.jointPositions[0]);
+    for (const Eigen::Vector3d& p : pose.endSitePositions)
+      points.push_back(p - pose.jointPositions[0]);
+    std::vector<Eigen::Vector3d> steps;
+    for (std::size_t i = 0; i < previous.size(); ++i) {
+      steps.push_back(points[i] - previous[i]);
+      largest.step = std::max(largest.step, steps.back().norm());
+      if (!previousStep.empty())
+        largest.jolt = std::max(largest.jolt, (steps.back() - previousStep[i]).norm());
+    }
+    previous = std::move(points);
+    previousStep = std::move(steps);
+  }
+  return largest;
+}
 
 class SmoothedVariationTest : public ::testing::TestWithParam<Genre> {};
 
@@ -99,6 +136,27 @@ TEST_P(SmoothedVariationTest, NoRootStepExceedsTheSourcesLargestAndNoCutTeleport
       GetParam().clip, every.size(), fills.size(), covered, sourceLargest,
       largestRootStep(played.motion), smoothedLargest);
   EXPECT_LE(smoothedLargest, sourceLargest);
+
+  // No kick: inside every fill, seams included, no limb changes its step between two frames
+  // more than the source's limbs ever do (a limb flicked out and back in a frame, as a fill's
+  // residual that jumped where it passed half a turn did on modern dance: 11.9 units against
+  // the source's 11.4; 3.7 since).
+  const LimbMotion sourceLimbs = largestLimbMotion(*source, 1, source->motion.frameCount());
+  LimbMotion fillLimbs;
+  int worstFill = -1;
+  for (const ProjectFill& fill : fills) {
+    const LimbMotion limbs = largestLimbMotion(smoothed, fill.begin, fill.end + 2);
+    if (limbs.jolt > fillLimbs.jolt) worstFill = fill.transitionIndex;
+    fillLimbs.jolt = std::max(fillLimbs.jolt, limbs.jolt);
+    fillLimbs.step = std::max(fillLimbs.step, limbs.step);
+  }
+  const LimbMotion unsmoothed = largestLimbMotion(played, 1, played.motion.frameCount());
+  std::printf(
+      "%s: largest limb step / change of step (relative to the root): source %.4f / %.4f, "
+      "fills %.4f / %.4f (worst change at %d), unsmoothed variation %.4f / %.4f\n",
+      GetParam().clip, sourceLimbs.step, sourceLimbs.jolt, fillLimbs.step, fillLimbs.jolt,
+      worstFill, unsmoothed.step, unsmoothed.jolt);
+  EXPECT_LE(fillLimbs.jolt, sourceLimbs.jolt) << "the fill of transition " << worstFill;
 }
 
 INSTANTIATE_TEST_SUITE_P(SharedGenres, SmoothedVariationTest,
