@@ -64,7 +64,7 @@ WorkflowController::WorkflowController(Document* document, QWidget* window)
     updateActions();
   });
   connect(document_, &Document::previewChanged, this, [this] {
-    showActiveVariation(*document_);
+    if (!accepting_) showActiveVariation(*document_);
     updateActions();
   });
   connect(document_, &Document::selectionChanged, this, [this] { updateActions(); });
@@ -390,8 +390,10 @@ int WorkflowController::acceptPreviews() {
     insertFill(taken, fill);
     fills.push_back(fill);
   }
-  document_->setPreviews({});
   const int accepted = static_cast<int>(fills.size());
+  accepting_ = accepted > 0;  // the command's variationChanged shows the variation
+  document_->setPreviews({});
+  accepting_ = false;
   if (accepted > 0)
     document_->undoStack()->push(new AcceptFillCommand(document_, active, std::move(fills)));
   document_->setSelectedTransitions({});

@@ -83,6 +83,10 @@ class WorkflowController : public QObject {
   void updateActions();
   void report(const QString& title, const QString& message);
 
+  // Set while acceptPreviews clears the previews it is about to accept: the variation changes
+  // and is shown right after, so showing it without them first would be a wasted copy of the
+  // whole clip (30-45 ms of frozen window for two takes).
+  bool accepting_ = false;
   Document* document_;
   QWidget* window_;
   WorkflowActions actions_;

@@ -185,7 +185,13 @@ class WorkflowCommandsTest : public QObject {
     // Five previews; the sixth overlaps the first and is left out, as before.
     document.setPreviews(
         {fillAt(20), fillAt(50), fillAt(80), fillAt(110), fillAt(140), fillAt(21)});
+    QSignalSpy clipChanged(&document, &Document::clipChanged);
     QCOMPARE(workflow.acceptPreviews(), 5);
+    // The shown clip is rebuilt once, with the fills: not first without the previews as well
+    // (a copy of the whole clip and its extent, 30-45 ms for a salsa take, thrown away).
+    int shownRebuilt = 0;
+    for (const QList<QVariant>& args : clipChanged) shownRebuilt += args.at(0).toInt() == shown;
+    QCOMPARE(shownRebuilt, 1);
     QCOMPARE(stack.count(), steps + 1);
     QVERIFY(document.previews().empty());
     QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{5});
