@@ -20,7 +20,7 @@
 #include "core/io/clip_loader.h"
 #include "core/io/file_error.h"
 #include "core/project/project_file.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 #include "render/clip_extent.h"
 #include "render/playblast.h"
 

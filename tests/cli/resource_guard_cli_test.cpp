@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "core/io/output_budget.h"
-#include "core/project/fill_length.h"
+#include "core/variation/fill_length.h"
 #include "core/video/mp4_writer.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"

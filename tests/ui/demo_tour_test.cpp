@@ -12,7 +12,7 @@
 #include <QUndoStack>
 #include <algorithm>
 
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 #include "tests/ui/gui_test_main.h"
 #include "tests/ui/support/editor_harness.h"
 #include "ui/app/demo_files.h"

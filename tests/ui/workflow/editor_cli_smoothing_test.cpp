@@ -19,7 +19,7 @@
 #include <string>
 
 #include "core/io/bvh_import.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/variation_generation.h"
 #include "core/variation/variation_record.h"
 #include "tests/support/corpus.h"
 #include "tests/support/run_command.h"

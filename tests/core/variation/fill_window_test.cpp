@@ -15,9 +15,9 @@
 
 #include "core/grammar/training_job.h"
 #include "core/io/bvh_import.h"
-#include "core/project/smoothing_exemplars.h"
-#include "core/project/transition_smoothing.h"
-#include "core/project/variation_generation.h"
+#include "core/variation/smoothing_exemplars.h"
+#include "core/variation/transition_smoothing.h"
+#include "core/variation/variation_generation.h"
 #include "tests/support/corpus.h"
 
 namespace chaoreo {
