@@ -7,6 +7,7 @@
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QTest>
+#include <QTextBlock>
 #include <QTextBrowser>
 
 #include "tests/ui/gui_test_main.h"
@@ -71,6 +72,21 @@ class UserGuideTest : public QObject {
     }
     QVERIFY(pictures >= 3);
     QVERIFY(pages >= 5);
+    // The screenshots (1200-1600 px) are shown at most as wide as the page: nothing cut off.
+    int shownPictures = 0;
+    for (QTextBlock block = browser->document()->begin(); block.isValid(); block = block.next()) {
+      for (auto it = block.begin(); !it.atEnd(); ++it) {
+        if (!it.fragment().charFormat().isImageFormat()) continue;
+        ++shownPictures;
+        const QTextImageFormat image = it.fragment().charFormat().toImageFormat();
+        QVERIFY2(image.width() > 100 && image.width() <= browser->viewport()->width(),
+                 qPrintable(QString("%1 shown %2 px wide in a %3 px page")
+                                .arg(image.name())
+                                .arg(image.width())
+                                .arg(browser->viewport()->width())));
+      }
+    }
+    QCOMPARE(shownPictures, pictures);
 
     // A link opens its page (Markdown too), and Back returns to the guide.
     browser->setSource(QUrl("editor.md"));

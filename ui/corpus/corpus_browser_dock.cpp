@@ -60,10 +60,10 @@ CorpusBrowserDock::CorpusBrowserDock(Document* document, QAction* openAction, QW
   header->setSectionResizeMode(QHeaderView::Fixed);
   header->setSectionResizeMode(ClipTableModel::Name, QHeaderView::Stretch);
   const std::pair<int, int> widths[] = {{ClipTableModel::Training, 48},
-                                        {ClipTableModel::Frames, 58},
+                                        {ClipTableModel::Frames, 64},
                                         {ClipTableModel::Duration, 60},
                                         {ClipTableModel::FrameRate, 48},
-                                        {ClipTableModel::Skeleton, 50}};
+                                        {ClipTableModel::Skeleton, 56}};
   for (const auto& [section, width] : widths) header->resizeSection(section, width);
   view_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   view_->setTextElideMode(Qt::ElideMiddle);

@@ -1,13 +1,22 @@
 #include "ui/help/user_guide_window.h"
 
+#include <QBuffer>
 #include <QDesktopServices>
 #include <QDialogButtonBox>
+#include <QEvent>
 #include <QHBoxLayout>
+#include <QImageReader>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollBar>
+#include <QTextBlock>
 #include <QTextBrowser>
+#include <QTextCursor>
+#include <QTextDocument>
 #include <QUrl>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
 #include "ui/app/installed_data.h"
 
@@ -44,6 +53,7 @@ UserGuideWindow::UserGuideWindow(const QString& folder, QWidget* parent) : QDial
   browser_->setOpenExternalLinks(true);
   browser_->setSource(QUrl::fromLocalFile(folder + "/" + kGuidePage));
   column->addWidget(browser_, 1);
+  browser_->viewport()->installEventFilter(this);
 
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   column->addWidget(buttons);
@@ -56,11 +66,44 @@ UserGuideWindow::UserGuideWindow(const QString& folder, QWidget* parent) : QDial
   back->setEnabled(false);
   forward->setEnabled(false);
   connect(browser_, &QTextBrowser::sourceChanged, this, [this] {
+    fitPictures();
     setWindowTitle(tr("Chaoreo User Guide — %1")
                        .arg(browser_->documentTitle().isEmpty() ? browser_->source().fileName()
                                                                 : browser_->documentTitle()));
   });
   resize(820, 760);
+}
+
+bool UserGuideWindow::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == browser_->viewport() && event->type() == QEvent::Resize) fitPictures();
+  return QDialog::eventFilter(watched, event);
+}
+
+void UserGuideWindow::fitPictures() {
+  QTextDocument* document = browser_->document();
+  const qreal page = browser_->viewport()->width() - 2 * document->documentMargin() -
+                     browser_->verticalScrollBar()->sizeHint().width();
+  if (page < 50) return;
+  for (QTextBlock block = document->begin(); block.isValid(); block = block.next()) {
+    for (auto it = block.begin(); !it.atEnd(); ++it) {
+      const QTextFragment fragment = it.fragment();
+      if (!fragment.charFormat().isImageFormat()) continue;
+      QTextImageFormat image = fragment.charFormat().toImageFormat();
+      QByteArray bytes =
+          browser_->loadResource(QTextDocument::ImageResource, QUrl(image.name())).toByteArray();
+      QBuffer buffer(&bytes);
+      const QSize natural = QImageReader(&buffer).size();
+      if (!natural.isValid() || natural.width() <= 0) continue;
+      const qreal width = std::min<qreal>(natural.width(), page);
+      if (std::abs(image.width() - width) < 0.5) continue;
+      image.setWidth(width);
+      image.setHeight(natural.height() * width / natural.width());
+      QTextCursor cursor(document);
+      cursor.setPosition(fragment.position());
+      cursor.setPosition(fragment.position() + fragment.length(), QTextCursor::KeepAnchor);
+      cursor.setCharFormat(image);
+    }
+  }
 }
 
 void UserGuideWindow::showFor(QWidget* parent) {

@@ -23,7 +23,15 @@ class UserGuideWindow : public QDialog {
   // Raises the guide already open beside `parent`, or opens it; says so when it is missing.
   static void showFor(QWidget* parent);
 
+ protected:
+  // The page's width is the browser viewport's, known once the layout has placed it.
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
+  // The pictures are screenshots 1200-1600 px wide: each is shown at most as wide as the page,
+  // not cut off at its right edge.
+  void fitPictures();
+
   QTextBrowser* browser_ = nullptr;
 };
 
