@@ -89,6 +89,11 @@ std::vector<std::string> filesIn(const fs::path& dir) {
   return names;
 }
 
+// LeakSanitizer cannot run under ptrace: in the sanitizer build a CLI traced by strace ends with
+// "LeakSanitizer has encountered a fatal error" and exit 1 after doing its work. Traced runs go
+// without the leak check (every other check stays; the untraced tests keep it).
+constexpr const char* kNoLeakCheckUnderPtrace = "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1";
+
 // The path of strace when it can trace here (installed, ptrace allowed); empty otherwise.
 std::string usableStrace() {
   const CommandResult which = testing::runCommand("command -v strace");
@@ -260,9 +265,9 @@ TEST_F(FaultInjection, AWriterHeldBetweenItsRenamesLeavesNoMixedPair) {
   const GltfPair a = referencePair(small_, root_ / "ref", "a");
   const GltfPair b = referencePair(medium_, root_ / "ref", "b");
   const fs::path p = out_ / "p.gltf";
-  GuardedRun held({strace, "-f", "-qq", "-o", "/dev/null", "-e", "trace=rename", "-e",
-                   "inject=rename:delay_enter=500000:when=2", cliPath(), "export", small_.string(),
-                   "-o", p.string()},
+  GuardedRun held({"/usr/bin/env", kNoLeakCheckUnderPtrace, strace, "-f", "-qq", "-o", "/dev/null",
+                   "-e", "trace=rename", "-e", "inject=rename:delay_enter=500000:when=2", cliPath(),
+                   "export", small_.string(), "-o", p.string()},
                   {.seconds = 60.0});
   // B starts once A has renamed its .bin into place (A is then held before its .gltf).
   const auto binIn = [&] {
@@ -313,9 +318,9 @@ TEST_F(FaultInjection, ASigkillBetweenTheRenamesLeavesTheOldPair) {
   const GltfPair oldPair = referencePair(small_, root_ / "ref", "old");
   const fs::path p = out_ / "p.gltf";
   ASSERT_EQ(cli("export " + q(small_) + " -o " + q(p)).exitCode, 0);
-  GuardedRun killed({strace, "-f", "-qq", "-o", "/dev/null", "-e", "trace=rename", "-e",
-                     "inject=rename:signal=SIGKILL:when=2", cliPath(), "export", medium_.string(),
-                     "-o", p.string()},
+  GuardedRun killed({"/usr/bin/env", kNoLeakCheckUnderPtrace, strace, "-f", "-qq", "-o",
+                     "/dev/null", "-e", "trace=rename", "-e", "inject=rename:signal=SIGKILL:when=2",
+                     cliPath(), "export", medium_.string(), "-o", p.string()},
                     {.seconds = 60.0});
   const auto result = killed.wait();
   EXPECT_NE(result.exitCode, 0) << "the export was not killed";
