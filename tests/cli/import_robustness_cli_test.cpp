@@ -15,6 +15,7 @@
 #include <string>
 
 #include "core/io/text_file.h"
+#include "tests/support/bounded_cli.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"
 #include "tests/support/nested_fbx.h"
@@ -29,16 +30,9 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using testing::shellQuote;
 
-std::string cliPath() {
-  const char* other = std::getenv("CHAOREO_CLI_UNDER_TEST");
-  return other && *other ? other : CHAOREO_CLI;
-}
-
-// Bounded like robustness_cli_test.cpp's runs: 20 s and 4 GiB (not under a sanitizer).
+// Bounded: tests/support/bounded_cli.h.
 CommandResult cli(const std::string& arguments) {
-  const std::string memory = testing::builtWithSanitizers() ? "" : "prlimit --as=4294967296 ";
-  return testing::runCommand("timeout -s KILL 20 " + memory + shellQuote(cliPath()) + " " +
-                             arguments);
+  return testing::runBoundedCli(arguments);
 }
 
 std::string q(const fs::path& p) {

@@ -20,6 +20,7 @@
 #include "core/io/text_file.h"
 #include "core/variation/fill_length.h"
 #include "core/variation/variation_record.h"
+#include "tests/support/bounded_cli.h"
 #include "tests/support/corpus.h"
 #include "tests/support/guarded_run.h"
 #include "tests/support/run_command.h"
@@ -33,17 +34,9 @@ using ::testing::HasSubstr;
 using ::testing::Not;
 using testing::shellQuote;
 
-std::string cliPath() {
-  const char* other = std::getenv("CHAOREO_CLI_UNDER_TEST");
-  return other && *other ? other : CHAOREO_CLI;
-}
-
-// Every run is bounded, so that a regression hangs no one: 20 s, and 4 GiB of address space
-// (not under AddressSanitizer, whose shadow memory needs far more).
+// Bounded: tests/support/bounded_cli.h.
 CommandResult cli(const std::string& arguments) {
-  const std::string memory = testing::builtWithSanitizers() ? "" : "prlimit --as=4294967296 ";
-  return testing::runCommand("timeout -s KILL 20 " + memory + shellQuote(cliPath()) + " " +
-                             arguments);
+  return testing::runBoundedCli(arguments);
 }
 
 std::string q(const fs::path& p) {
