@@ -26,9 +26,8 @@ struct InfoArgs {
   PositionOption positions;
 };
 
-nlohmann::json describe(const std::string& path, const BvhDocument& doc,
-                        const PositionConventionGuess& guess, PositionConvention used) {
-  const Skeleton& s = doc.skeleton;
+// Every joint as `info --json` lists it, whatever format the clip came from.
+nlohmann::json describeJoints(const Skeleton& s) {
   nlohmann::json joints = nlohmann::json::array();
   for (const Joint& j : s.joints) {
     nlohmann::json channels = nlohmann::json::array();
@@ -40,6 +39,12 @@ nlohmann::json describe(const std::string& path, const BvhDocument& doc,
          {"channels", channels},
          {"rotation_order", rotationOrderName(j.channels)}});
   }
+  return joints;
+}
+
+nlohmann::json describe(const std::string& path, const BvhDocument& doc,
+                        const PositionConventionGuess& guess, PositionConvention used) {
+  const Skeleton& s = doc.skeleton;
   return {{"path", path},
           {"joints", s.jointCount()},
           {"end_sites", s.endSites.size()},
@@ -52,7 +57,7 @@ nlohmann::json describe(const std::string& path, const BvhDocument& doc,
           {"position_convention_detected", positionConventionName(guess.convention)},
           {"conventions_agree", guess.conventionsAgree},
           {"position_convention_reason", guess.reason},
-          {"joint_list", joints},
+          {"joint_list", describeJoints(s)},
           {"warnings", doc.warnings}};
 }
 
@@ -79,17 +84,6 @@ std::string importedFormatName(const std::string& ext) {
 // is a BVH question).
 nlohmann::json describe(const std::string& path, const Clip& clip, const std::string& format) {
   const Skeleton& s = clip.skeleton;
-  nlohmann::json joints = nlohmann::json::array();
-  for (const Joint& j : s.joints) {
-    nlohmann::json channels = nlohmann::json::array();
-    for (Channel c : j.channels) channels.push_back(channelName(c));
-    joints.push_back(
-        {{"name", j.name},
-         {"parent", j.parent < 0 ? nlohmann::json() : nlohmann::json(s.joints[j.parent].name)},
-         {"offset", {j.offset.x(), j.offset.y(), j.offset.z()}},
-         {"channels", channels},
-         {"rotation_order", rotationOrderName(j.channels)}});
-  }
   const Motion& m = clip.motion;
   return {{"path", path},
           {"format", format},
@@ -100,7 +94,7 @@ nlohmann::json describe(const std::string& path, const Clip& clip, const std::st
           {"fps", 1.0 / m.frameTime()},
           {"duration", m.duration()},
           {"channels", s.channelCount()},
-          {"joint_list", joints},
+          {"joint_list", describeJoints(s)},
           {"warnings", clip.warnings}};
 }
 
