@@ -89,10 +89,14 @@ void UserGuideWindow::fitPictures() {
       const QTextFragment fragment = it.fragment();
       if (!fragment.charFormat().isImageFormat()) continue;
       QTextImageFormat image = fragment.charFormat().toImageFormat();
-      QByteArray bytes =
-          browser_->loadResource(QTextDocument::ImageResource, QUrl(image.name())).toByteArray();
-      QBuffer buffer(&bytes);
-      const QSize natural = QImageReader(&buffer).size();
+      const QString url = browser_->source().resolved(QUrl(image.name())).toString();
+      if (!pictureSizes_.contains(url)) {
+        QByteArray bytes =
+            browser_->loadResource(QTextDocument::ImageResource, QUrl(image.name())).toByteArray();
+        QBuffer buffer(&bytes);
+        pictureSizes_.insert(url, QImageReader(&buffer).size());
+      }
+      const QSize natural = pictureSizes_.value(url);
       if (!natural.isValid() || natural.width() <= 0) continue;
       const qreal width = std::min<qreal>(natural.width(), page);
       if (std::abs(image.width() - width) < 0.5) continue;

@@ -4,6 +4,8 @@
 // One window beside the editor, so the dancer can follow the steps while doing them.
 
 #include <QDialog>
+#include <QHash>
+#include <QSize>
 #include <QString>
 
 class QTextBrowser;
@@ -33,6 +35,7 @@ class UserGuideWindow : public QDialog {
   void fitPictures();
 
   QTextBrowser* browser_ = nullptr;
+  QHash<QString, QSize> pictureSizes_;  // read once per picture, not on every resize
 };
 
 }  // namespace chaoreo
