@@ -88,8 +88,10 @@ RenderScene buildClipScene(const std::vector<SceneClip>& clips, int frame, doubl
     const Clip& clip = *clips[c].clip;
     const int shownFrame = c == 0 ? frame : frameAtSameTime(clip, frame, frameTime);
     CharacterView view;
-    view.color = characterColor(static_cast<int>(c));
+    view.color = clips[c].color.value_or(characterColor(static_cast<int>(c)));
     view.pose = bodyPoseAt(clip, shownFrame, offsets[c]);
+    // Sharing the first dancer's space, a partner is a shell around her, never hidden in her.
+    view.seeThrough = c > 0 && !look.sideBySide;
     if (highlightCharacter == static_cast<int>(c)) view.highlightedJoint = highlightJoint;
     if (look.onionSkins) addGhosts(view, clip, shownFrame, look, offsets[c]);
     if (look.showTrail) {

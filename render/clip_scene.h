@@ -5,6 +5,7 @@
 // so a video frame is the picture the viewer shows.
 
 #include <glm/vec3.hpp>
+#include <optional>
 #include <vector>
 
 #include "core/motion/motion.h"
@@ -28,6 +29,8 @@ struct SceneClip {
   const ClipExtent* extent = nullptr;
   int trailBegin = 0;  // the floor trail covers these frames (clamped to the clip)
   int trailEnd = -1;   // -1: to the last frame
+  // The dancer's own colour (Inspector); none: characterColor of her place on screen.
+  std::optional<glm::vec3> color = std::nullopt;
 };
 
 struct SceneLook {

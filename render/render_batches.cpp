@@ -14,6 +14,10 @@ constexpr glm::vec3 kHighlight(1.0f, 0.86f, 0.3f);
 constexpr float kGhostRadiusAtParent = 0.8f;
 constexpr float kGhostRadiusAtChild = 0.55f;
 constexpr float kGhostMinimumBone = 0.05f;  // of the body height
+// A see-through partner's shell: wide enough to show around a coinciding solid body, opaque
+// enough to read as a dancer, not a ghost, where she stands apart.
+constexpr float kShellRadius = 1.5f;
+constexpr float kShellOpacity = 0.5f;
 
 SolidInstance makeInstance(const glm::vec3& at, const glm::quat& rotation, const glm::vec3& scale,
                            const glm::vec4& color) {
@@ -70,6 +74,7 @@ void buildBatches(const RenderScene& scene, RenderBatches& batches) {
 
   openRange(batches.bones, solids);
   for (const auto& character : scene.characters) {
+    if (character.seeThrough) continue;
     const glm::vec4 color(character.color, 1.0f);
     for (const auto& bone : character.pose.bones) {
       solids.push_back(segmentInstance(bone.from, bone.to, boneRadius(bone, h), color));
@@ -81,6 +86,7 @@ void buildBatches(const RenderScene& scene, RenderBatches& batches) {
     const glm::vec4 jointColor(glm::mix(character.color, glm::vec3(0.95f), 0.55f), 1.0f);
     for (std::size_t j = 0; j < character.pose.joints.size(); ++j) {
       const bool highlighted = static_cast<int>(j) == character.highlightedJoint;
+      if (character.seeThrough && !highlighted) continue;
       const float scale =
           j < character.pose.jointScale.size() ? character.pose.jointScale[j] : 1.0f;
       solids.push_back(sphereInstance(
@@ -136,6 +142,16 @@ void buildBatches(const RenderScene& scene, RenderBatches& batches) {
   closeRange(batches.ghostBones, capsules);
   // Ghosts are bones only: their joint spheres would double the work and add nothing a
   // translucent silhouette needs.
+  openRange(batches.shellBones, capsules);
+  for (const auto& character : scene.characters) {
+    if (!character.seeThrough) continue;
+    const glm::vec4 color(character.color, kShellOpacity);
+    for (const auto& bone : character.pose.bones) {
+      const float radius = boneRadius(bone, h) * kShellRadius;
+      capsules.push_back(capsuleInstance(bone.from, bone.to, radius, radius, true, color));
+    }
+  }
+  closeRange(batches.shellBones, capsules);
 }
 
 RenderBatches buildBatches(const RenderScene& scene) {

@@ -39,12 +39,14 @@ struct RenderBatches {
   std::vector<CapsuleInstance> capsules;
   InstanceRange bones, joints;                               // in solids
   InstanceRange shadows, trailPast, trailAhead, ghostBones;  // in capsules
+  InstanceRange shellBones;  // in capsules: see-through characters' bodies
 
   int instanceCount() const { return static_cast<int>(solids.size() + capsules.size()); }
 };
 
 // The frame's instances. Shadows only when scene.showShadows; ghosts are bones only, and
-// bones shorter than 5% of the body height (fingers, toes, eyes) are left out of them.
+// bones shorter than 5% of the body height (fingers, toes, eyes) are left out of them. A
+// see-through character is shell capsules only (plus its highlighted joint, solid).
 RenderBatches buildBatches(const RenderScene& scene);
 
 // Fills `batches` in place, reusing its lists' memory (the renderer calls this every frame).

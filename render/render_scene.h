@@ -22,6 +22,10 @@ struct CharacterView {
   std::vector<glm::vec3> trail;    // root positions along the play range
   int trailCurrent = 0;            // index into trail of the current frame; the past is brighter
   int highlightedJoint = -1;       // the picked joint, drawn larger and in the highlight colour
+  // Drawn as a see-through shell a little wider than a body, not as a solid: a partner who
+  // shares the first dancer's space stays visible where their bodies coincide (a variation
+  // compared with its own take matches it for whole runs) and shows the first through her.
+  bool seeThrough = false;
 };
 
 struct RenderScene {

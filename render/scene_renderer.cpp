@@ -292,6 +292,7 @@ void SceneRenderer::render(const RenderScene& scene, const OrbitCamera& camera,
   drawCapsules(batches.trailPast.first, batches.trailPast.count);
   drawCapsules(batches.trailAhead.first, batches.trailAhead.count);
   drawCapsules(batches.ghostBones.first, batches.ghostBones.count);
+  drawCapsules(batches.shellBones.first, batches.shellBones.count);
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_DEPTH_TEST);

@@ -37,6 +37,7 @@
 #include "ui/window_settings.h"
 #include "ui/workflow/background_task.h"
 #include "ui/workflow/grammar_dock.h"
+#include "ui/workflow/preview_autoplay.h"
 #include "ui/workflow/variation_inspector_dock.h"
 #include "ui/workflow/workflow_controller.h"
 
@@ -70,6 +71,7 @@ MainWindow::MainWindow(Options options) : options_(options), playback_(&document
   actions_.loop->setChecked(playback_.loops());
   connectActions();
   docks_ = createEditorDocks(this, &document_, workflow_, viewer_, &playback_, actions_);
+  new PreviewAutoplay(&document_, workflow_, &playback_, this);
   // A new variation brings its views forward.
   connect(&document_, &Document::variationsChanged, this, [this] {
     if (document_.activeVariation() >= 0) docks_.variationInspector->raise();

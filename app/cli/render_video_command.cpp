@@ -86,9 +86,10 @@ Clip loadProjectClip(const ProjectClip& saved) {
 }
 
 // The clip to show: a motion file as it is, or a project's active clip (or a variation).
-// A project's sound track (docs/music.md) comes with it unless --audio names another.
+// A project's sound track (docs/music.md) comes with it unless --audio names another, and a
+// project clip's dancer colour (a variation is drawn in the default, as in the editor).
 Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
-                   std::optional<ProjectSoundTrack>& sound) {
+                   std::optional<ProjectSoundTrack>& sound, ProjectDancer& dancer) {
   const std::filesystem::path input(args.input);
   if (input.extension() != ".chaoreo") {
     if (args.variation) throw std::invalid_argument("--variation needs a project (.chaoreo)");
@@ -117,6 +118,7 @@ Clip loadShownClip(const RenderVideoArgs& args, std::string& shownName,
                          : 0;
   const ProjectClip& shown = project.clips[static_cast<std::size_t>(active)];
   shownName = shown.name;
+  dancer = shown.dancer;
   return loadProjectClip(shown);
 }
 
@@ -145,10 +147,12 @@ int run(const RenderVideoArgs& args) {
 
   std::string shownName;
   std::optional<ProjectSoundTrack> sound;
-  const Clip clip = loadShownClip(args, shownName, sound);
+  ProjectDancer dancer;
+  const Clip clip = loadShownClip(args, shownName, sound, dancer);
   const ClipExtent extent = measureClipExtent(clip);
   PlayblastJob job;
   job.clips.push_back({&clip, &extent});
+  if (const auto rgb = dancerRgb(dancer.color)) job.clips.back().color = glm::vec3((*rgb)[0], (*rgb)[1], (*rgb)[2]);
   if (!args.range.empty()) {
     std::tie(job.firstFrame, job.lastFrame) = parseRange(args.range, clip.motion.frameCount());
   }

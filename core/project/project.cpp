@@ -98,6 +98,7 @@ std::optional<std::string> validateClipTimeline(const ProjectClip& clip, std::si
     return fmt::format("{}: captureFps = {} is not a frame rate (0 < fps <= {})", where,
                        clip.captureFps, kMaxCaptureFps);
   }
+  if (auto problem = dancerProblem(clip.dancer)) return fmt::format("{}: dancer {}", where, *problem);
   if (clip.playRange) {
     const ProjectPlayRange& r = *clip.playRange;
     if (r.in < 0 || r.in > r.out || r.out >= frames) {

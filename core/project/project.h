@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "core/project/dancer.h"
 namespace chaoreo {
 
 // A named frame of a clip's timeline ("turn", "dip").
@@ -54,6 +55,7 @@ struct ProjectClip {
   // inclusive [in, out] range playback loops over; none plays the whole clip.
   std::vector<ProjectMarker> markers;  // sorted by frame
   std::optional<ProjectPlayRange> playRange;
+  ProjectDancer dancer = {};  // who dances it: name and colour on screen (none: the defaults)
 };
 
 // The grammar model the project uses. `ownedByProject` means the editor trained (or edited)

@@ -444,6 +444,13 @@ void readClipTimeline(const json& o, const std::string& at, ProjectClip& clip) {
     clip.playRange =
         ProjectPlayRange{intMember(*range, "in", rangeAt), intMember(*range, "out", rangeAt)};
   }
+  if (auto dancer = o.find("dancer"); dancer != o.end() && !dancer->is_null()) {
+    const std::string dancerAt = child(at, "dancer");
+    clip.dancer.name = stringMember(*dancer, "name", dancerAt);
+    clip.dancer.color = stringMember(*dancer, "color", dancerAt);
+    if (auto problem = dancerProblem(clip.dancer))
+      throw FormatProblem(fmt::format("{}: {}", dancerAt, *problem));
+  }
 }
 
 }  // namespace
@@ -465,7 +472,10 @@ json projectToJson(const Project& project, const fs::path& baseDir) {
                      {"jointCount", c.jointCount},
                      {"captureFps", c.captureFps > 0.0 ? json(c.captureFps) : json()},
                      {"markers", std::move(markers)},
-                     {"playRange", std::move(playRange)}});
+                     {"playRange", std::move(playRange)},
+                     {"dancer", c.dancer == ProjectDancer{}
+                                    ? json()
+                                    : json{{"name", c.dancer.name}, {"color", c.dancer.color}}}});
   }
   json variations = json::array();
   for (const ProjectVariation& v : project.variations) variations.push_back(variationToJson(v));

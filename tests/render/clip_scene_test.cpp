@@ -11,8 +11,22 @@
 #include <utility>
 #include <vector>
 
+#include "core/io/bvh_import.h"
+#include "core/io/bvh_reader.h"
+
 namespace chaoreo {
 namespace {
+
+// A two-bone figure standing still for three frames.
+Clip stillFigure() {
+  const char* text =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\n JOINT Chest\n {\n  OFFSET 0 50 0\n  CHANNELS 3 "
+      "Zrotation Xrotation Yrotation\n  End Site\n  {\n   OFFSET 0 40 0\n  }\n }\n}\n"
+      "MOTION\nFrames: 3\nFrame Time: 0.033333\n"
+      "0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n0 90 0 0 0 0 0 0 0\n";
+  return clipFromBvh(parseBvh(text, "still.bvh"));
+}
 
 // Hue in degrees, 0..360 (HSV).
 double hue(const glm::vec3& c) {
@@ -48,6 +62,32 @@ TEST(ClipSceneColors, DancersAndGhostsAreFortyDegreesOfHueApart) {
           << hue(colors[j].second) << "°)";
     }
   }
+}
+
+TEST(ClipScene, APartnerSharingTheSpaceIsSeeThroughAndOneBesideIsSolid) {
+  const Clip clip = stillFigure();
+  const ClipExtent extent = measureClipExtent(clip);
+  const std::vector<SceneClip> clips = {{&clip, &extent}, {&clip, &extent}};
+  SceneLook look;
+  look.sideBySide = false;  // a variation over its own take: the bodies coincide
+  RenderScene shared = buildClipScene(clips, 0, clip.motion.frameTime(), look);
+  ASSERT_EQ(shared.characters.size(), 2u);
+  EXPECT_FALSE(shared.characters[0].seeThrough);
+  EXPECT_TRUE(shared.characters[1].seeThrough);
+  EXPECT_EQ(shared.characters[0].pose.joints[1], shared.characters[1].pose.joints[1]);
+  look.sideBySide = true;
+  const RenderScene beside = buildClipScene(clips, 0, clip.motion.frameTime(), look);
+  EXPECT_FALSE(beside.characters[1].seeThrough);
+}
+
+TEST(ClipScene, ADancerDrawnInHerOwnColourOrHerPlaces) {
+  const Clip clip = stillFigure();
+  const ClipExtent extent = measureClipExtent(clip);
+  std::vector<SceneClip> clips = {{&clip, &extent}, {&clip, &extent}};
+  clips[1].color = glm::vec3(0.1f, 0.8f, 0.3f);
+  const RenderScene scene = buildClipScene(clips, 0, clip.motion.frameTime(), SceneLook{});
+  EXPECT_EQ(scene.characters[0].color, characterColor(0));
+  EXPECT_EQ(scene.characters[1].color, glm::vec3(0.1f, 0.8f, 0.3f));
 }
 
 }  // namespace

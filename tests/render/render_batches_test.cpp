@@ -113,6 +113,24 @@ TEST(RenderBatches, GhostsAreBonesOnlyWithoutShortBones) {
   EXPECT_FLOAT_EQ(g.to[1], 0.5f);
 }
 
+TEST(RenderBatches, ASeeThroughPartnerIsAWiderTranslucentShellNotASolid) {
+  RenderScene scene = twoCharacters();
+  scene.showShadows = false;
+  // The partner stands exactly where the first dancer does (a variation on its own take).
+  scene.characters[1].pose = scene.characters[0].pose;
+  scene.characters[1].seeThrough = true;
+  scene.characters[1].highlightedJoint = 1;
+  const RenderBatches b = buildBatches(scene);
+  EXPECT_EQ(b.bones.count, 2);        // the first dancer's solid bones only
+  EXPECT_EQ(b.joints.count, 3 + 1);   // hers, and the partner's picked joint
+  ASSERT_EQ(b.shellBones.count, 2);   // the partner's two bones, as shells
+  const SolidInstance& solid = b.solids[static_cast<std::size_t>(b.bones.first)];
+  const CapsuleInstance& shell = b.capsules[static_cast<std::size_t>(b.shellBones.first)];
+  EXPECT_GT(shell.shape[0], solid.scale[0]);  // wider than the body it surrounds: it shows
+  EXPECT_GT(shell.color[3], 0.2f);
+  EXPECT_LT(shell.color[3], 1.0f);  // the body inside shows through
+}
+
 TEST(RenderBatches, RebuildingReusesAndReplaces) {
   RenderBatches b;
   buildBatches(twoCharacters(), b);

@@ -29,7 +29,7 @@ ProjectSoundTrack writeProject(const fs::path& folder, const fs::path& projectFi
                                             music.spec.sampleRate, 1, music.samples);
   Project project;
   project.clips.push_back(
-      {clip.name, bvh, true, clip.motion.frameCount(), clip.skeleton.jointCount(), 0.0, {}, {}});
+      {clip.name, bvh, true, clip.motion.frameCount(), clip.skeleton.jointCount(), 0.0, {}, {}, {}});
   ProjectSoundTrack track;
   track.path = wav;
   track.offsetSeconds = 0.25;

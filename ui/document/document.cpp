@@ -154,6 +154,19 @@ void Document::setCaptureRate(int index, double framesPerSecond) {
   }
 }
 
+void Document::setDancer(int index, ProjectDancer dancer) {
+  if (index < 0 || index >= clipCount() || entries_[index].derived) return;
+  if (dancerProblem(dancer) || entries_[index].dancer == dancer) return;
+  entries_[index].dancer = std::move(dancer);
+  emit dancerChanged(index);
+}
+
+QString Document::dancerName(int index) const {
+  const Entry& entry = entries_.at(index);
+  if (!entry.dancer.name.empty()) return QString::fromStdString(entry.dancer.name);
+  return entry.loaded.clip ? QString::fromStdString(entry.loaded.clip->name) : QString();
+}
+
 std::shared_ptr<const Clip> Document::sourceClip(int index) const {
   if (index < 0 || index >= clipCount() || entries_[index].derived) return nullptr;
   return entries_[index].loaded.clip;
@@ -452,6 +465,24 @@ void Document::selectJarring() {
     if (t.jarring && !overlapsFill(v, t.index, t.index + 1)) frames.push_back(t.index);
   }
   setSelectedTransitions(std::move(frames));
+}
+
+QStringList Document::smoothingFailures() const {
+  QStringList lines;
+  for (const SmoothingFailure& f : smoothingFailures_)
+    lines << tr("frame %1: %2").arg(f.transitionIndex).arg(f.problem);
+  return lines;
+}
+
+QString Document::smoothingFailure(int transitionIndex) const {
+  for (const SmoothingFailure& f : smoothingFailures_) {
+    if (f.transitionIndex == transitionIndex) return f.problem;
+  }
+  return {};
+}
+
+void Document::setSmoothingFailures(std::vector<SmoothingFailure> failures) {
+  smoothingFailures_ = std::move(failures);
 }
 
 void Document::setPreviews(std::vector<ProjectFill> fills) {

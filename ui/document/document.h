@@ -41,6 +41,12 @@ struct DocumentVariation {
 std::vector<DocumentVariation> replayVariations(const std::vector<ProjectVariation>& variations,
                                                 const std::vector<LoadedClip>& clips);
 
+// A transition Smooth found no fill for (output frame), and why.
+struct SmoothingFailure {
+  int transitionIndex = 0;
+  QString problem;
+};
+
 class Document : public QObject {
   Q_OBJECT
 
@@ -90,6 +96,14 @@ class Document : public QObject {
   double captureRateOverride(int index) const { return entries_.at(index).captureFps; }
   double headerFramesPerSecond(int index) const;
   void setCaptureRate(int index, double framesPerSecond);
+  // Who dances a capture clip: the name and colour the viewer, its caption and a video give
+  // her (SetDancerCommand). Empty fields are the defaults: the clip's name, her place's colour.
+  // Derived clips (the shown variation) keep the defaults; setting theirs is ignored.
+  const ProjectDancer& dancer(int index) const { return entries_.at(index).dancer; }
+  void setDancer(int index, ProjectDancer dancer);
+  // What the caption calls the dancer of clip `index`: her name, or the clip's.
+  QString dancerName(int index) const;
+
   // A capture clip variations can be made from (not derived), or null.
   std::shared_ptr<const Clip> sourceClip(int index) const;
 
@@ -184,15 +198,18 @@ class Document : public QObject {
   // --- previews: fills found by Smooth, not yet accepted (drawn hatched on the track) ---
   const std::vector<ProjectFill>& previews() const { return previews_; }
   void setPreviews(std::vector<ProjectFill> fills);
-  // The last smoothing's transitions that found no fill, with why.
-  const QStringList& smoothingFailures() const { return smoothingFailures_; }
-  void setSmoothingFailures(QStringList failures) { smoothingFailures_ = std::move(failures); }
+  // The last smoothing's transitions that found no fill, with why: one line each ("frame 812:
+  // ..."), and the reason for one transition (its tooltip on the Variation track), "" if none.
+  QStringList smoothingFailures() const;
+  QString smoothingFailure(int transitionIndex) const;
+  void setSmoothingFailures(std::vector<SmoothingFailure> failures);
 
  signals:
   void fileNameChanged();
   void modifiedChanged(bool modified);
   void clipAdded(int index);
   void clipChanged(int index);  // its training flag or its motion (replaceClip) changed
+  void dancerChanged(int index);
   void aboutToClear();          // clear() is about to close every clip
   void cleared();               // every clip closed
   void activeClipChanged(int index);
@@ -218,6 +235,7 @@ class Document : public QObject {
     std::vector<TimelineMarker> markers;
     double headerFrameTime = 0.0;  // as the file said
     double captureFps = 0.0;       // 0: the header's
+    ProjectDancer dancer;
   };
   Entry* activeEntry();
   const Entry* activeEntry() const;
@@ -242,7 +260,7 @@ class Document : public QObject {
   int activeVariation_ = -1;
   std::vector<int> selection_;
   std::vector<ProjectFill> previews_;
-  QStringList smoothingFailures_;
+  std::vector<SmoothingFailure> smoothingFailures_;
 };
 
 }  // namespace chaoreo

@@ -132,6 +132,7 @@ Project ProjectSession::capture() const {
     saved.frameCount = clip.motion.frameCount();
     saved.jointCount = clip.skeleton.jointCount();
     saved.captureFps = document_->captureRateOverride(i);
+    saved.dancer = document_->dancer(i);
     // Clamped so that a marker somehow left past a shortened clip cannot refuse the whole save.
     const int last = std::max(saved.frameCount - 1, 0);
     for (const TimelineMarker& m : document_->clipMarkers(i))
@@ -274,6 +275,7 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   for (std::size_t i = 0; i < project.clips.size(); ++i) {
     if (project.clips[i].captureFps > 0.0)
       document_->setCaptureRate(static_cast<int>(i), project.clips[i].captureFps);
+    document_->setDancer(static_cast<int>(i), project.clips[i].dancer);
   }
   const bool showVariation = view.editor.value("showingVariation", false);
   if (!showVariation && view.activeClip >= 0) document_->setActiveClip(view.activeClip);

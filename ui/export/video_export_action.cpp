@@ -35,8 +35,11 @@ VideoExportTask* exportVideoOfView(QWidget* parent, const Document& document, Vi
 
   VideoExportRequest request;
   request.clips.push_back(*active);
-  if (document.compareClipIndex() >= 0)
+  request.colors.push_back(dancerSceneColor(document, document.activeClipIndex()));
+  if (document.compareClipIndex() >= 0) {
     request.clips.push_back(document.clip(document.compareClipIndex()));
+    request.colors.push_back(dancerSceneColor(document, document.compareClipIndex()));
+  }
   request.frameTime = document.frameTime();
   request.look = sceneLook(viewer.options());
   request.camera = viewer.camera();

@@ -28,8 +28,10 @@ VideoExportTask::~VideoExportTask() {
 
 void VideoExportTask::start() {
   PlayblastJob job;
-  for (const LoadedClip& loaded : request_.clips) {
+  for (std::size_t c = 0; c < request_.clips.size(); ++c) {
+    const LoadedClip& loaded = request_.clips[c];
     sceneClips_.push_back({loaded.clip.get(), &loaded.extent});
+    if (c < request_.colors.size()) sceneClips_.back().color = request_.colors[c];
   }
   if (!sceneClips_.empty()) {
     // The active clip's trail covers the exported frames, as the viewer's covers the play range.

@@ -9,6 +9,7 @@
 #include <QTimer>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "render/orbit_camera.h"
@@ -24,6 +25,7 @@ namespace chaoreo {
 
 struct VideoExportRequest {
   std::vector<LoadedClip> clips;  // shown clips, active first (shared motion, copied extents)
+  std::vector<std::optional<glm::vec3>> colors;  // each clip's dancer colour; none: its place's
   double frameTime = 0.0;         // seconds per frame of the first clip, as the editor plays it
   SceneLook look;
   OrbitCamera camera;  // the 3D view's camera

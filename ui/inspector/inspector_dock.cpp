@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "ui/commands/set_capture_rate_command.h"
+#include "ui/inspector/dancer_row.h"
 
 namespace chaoreo {
 namespace {
@@ -46,6 +47,8 @@ InspectorDock::InspectorDock(Document* document, ViewerWidget* viewer, QWidget* 
   clipSkeleton_ = valueLabel(clipBox);
   clipWarnings_ = valueLabel(clipBox);
   clipForm->addRow(tr("Name"), clipName_);
+  dancer_ = new DancerRow(document_, clipBox);
+  clipForm->addRow(tr("Dancer"), dancer_);
   clipForm->addRow(tr("File"), clipFile_);
   clipForm->addRow(tr("Timing"), clipTiming_);
   // The salsa headers say 120 fps for a 60 fps capture: the dancer corrects it here.

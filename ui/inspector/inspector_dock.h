@@ -16,6 +16,8 @@ class QToolButton;
 
 namespace chaoreo {
 
+class DancerRow;
+
 class InspectorDock : public QDockWidget {
   Q_OBJECT
 
@@ -27,6 +29,7 @@ class InspectorDock : public QDockWidget {
   // goes back to the file header's rate.
   QDoubleSpinBox* captureRateBox() { return captureRate_; }
   QToolButton* headerRateButton() { return headerRate_; }
+  DancerRow* dancerRow() { return dancer_; }
 
  private:
   void showClip();
@@ -40,6 +43,7 @@ class InspectorDock : public QDockWidget {
   Document* document_;
   ViewerWidget* viewer_;
   QLabel* clipName_;
+  DancerRow* dancer_;
   QLabel* clipFile_;
   QLabel* clipTiming_;
   QDoubleSpinBox* captureRate_;

@@ -4,12 +4,25 @@
 
 namespace chaoreo {
 
+std::optional<glm::vec3> dancerSceneColor(const Document& document, int index) {
+  if (index < 0 || index >= document.clipCount()) return std::nullopt;
+  const auto rgb = dancerRgb(document.dancer(index).color);
+  if (!rgb) return std::nullopt;
+  return glm::vec3((*rgb)[0], (*rgb)[1], (*rgb)[2]);
+}
+
+QColor dancerColor(const Document& document, int index, int place) {
+  const glm::vec3 c = dancerSceneColor(document, index).value_or(characterColor(place));
+  return QColor::fromRgbF(c.r, c.g, c.b);
+}
+
 std::vector<SceneClip> shownSceneClips(const Document& document) {
   std::vector<SceneClip> clips;
   for (int index : {document.activeClipIndex(), document.compareClipIndex()}) {
     if (index < 0) continue;
     const LoadedClip& loaded = document.clip(index);
     SceneClip shown{loaded.clip.get(), &loaded.extent};
+    shown.color = dancerSceneColor(document, index);
     if (clips.empty()) {
       // The active clip's trail covers the play range; the compared one's its whole take.
       shown.trailBegin = document.playRange().in;

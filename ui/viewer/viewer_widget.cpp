@@ -37,6 +37,7 @@ ViewerWidget::ViewerWidget(Document* document, QWidget* parent)
   auto repaint = [this] { redraw(); };
   connect(document_, &Document::currentFrameChanged, this, repaint);
   connect(document_, &Document::playRangeChanged, this, repaint);
+  connect(document_, &Document::dancerChanged, this, repaint);  // her colour, her caption
   connect(document_, &Document::compareClipChanged, this, [this] {
     frameOnNextPaint_ = true;
     redraw();
@@ -300,7 +301,10 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
   }
   // Heads-up display: what is shown and when, in the corner where animators look for it.
   const double seconds = document_->currentFrame() * document_->frameTime();
-  const QString title = QString::fromStdString(active->clip->name);
+  // The take's name, and who dances it when the dancer was named (Inspector).
+  const QString clipName = QString::fromStdString(active->clip->name);
+  const QString dancer = document_->dancerName(document_->activeClipIndex());
+  const QString title = dancer == clipName ? clipName : tr("%1 · %2").arg(dancer, clipName);
   QString line = tr("Frame %1 / %2   ·   %3 s")
                      .arg(document_->currentFrame())
                      .arg(std::max(document_->frameCount() - 1, 0))
@@ -318,10 +322,11 @@ void ViewerWidget::paintOverlay(QPainter& painter) {
   if (document_->compareClipIndex() >= 0) {
     // The partner on a line of its own, in its dancer's colour: "beside" only when she stands
     // beside; otherwise the two share the floor.
-    const QString name =
-        QString::fromStdString(document_->clip(document_->compareClipIndex()).clip->name);
-    const glm::vec3 color = characterColor(1);
-    painter.setPen(QColor::fromRgbF(color.r, color.g, color.b));
+    const int partner = document_->compareClipIndex();
+    const QString take = QString::fromStdString(document_->clip(partner).clip->name);
+    const QString dancerName = document_->dancerName(partner);
+    const QString name = dancerName == take ? take : tr("%1 (%2)").arg(dancerName, take);
+    painter.setPen(dancerColor(*document_, partner, 1));
     painter.drawText(QPoint(16, lineY + QFontMetrics(font).lineSpacing()),
                      options_.sideBySide ? tr("beside: %1").arg(name) : tr("with: %1").arg(name));
   }

@@ -8,49 +8,114 @@
 #include "core/motion/skeleton.h"
 
 namespace chaoreo {
+namespace {
+
+// One view: world points to picture points along two axes (x across, y up; or z across).
+struct View {
+  int across = 0;  // the world axis drawn left to right
+  QRectF pane;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double scale = 1.0;
+
+  QPointF at(const Eigen::Vector3d& p) const {
+    return {pane.center().x() + (p[across] - centre.x()) * scale,
+            pane.center().y() - (p.y() - centre.y()) * scale};
+  }
+};
+
+// Frames the view on `points` (the turned limb), at least `minExtent` wide and tall.
+View frameOn(int across, const QRectF& pane, const std::vector<Eigen::Vector3d>& points,
+             double minExtent) {
+  Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
+  for (const auto& p : points) {
+    lo = lo.cwiseMin(Eigen::Vector2d(p[across], p.y()));
+    hi = hi.cwiseMax(Eigen::Vector2d(p[across], p.y()));
+  }
+  View view;
+  view.across = across;
+  view.pane = pane;
+  view.centre = (lo + hi) / 2;
+  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), minExtent});
+  view.scale = (pane.height() * 0.8) / extent;
+  return view;
+}
+
+}  // namespace
+
+QColor turnedLimbColor() {
+  return {255, 190, 70};
+}
 
 QPixmap postureThumbnail(const Skeleton& skeleton, int joint, const Eigen::Quaterniond& rotation,
-                         int size) {
-  QPixmap pixmap(size, size);
+                         int height) {
+  QPixmap pixmap(2 * height, height);
   pixmap.fill(QColor(30, 33, 40));
-  Posture posture = restPosture(skeleton);
   if (joint < 0 || joint >= skeleton.jointCount()) return pixmap;
+  Posture posture = restPosture(skeleton);
   posture.rotations[static_cast<std::size_t>(joint)] = rotation;
   const WorldPose pose = forwardKinematics(skeleton, posture);
   // Which joints hang below `joint` (parents come first, so one pass finds them).
-  std::vector<bool> turned(static_cast<std::size_t>(skeleton.jointCount()), false);
+  const std::size_t count = static_cast<std::size_t>(skeleton.jointCount());
+  std::vector<bool> turned(count, false);
   turned[static_cast<std::size_t>(joint)] = true;
-  for (int j = 0; j < skeleton.jointCount(); ++j) {
-    const int parent = skeleton.joints[static_cast<std::size_t>(j)].parent;
-    if (parent >= 0 && turned[static_cast<std::size_t>(parent)])
-      turned[static_cast<std::size_t>(j)] = true;
+  for (std::size_t j = 0; j < count; ++j) {
+    const int parent = skeleton.joints[j].parent;
+    if (parent >= 0 && turned[static_cast<std::size_t>(parent)]) turned[j] = true;
   }
-  // Front view: x across, the skeleton's up axis (y in BVH) up; fitted to the picture.
-  Eigen::Vector2d lo(1e30, 1e30), hi(-1e30, -1e30);
-  for (const auto& p : pose.jointPositions) {
-    lo = lo.cwiseMin(Eigen::Vector2d(p.x(), p.y()));
-    hi = hi.cwiseMax(Eigen::Vector2d(p.x(), p.y()));
+  // The limb: the joint, its parent (the bone it turns from), what hangs below, their tips.
+  std::vector<Eigen::Vector3d> limb;
+  Eigen::Vector3d lo = pose.jointPositions.front(), hi = lo;
+  for (std::size_t j = 0; j < count; ++j) {
+    lo = lo.cwiseMin(pose.jointPositions[j]);
+    hi = hi.cwiseMax(pose.jointPositions[j]);
+    if (turned[j]) limb.push_back(pose.jointPositions[j]);
   }
-  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-9});
-  const Eigen::Vector2d centre = (lo + hi) / 2;
-  const double scale = (size - 8) / extent;
-  auto at = [&](const Eigen::Vector3d& p) {
-    return QPointF(size / 2.0 + (p.x() - centre.x()) * scale,
-                   size / 2.0 - (p.y() - centre.y()) * scale);
-  };
+  const int parent = skeleton.joints[static_cast<std::size_t>(joint)].parent;
+  if (parent >= 0) limb.push_back(pose.jointPositions[static_cast<std::size_t>(parent)]);
+  for (std::size_t e = 0; e < skeleton.endSites.size(); ++e) {
+    if (turned[static_cast<std::size_t>(skeleton.endSites[e].joint)])
+      limb.push_back(pose.endSitePositions[e]);
+  }
+  // A limb is never framed smaller than a fifth of the body: a finger stays in its hand.
+  const double bodySize = std::max((hi - lo).maxCoeff(), 1e-9);
+
   QPainter painter(&pixmap);
   painter.setRenderHint(QPainter::Antialiasing);
-  for (int j = 0; j < skeleton.jointCount(); ++j) {
-    const int parent = skeleton.joints[static_cast<std::size_t>(j)].parent;
-    if (parent < 0) continue;
-    const bool lit = turned[static_cast<std::size_t>(j)] && j != joint;
-    painter.setPen(QPen(lit ? QColor(255, 190, 70) : QColor(170, 180, 200), lit ? 2.2 : 1.2));
-    painter.drawLine(at(pose.jointPositions[static_cast<std::size_t>(parent)]),
-                     at(pose.jointPositions[static_cast<std::size_t>(j)]));
+  const double width = std::max(1.2, height / 40.0);
+  QFont font = painter.font();
+  font.setPixelSize(std::max(8, height / 9));
+  painter.setFont(font);
+  for (const int across : {0, 2}) {  // front (x across), side (z across)
+    const QRectF pane(across == 0 ? 0 : height, 0, height, height);
+    const View view = frameOn(across, pane, limb, bodySize * 0.2);
+    painter.save();
+    painter.setClipRect(pane);
+    for (std::size_t j = 0; j < count; ++j) {
+      const int from = skeleton.joints[j].parent;
+      if (from < 0) continue;
+      const bool lit = turned[j] && static_cast<int>(j) != joint;
+      painter.setPen(QPen(lit ? turnedLimbColor() : QColor(120, 128, 145),
+                          lit ? 2.2 * width : width, Qt::SolidLine, Qt::RoundCap));
+      painter.drawLine(view.at(pose.jointPositions[static_cast<std::size_t>(from)]),
+                       view.at(pose.jointPositions[j]));
+    }
+    for (std::size_t e = 0; e < skeleton.endSites.size(); ++e) {
+      const std::size_t from = static_cast<std::size_t>(skeleton.endSites[e].joint);
+      if (!turned[from]) continue;
+      painter.setPen(QPen(turnedLimbColor(), 2.2 * width, Qt::SolidLine, Qt::RoundCap));
+      painter.drawLine(view.at(pose.jointPositions[from]), view.at(pose.endSitePositions[e]));
+    }
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(255, 120, 60));
+    painter.drawEllipse(view.at(pose.jointPositions[static_cast<std::size_t>(joint)]), 2.0 * width,
+                        2.0 * width);
+    painter.setPen(QColor(150, 156, 170));
+    painter.drawText(pane.adjusted(3, 0, 0, -2), Qt::AlignLeft | Qt::AlignBottom,
+                     across == 0 ? QObject::tr("front") : QObject::tr("side"));
+    painter.restore();
   }
-  painter.setPen(Qt::NoPen);
-  painter.setBrush(QColor(255, 120, 60));
-  painter.drawEllipse(at(pose.jointPositions[static_cast<std::size_t>(joint)]), 2.5, 2.5);
+  painter.setPen(QColor(55, 60, 70));
+  painter.drawLine(QPointF(height, 0), QPointF(height, height));
   return pixmap;
 }
 

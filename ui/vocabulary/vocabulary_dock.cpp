@@ -30,13 +30,20 @@ VocabularyDock::VocabularyDock(Document* document, WorkflowController* controlle
   bar->addWidget(new QLabel(tr("Joint"), body));
   joint_ = new QComboBox(body);
   bar->addWidget(joint_, 1);
+  bar->addWidget(new QLabel(tr("Pictures"), body));
+  pictureSize_ = new QComboBox(body);
+  pictureSize_->setObjectName("VocabularyPictureSize");
+  pictureSize_->addItem(tr("Small"), 56);
+  pictureSize_->addItem(tr("Medium"), 96);
+  pictureSize_->addItem(tr("Large"), 160);
+  pictureSize_->setCurrentIndex(1);
+  pictureSize_->setToolTip(tr("How big each state's front and side pictures are"));
+  bar->addWidget(pictureSize_);
   layout->addLayout(bar);
   table_ = new QTableWidget(0, ColumnCount, body);
   table_->setObjectName("VocabularyStates");
   table_->setHorizontalHeaderLabels({tr("Posture"), tr("State"), tr("Label"), tr("Visits")});
   table_->verticalHeader()->hide();
-  table_->setIconSize(QSize(56, 56));
-  table_->verticalHeader()->setDefaultSectionSize(60);
   table_->horizontalHeader()->setSectionResizeMode(Label, QHeaderView::Stretch);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
@@ -53,6 +60,7 @@ VocabularyDock::VocabularyDock(Document* document, WorkflowController* controlle
 
   connect(document_, &Document::modelChanged, this, &VocabularyDock::fillJoints);
   connect(joint_, &QComboBox::currentIndexChanged, this, &VocabularyDock::showJoint);
+  connect(pictureSize_, &QComboBox::currentIndexChanged, this, &VocabularyDock::showJoint);
   connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
     if (filling_ || item->column() != Label) return;
     renameState(table_->item(item->row(), State)->data(Qt::DisplayRole).toInt(), item->text());
@@ -107,10 +115,14 @@ void VocabularyDock::showJoint() {
     const int joint = joint_->currentData().toInt();
     const Vocabulary& vocabulary = model->vocabulary(joint);
     const TransitionGraph& graph = model->graph(joint);
+    const int height = pictureHeight();
+    table_->setIconSize(QSize(2 * height, height));
+    table_->verticalHeader()->setDefaultSectionSize(height + 6);
     table_->setRowCount(vocabulary.size());
     for (int s = 0; s < vocabulary.size(); ++s) {
       auto* preview = new QTableWidgetItem;
-      preview->setIcon(QIcon(postureThumbnail(model->skeleton(), joint, vocabulary.state(s))));
+      preview->setIcon(
+          QIcon(postureThumbnail(model->skeleton(), joint, vocabulary.state(s), height)));
       preview->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
       auto* state = new QTableWidgetItem;
       state->setData(Qt::DisplayRole, s);
@@ -125,7 +137,12 @@ void VocabularyDock::showJoint() {
       table_->setItem(s, Visits, visits);
     }
   }
+  table_->resizeColumnToContents(Preview);
   filling_ = false;
+}
+
+int VocabularyDock::pictureHeight() const {
+  return pictureSize_->currentData().toInt();
 }
 
 std::vector<int> VocabularyDock::selectedStates() const {

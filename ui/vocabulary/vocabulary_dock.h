@@ -25,6 +25,10 @@ class VocabularyDock : public QDockWidget {
 
   QComboBox* jointBox() { return joint_; }
   QTableWidget* table() { return table_; }
+  // The states' pictures: Small, Medium (the default) or Large; each is front and side views
+  // of this many pixels (posture_thumbnail.h).
+  QComboBox* pictureSizeBox() { return pictureSize_; }
+  int pictureHeight() const;
   // The edits; each starts a retraining (false if it could not start or is not allowed).
   bool renameState(int state, const QString& label);
   bool deleteStates(std::vector<int> states);
@@ -41,6 +45,7 @@ class VocabularyDock : public QDockWidget {
   Document* document_;
   WorkflowController* controller_;
   QComboBox* joint_;
+  QComboBox* pictureSize_;
   QTableWidget* table_;
   bool filling_ = false;
 };

@@ -123,13 +123,16 @@ QString VariationTrack::transitionToolTip(int index) const {
   const QString state = overlapsFill(v, t->index, t->index + 1) ? tr("smoothed")
                         : previewed                             ? tr("fill previewed")
                                                                 : tr("unsmoothed");
-  return tr("Transition %1→%2 · jump %3 (%4) · %5\nplays source frame %6, then %7")
-      .arg(t->index - 1)
-      .arg(t->index)
-      .arg(t->score, 0, 'f', 2)
-      .arg(verdict, state)
-      .arg(t->from)
-      .arg(t->to);
+  QString text = tr("Transition %1→%2 · jump %3 (%4) · %5\nplays source frame %6, then %7")
+                     .arg(t->index - 1)
+                     .arg(t->index)
+                     .arg(t->score, 0, 'f', 2)
+                     .arg(verdict, state)
+                     .arg(t->from)
+                     .arg(t->to);
+  const QString failure = document_->smoothingFailure(t->index);
+  if (!failure.isEmpty()) text += tr("\nnot smoothed: %1").arg(failure);
+  return text;
 }
 
 QColor VariationTrack::smoothedColour() {

@@ -302,7 +302,7 @@ bool WorkflowController::startSmoothing() {
   document_->setPreviews({});
   struct Outcome {
     std::vector<ProjectFill> fills;
-    QStringList failures;
+    std::vector<SmoothingFailure> failures;
     int covered = 0;  // transitions inside another fill's window: smoothed by it
   };
   auto outcome = std::make_shared<Outcome>();
@@ -342,19 +342,19 @@ bool WorkflowController::startSmoothing() {
           } else if (s.coveredBy >= 0) {
             ++outcome->covered;  // not a failure: that fill replaced its frames
           } else {
-            outcome->failures
-                << tr("frame %1: %2").arg(s.transitionIndex).arg(QString::fromStdString(s.problem));
+            outcome->failures.push_back(
+                {s.transitionIndex, QString::fromStdString(s.problem)});
           }
         }
       });
   connect(task_.get(), &BackgroundTask::finished, this,
           [this, outcome, active, alreadySmoothed](bool cancelled, const QString& error) {
             updateActions();
-            document_->setSmoothingFailures(outcome->failures);
-            const QStringList& failures = document_->smoothingFailures();
+            const int failures = static_cast<int>(outcome->failures.size());
+            document_->setSmoothingFailures(std::move(outcome->failures));
             if (cancelled || !error.isEmpty() || document_->activeVariation() != active) {
               emit statusMessage(cancelled ? tr("Smoothing cancelled") : error);
-              emit smoothingFinished(0, static_cast<int>(outcome->failures.size()));
+              emit smoothingFinished(0, failures);
               return;
             }
             const int found = static_cast<int>(outcome->fills.size());
@@ -367,11 +367,14 @@ bool WorkflowController::startSmoothing() {
               message += tr("; %n selected transition(s) already inside accepted fills", nullptr,
                             alreadySmoothed);
             }
-            if (!failures.isEmpty()) {
-              message += tr("; not smoothed: %1").arg(failures.join("; "));
+            // The count only: a list of reasons ran past the window's edge (issue 18 item 10).
+            // Each reason is on its transition's tooltip.
+            if (failures > 0) {
+              message += tr("; %n not smoothed (point at its mark on the Variation track for why)",
+                            nullptr, failures);
             }
             emit statusMessage(message);
-            emit smoothingFinished(found, static_cast<int>(failures.size()));
+            emit smoothingFinished(found, failures);
           });
   task_->start();
   updateActions();
@@ -391,13 +394,19 @@ int WorkflowController::acceptPreviews() {
     fills.push_back(fill);
   }
   const int accepted = static_cast<int>(fills.size());
+  const int leftOut = static_cast<int>(document_->previews().size()) - accepted;
   accepting_ = accepted > 0;  // the command's variationChanged shows the variation
   document_->setPreviews({});
   accepting_ = false;
   if (accepted > 0)
     document_->undoStack()->push(new AcceptFillCommand(document_, active, std::move(fills)));
   document_->setSelectedTransitions({});
-  emit statusMessage(tr("Accepted %n smoothing(s)", nullptr, accepted));
+  // A preview left out is said, never dropped in silence (issue 18 item 10: "43 of 44").
+  QString message = tr("Accepted %n smoothing(s)", nullptr, accepted);
+  if (leftOut > 0) {
+    message += tr("; %n left out: it overlaps an accepted fill", nullptr, leftOut);
+  }
+  emit statusMessage(message);
   return accepted;
 }
 

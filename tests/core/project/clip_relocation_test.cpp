@@ -62,7 +62,7 @@ TEST_F(ClipRelocationTest, RelocatingToANonFileIsRefused) {
 }
 
 TEST_F(ClipRelocationTest, MismatchNamesTheDifference) {
-  ProjectClip expected{"salsa", "/x/a.bvh", true, 100, 3, 0.0, {}, {}};
+  ProjectClip expected{"salsa", "/x/a.bvh", true, 100, 3, 0.0, {}, {}, {}};
   Clip clip;
   clip.sourcePath = "/y/a.bvh";
   clip.skeleton.joints.resize(3);

@@ -30,8 +30,8 @@ inline void touchFile(const std::filesystem::path& path, const std::string& text
 inline Project sampleProject(const std::filesystem::path& clipFolder, int revision = 0,
                              int fillFrames = 3, int joints = 4) {
   Project p;
-  p.clips.push_back({"salsa-a", clipFolder / "a.bvh", true, 120 + revision, joints, 0.0, {}, {}});
-  p.clips.push_back({"salsa-b", clipFolder / "b.bvh", false, 90, joints, 0.0, {}, {}});
+  p.clips.push_back({"salsa-a", clipFolder / "a.bvh", true, 120 + revision, joints, 0.0, {}, {}, {}});
+  p.clips.push_back({"salsa-b", clipFolder / "b.bvh", false, 90, joints, 0.0, {}, {}, {}});
   p.model = {clipFolder / "grammar.chaoreo-model", true};
   p.training.errorBoundDeg = 4.5 + revision;
   p.training.maxStates = 300;

@@ -186,7 +186,12 @@ class WorkflowCommandsTest : public QObject {
     document.setPreviews(
         {fillAt(20), fillAt(50), fillAt(80), fillAt(110), fillAt(140), fillAt(21)});
     QSignalSpy clipChanged(&document, &Document::clipChanged);
+    QSignalSpy status(&workflow, &WorkflowController::statusMessage);
     QCOMPARE(workflow.acceptPreviews(), 5);
+    // The one left out is said, not dropped in silence (issue 18 item 10: "43 of 44").
+    QVERIFY(!status.isEmpty());
+    const QString said = status.last().at(0).toString();
+    QVERIFY2(said.contains("Accepted 5") && said.contains("1 left out"), qPrintable(said));
     // The shown clip is rebuilt once, with the fills: not first without the previews as well
     // (a copy of the whole clip and its extent, 30-45 ms for a salsa take, thrown away).
     int shownRebuilt = 0;
@@ -203,6 +208,26 @@ class WorkflowCommandsTest : public QObject {
     QCOMPARE(firstDifference(*document.clip(shown).clip, shownBefore), QString());
     stack.redo();
     QCOMPARE(document.variation(0).variation.fills.size(), std::size_t{5});
+  }
+
+  // Why a transition was not smoothed is on its own tooltip, and the status line says how many
+  // (issue 18 item 10: the reasons joined into one line ran past the window's edge).
+  void aFailedTransitionSaysWhyOnItsTooltip() {
+    Document document;
+    document.addClip(danceLoaded());
+    document.undoStack()->push(new GenerateVariationCommand(&document, makeOne("v")));
+    const auto& transitions = document.variation(0).variation.transitions;
+    QVERIFY(transitions.size() >= 2);
+    const int failed = transitions[0].index;
+    const int other = transitions[1].index;
+    document.setSmoothingFailures({{failed, "no path within the search's memory"}});
+    VariationTrack track(&document);
+    QVERIFY2(track.transitionToolTip(failed).contains(
+                 "not smoothed: no path within the search's memory"),
+             qPrintable(track.transitionToolTip(failed)));
+    QVERIFY(!track.transitionToolTip(other).contains("not smoothed"));
+    QCOMPARE(document.smoothingFailures(),
+             QStringList{QString("frame %1: no path within the search's memory").arg(failed)});
   }
 
   void removeFillPushUndoRedo() {

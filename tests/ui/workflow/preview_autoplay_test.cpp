@@ -1,0 +1,88 @@
+// Issue 18: "the preview does not play itself". When Smooth finds fills, the shown variation
+// plays from a second before the first one; a playback already running, or a smoothing that
+// found nothing, leaves the playhead alone.
+
+#include "ui/workflow/preview_autoplay.h"
+
+#include <QTest>
+#include <QUndoStack>
+#include <QWidget>
+
+#include "core/io/bvh_import.h"
+#include "tests/support/corpus.h"
+#include "ui/commands/generate_variation_command.h"
+#include "ui/document/document.h"
+#include "ui/playback/playback_controller.h"
+#include "ui/workflow/workflow_controller.h"
+
+namespace chaoreo {
+namespace {
+
+std::shared_ptr<const Clip> danceClip() {
+  static const auto clip = std::make_shared<const Clip>(
+      sliceClip(loadBvh(testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh")), 0, 240));
+  return clip;
+}
+
+ProjectFill fillAt(int begin) {
+  const Posture posture = danceClip()->motion.posture(danceClip()->skeleton, 0);
+  ProjectFill f;
+  f.transitionIndex = begin + 1;
+  f.begin = begin;
+  f.end = begin + 3;
+  for (int i = 0; i < 3; ++i) {
+    f.rotations.push_back(posture.rotations);
+    f.translations.push_back(posture.translations);
+  }
+  return f;
+}
+
+}  // namespace
+
+class PreviewAutoplayTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void theFirstFillPlaysFromASecondBefore() {
+    QWidget window;
+    Document document;
+    WorkflowController workflow(&document, &window);
+    PlaybackController playback(&document);
+    PreviewAutoplay autoplay(&document, &workflow, &playback);
+    document.addClip({danceClip(), ClipExtent{}});
+    VariationParameters p;
+    p.perturbation = Eigen::Vector3d(0.5, 0, 0);
+    document.undoStack()->push(
+        new GenerateVariationCommand(&document, generateVariation(*danceClip(), 0, p, "v")));
+    const int shown = document.shownVariationClip();
+    QVERIFY(shown >= 0);
+    document.setActiveClip(0);  // the dancer looks at the take while Smooth runs
+    document.setCurrentFrame(200);
+
+    // Nothing found: nothing moves.
+    emit workflow.smoothingFinished(0, 3);
+    QVERIFY(!playback.isPlaying());
+    QCOMPARE(document.currentFrame(), 200);
+
+    document.setPreviews({fillAt(150), fillAt(80)});
+    emit workflow.smoothingFinished(2, 0);
+    QVERIFY(playback.isPlaying());
+    QCOMPARE(document.activeClipIndex(), shown);
+    const int lead =
+        static_cast<int>(std::lround(PreviewAutoplay::kLeadInSeconds / document.frameTime()));
+    QCOMPARE(PreviewAutoplay::leadInFrame(document), std::max(80 - lead, 0));
+    QVERIFY(document.currentFrame() >= std::max(80 - lead, 0));
+    QVERIFY(document.currentFrame() < 80);
+
+    // Already playing: the dancer's playback is not interrupted.
+    document.setCurrentFrame(210);
+    emit workflow.smoothingFinished(2, 0);
+    QVERIFY(document.currentFrame() >= 210);
+    playback.pause();
+  }
+};
+
+}  // namespace chaoreo
+
+QTEST_MAIN(chaoreo::PreviewAutoplayTest)
+#include "preview_autoplay_test.moc"
