@@ -2,16 +2,22 @@
 
 #include <cmath>
 
+#include "core/util/enum_names.h"
+
 namespace chaoreo {
 
+namespace {
+constexpr EnumName<Placement> kPlacementNames[] = {{Placement::Travel, "travel"},
+                                                   {Placement::Absolute, "absolute"}};
+}  // namespace
+
+// Falls back to "absolute", as the two-way choice it replaced did for anything not Travel.
 std::string_view placementName(Placement placement) {
-  return placement == Placement::Travel ? "travel" : "absolute";
+  return enumName(kPlacementNames, placement, "absolute");
 }
 
 std::optional<Placement> placementFromName(std::string_view name) {
-  if (name == "travel") return Placement::Travel;
-  if (name == "absolute") return Placement::Absolute;
-  return std::nullopt;
+  return enumFromName(kPlacementNames, name);
 }
 
 Eigen::Quaterniond FloorTransform::rotation() const {
