@@ -1,10 +1,14 @@
 #include "core/chaos/cell_lookup.h"
 
 #include <algorithm>
+#include <limits>
+#include <mutex>
 #include <nanoflann.hpp>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
+#include "core/chaos/point_grid.h"
 #include "core/util/enum_names.h"
 
 namespace chaoreo {
@@ -40,29 +44,78 @@ struct PointCloud {
   }
 };
 
+// Nearest reference point. The k-d tree (nanoflann) defines the answer, ties included (the
+// first point of its traversal); queries with a hint go through a grid first, which answers
+// only when one point alone is nearest (point_grid.h), then a linear scan with the same rule,
+// so the tree is built only for a query without a hint or for a tie.
 template <int Dim>
 class NearestTree {
  public:
-  explicit NearestTree(std::vector<Eigen::Matrix<double, Dim, 1>> points)
-      : cloud_{std::move(points)},
-        tree_(Dim, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
-    tree_.buildIndex();
-  }
-  int nearest(const Eigen::Matrix<double, Dim, 1>& q) const {
+  using Point = Eigen::Matrix<double, Dim, 1>;
+
+  explicit NearestTree(std::vector<Point> points)
+      : cloud_{std::move(points)}, grid_(std::span<const Point>(cloud_.points)) {}
+  NearestTree(const NearestTree&) = delete;  // grid_ and the tree point into cloud_
+  NearestTree& operator=(const NearestTree&) = delete;
+
+  int nearest(const Point& q) const {
     std::size_t index = 0;
     double squaredDistance = 0.0;
     nanoflann::KNNResultSet<double> result(1);
     result.init(&index, &squaredDistance);
-    tree_.findNeighbors(result, q.data(), nanoflann::SearchParams(32, 0.0f, false));
+    tree().findNeighbors(result, q.data(), nanoflann::SearchParams(32, 0.0f, false));
     return static_cast<int>(index);
+  }
+
+  // nearest(q), given a point `hint` likely to be near q.
+  int nearest(const Point& q, int hint) const {
+    if (const auto found = grid_.uniqueNearest(q, hint)) return *found;
+    if (const auto found = uniqueNearestByScan(q)) return *found;
+    return nearest(q);
   }
 
  private:
   using Tree =
       nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud<Dim>>,
                                           PointCloud<Dim>, Dim, std::size_t>;
+
+  // Built on first use; call_once keeps a locator usable from several threads, as before.
+  const Tree& tree() const {
+    std::call_once(treeBuilt_, [this] {
+      tree_ = std::make_unique<Tree>(Dim, cloud_, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+      tree_->buildIndex();
+    });
+    return *tree_;
+  }
+
+  // The point nearest to q by nanoflann's distance (L2_Simple_Adaptor's terms in its order),
+  // if no other is as near.
+  std::optional<int> uniqueNearestByScan(const Point& q) const {
+    double best = std::numeric_limits<double>::infinity();
+    int bestIndex = -1;
+    bool tie = false;
+    for (std::size_t i = 0; i < cloud_.points.size(); ++i) {
+      double distance = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        const double diff = q[d] - cloud_.points[i][d];
+        distance += diff * diff;
+      }
+      if (distance < best) {
+        best = distance;
+        bestIndex = static_cast<int>(i);
+        tie = false;
+      } else if (distance == best) {
+        tie = true;
+      }
+    }
+    if (tie || bestIndex < 0) return std::nullopt;
+    return bestIndex;
+  }
+
   PointCloud<Dim> cloud_;
-  Tree tree_;
+  PointGrid<Dim> grid_;
+  mutable std::once_flag treeBuilt_;
+  mutable std::unique_ptr<Tree> tree_;
 };
 
 }  // namespace
@@ -126,7 +179,27 @@ int CellLocator::cellOf(const Eigen::Vector3d& sample) const {
 std::vector<int> CellLocator::cellsOf(std::span<const Eigen::Vector3d> samples) const {
   std::vector<int> cells;
   cells.reserve(samples.size());
-  for (const auto& s : samples) cells.push_back(cellOf(s));
+  // A variation's samples follow a trajectory close to the reference one, so the cell after
+  // the previous sample's is usually this sample's or near it: a hint for the tree search
+  // (the same answers as cellOf, found visiting far fewer leaves).
+  const int last = static_cast<int>(impl_->reference.size()) - 1;
+  int hint = 0;
+  for (const auto& s : samples) {
+    int cell = 0;
+    switch (impl_->mapping) {
+      case CellMapping::Nearest3d:
+        cell = impl_->tree3->nearest(s, hint);
+        break;
+      case CellMapping::Nearest2d:
+        cell = impl_->tree2->nearest(project(s, impl_->projection), hint);
+        break;
+      case CellMapping::Dabby:
+        cell = cellOf(s);
+        break;
+    }
+    cells.push_back(cell);
+    hint = std::min(cell + 1, last);
+  }
   return cells;
 }
 

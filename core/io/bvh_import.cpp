@@ -10,10 +10,15 @@ namespace chaoreo {
 
 namespace {
 
+// One Euler channel of a joint: where its angle sits in a frame row and its axis.
+struct RotationChannel {
+  int column = 0;
+  int axis = 0;  // 0 = X, 1 = Y, 2 = Z
+};
+
 // Where each joint's values sit in a frame row.
 struct JointColumns {
-  int rotationAxes[3];
-  int rotationColumns[3];
+  RotationChannel rotations[3];
   int rotationCount = 0;
   int positionColumn[3] = {-1, -1, -1};  // per axis X, Y, Z
 };
@@ -25,9 +30,7 @@ std::vector<JointColumns> columnsOf(const Skeleton& skeleton) {
     JointColumns& c = result[j];
     for (Channel ch : skeleton.joints[j].channels) {
       if (isRotation(ch)) {
-        c.rotationAxes[c.rotationCount] = axisOf(ch);
-        c.rotationColumns[c.rotationCount] = column;
-        ++c.rotationCount;
+        c.rotations[c.rotationCount++] = {column, axisOf(ch)};
       } else {
         c.positionColumn[axisOf(ch)] = column;
       }
@@ -46,28 +49,45 @@ Eigen::Vector3d positionChannels(const JointColumns& c, const double* row,
   return p;
 }
 
-// The joint's rotation at one frame: the product of its Euler channels in file order. Each
-// factor has one non-zero vector component, so the product is written out for that axis;
-// the terms it leaves out are exact zeros, so the result equals the full Hamilton product.
+// (w, v) * (co, s e_a) = (w co - s v_a, co v + s w e_a + s (v x e_a)), written out for the
+// axis A = a with b = a + 1 and d = a + 2 (mod 3), so that v stays in registers and no index
+// is computed per factor; the terms it leaves out are exact zeros, so the result equals the
+// full Hamilton product.
+template <int A>
+void multiplyByAxisRotation(double& w, double (&v)[3], double s, double co) {
+  constexpr int B = (A + 1) % 3, D = (A + 2) % 3;
+  const double wa = w * co - s * v[A];
+  const double va = v[A] * co + s * w;
+  const double vb = v[B] * co + s * v[D];
+  const double vd = v[D] * co - s * v[B];
+  w = wa;
+  v[A] = va;
+  v[B] = vb;
+  v[D] = vd;
+}
+
+// The joint's rotation at one frame: the product of its Euler channels in file order.
 // A zero angle (common: fingers, toes, unused channels) is the identity factor, skipped.
 Eigen::Quaterniond rotationFromChannels(const JointColumns& c, const double* row) {
   constexpr double kHalfDegToRad = M_PI / 360.0;
   double w = 1.0, v[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < c.rotationCount; ++k) {
-    const double angle = row[c.rotationColumns[k]];
+    const RotationChannel channel = c.rotations[k];
+    const double angle = row[channel.column];
     if (angle == 0.0) continue;
     const double half = angle * kHalfDegToRad;
     const double s = std::sin(half), co = std::cos(half);
-    // (w, v) * (co, s e_a) = (w co - s v_a, co v + s w e_a + s (v x e_a)).
-    const int a = c.rotationAxes[k], b = (a + 1) % 3, d = (a + 2) % 3;
-    const double wa = w * co - s * v[a];
-    const double va = v[a] * co + s * w;
-    const double vb = v[b] * co + s * v[d];
-    const double vd = v[d] * co - s * v[b];
-    w = wa;
-    v[a] = va;
-    v[b] = vb;
-    v[d] = vd;
+    switch (channel.axis) {
+      case 0:
+        multiplyByAxisRotation<0>(w, v, s, co);
+        break;
+      case 1:
+        multiplyByAxisRotation<1>(w, v, s, co);
+        break;
+      default:
+        multiplyByAxisRotation<2>(w, v, s, co);
+        break;
+    }
   }
   return Eigen::Quaterniond(w, v[0], v[1], v[2]);
 }

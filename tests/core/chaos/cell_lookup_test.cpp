@@ -55,6 +55,27 @@ TEST(CellLookup, EveryReferencePointIsInItsOwnCell) {
   }
 }
 
+// cellsOf answers through a grid and a hint (the previous cell + 1); it must give cellOf's
+// answers, the k-d tree's, also where two reference points are equally near (duplicates,
+// as a trajectory that has settled on a fixed point has).
+TEST(CellLookup, CellsOfGivesCellOfAnswersTiesIncluded) {
+  auto ref = randomPoints(3000, 11);
+  for (int i = 0; i < 200; ++i) ref.push_back(ref[static_cast<std::size_t>(i * 7)]);
+  std::vector<Eigen::Vector3d> samples = randomPoints(500, 12);
+  for (int i = 0; i < 300; ++i) {
+    samples.push_back(ref[static_cast<std::size_t>(i * 7)]);  // exactly on a duplicate
+    samples.push_back(ref[static_cast<std::size_t>(i)] + Eigen::Vector3d(1e-4, -2e-4, 0));
+  }
+  for (CellMapping m : {CellMapping::Nearest3d, CellMapping::Nearest2d}) {
+    const CellLocator locator(ref, m, Projection::XZ);
+    const auto cells = locator.cellsOf(samples);
+    ASSERT_EQ(cells.size(), samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      EXPECT_EQ(cells[i], locator.cellOf(samples[i])) << cellMappingName(m) << " sample " << i;
+    }
+  }
+}
+
 TEST(CellLookup, DabbyTakesTheSmallestReferenceXAtOrAbove) {
   const std::vector<Eigen::Vector3d> ref = {{3, 0, 0}, {1, 9, 9}, {2, -9, 4}, {5, 0, 0}};
   const CellLocator locator(ref, CellMapping::Dabby);
