@@ -1,5 +1,6 @@
 #include "ui/vocabulary/posture_thumbnail.h"
 
+#include <QCoreApplication>
 #include <QPainter>
 #include <algorithm>
 
@@ -111,7 +112,8 @@ QPixmap postureThumbnail(const Skeleton& skeleton, int joint, const Eigen::Quate
                         2.0 * width);
     painter.setPen(QColor(150, 156, 170));
     painter.drawText(pane.adjusted(3, 0, 0, -2), Qt::AlignLeft | Qt::AlignBottom,
-                     across == 0 ? QObject::tr("front") : QObject::tr("side"));
+                     across == 0 ? QCoreApplication::translate("PostureThumbnail", "front")
+                                 : QCoreApplication::translate("PostureThumbnail", "side"));
     painter.restore();
   }
   painter.setPen(QColor(55, 60, 70));
