@@ -25,8 +25,9 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
-# dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, libsndfile1, libaubio5, ...)
-# from the binaries.
+# dpkg-shlibdeps derives the library dependencies (Qt 6, Assimp, libsndfile1, libaubio5,
+# librubberband2, ...) from the binaries; the sound libraries are named too (below), so the
+# list says what the music needs even if a link changes.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # The OpenGL driver and the demo's extra BVH captures (assimp-testmodels) are not linked
 # libraries. FFmpeg's libraries
@@ -35,6 +36,6 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # plays its sound track with Qt Multimedia, whose FFmpeg backend is a plugin loaded at run time
 # from libqt6multimedia6 (linked too, named for the plugin).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libgl1-mesa-dri, qt6-qpa-plugins, libavcodec59, libavformat59, libswscale6, libswresample4, libqt6multimedia6")
+    "libgl1-mesa-dri, qt6-qpa-plugins, libavcodec59, libavformat59, libswscale6, libswresample4, libqt6multimedia6, libsndfile1, libaubio5, librubberband2")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "assimp-testmodels")
 include(CPack)

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libglm-dev libnanoflann-dev nlohmann-json3-dev libboost-dev
   libcli11-dev libfmt-dev libfast-float-dev libassimp-dev libtinygltf-dev
   libsndfile1-dev libaubio-dev  # core/audio: decoding (WAV/FLAC/Ogg/MP3), beat tracking
+  librubberband-dev  # core/audio: playback at 0.25x-2x with the pitch kept
   libgtest-dev libgmock-dev libbenchmark-dev
   libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libswresample-dev  # core/video (MP4 export)
   ffmpeg  # ffprobe/ffmpeg judge the exported videos in the tests
