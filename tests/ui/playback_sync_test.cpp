@@ -5,12 +5,14 @@
 #include <QSignalSpy>
 #include <QTest>
 #include <cmath>
+#include <numbers>
 
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
 #include "tests/support/sound_files.h"
 #include "tests/support/synthetic_music.h"
 #include "tests/ui/gui_test_main.h"
+#include "ui/audio/stretched_sound_stream.h"
 #include "ui/playback/playback_controller.h"
 #include "ui/playback/sound_track_clock.h"
 
@@ -100,6 +102,53 @@ class PlaybackSyncTest : public QObject {
           speed, worst * 1e3, worstDrift * 1e3, frameTime * 1e3);
       QVERIFY(worst <= 0.020);
       QVERIFY(worstDrift <= 0.020);
+    }
+  }
+
+  // At 0.5x and 2x the music comes from the pitch-keeping stretch, which a QAudioSink pulls;
+  // the clock is the sink's processed time. Pulled here as a sink does (uneven reads of 4-29
+  // ms of sound, each played in full), tone bursts at known sound times must be heard when
+  // the clock says the sound is at them: within the Done-when's 20 ms. No device here: the
+  // sink is simulated; what a real card adds (its output latency) is not measured.
+  void stretchedSoundIsHeardWhenTheClockSays() {
+    auto audio = std::make_shared<DecodedAudio>();
+    audio->sampleRate = 44100;
+    audio->samples.assign(static_cast<std::size_t>(8.0 * audio->sampleRate), 0.0f);
+    const std::vector<double> bursts = {1.0, 2.5, 4.0, 6.3};
+    for (const double t : bursts) {
+      const auto begin = static_cast<std::size_t>(t * audio->sampleRate);
+      for (std::size_t i = 0; i < 2205; ++i)
+        audio->samples[begin + i] =
+            0.8f * static_cast<float>(std::sin(2.0 * std::numbers::pi * 1000.0 * i / 44100.0));
+    }
+    for (const double speed : {0.5, 2.0}) {
+      StretchedSoundStream stream(audio, 0.5, speed);
+      QCOMPARE(stream.format().sampleFormat(), QAudioFormat::Float);
+      QCOMPARE(stream.format().channelCount(), 1);
+      std::vector<float> heard;
+      unsigned state = 777;
+      while (true) {
+        state = state * 1103515245u + 12345u;
+        const qint64 bytes = static_cast<qint64>((4 + (state >> 16) % 26) * 44.1) * 4;
+        QByteArray chunk(static_cast<int>(bytes), Qt::Uninitialized);
+        const qint64 got = stream.read(chunk.data(), bytes);
+        if (got <= 0) break;
+        const auto* samples = reinterpret_cast<const float*>(chunk.constData());
+        heard.insert(heard.end(), samples, samples + got / 4);
+      }
+      QVERIFY(std::abs(heard.size() / 44100.0 - 7.5 / speed) < 0.1);
+      std::size_t from = 0;
+      for (const double t : bursts) {
+        std::size_t onset = from;
+        while (onset < heard.size() && std::abs(heard[onset]) < 0.27f) ++onset;
+        QVERIFY2(onset < heard.size(), "a burst was lost");
+        const auto processed = static_cast<qint64>(onset * 1e6 / 44100.0);
+        const double clock = stream.soundSecondsAtProcessed(processed);
+        qInfo("speed %.1f: burst at %.2f s heard when the clock reads %.4f s (%+.1f ms)", speed, t,
+              clock, (clock - t) * 1e3);
+        QVERIFY(std::abs(clock - t) <= 0.020);
+        from = onset + static_cast<std::size_t>(0.3 / speed * 44100);  // past this burst
+      }
     }
   }
 

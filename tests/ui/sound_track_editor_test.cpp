@@ -1,6 +1,6 @@
 // A sound track in the editor as a user meets it: open the music with a clip, see its
-// waveform and counts, play, scrub, drag the "1", snap a marker to a beat, undo, save and
-// reopen.
+// waveform and counts, play, scrub, drag the "1", snap a marker to a beat and name it, undo,
+// save and reopen.
 #include <QAudioDevice>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -11,6 +11,7 @@
 #include <QTest>
 #include <QToolButton>
 #include <cmath>
+#include <set>
 
 #include "core/project/project_file.h"
 #include "tests/support/corpus.h"
@@ -18,10 +19,14 @@
 #include "tests/support/synthetic_music.h"
 #include "tests/ui/gui_test_main.h"
 #include "tests/ui/support/editor_harness.h"
+#include "ui/audio/decoded_sound_track.h"
+#include "ui/audio/scrub_player.h"
 #include "ui/audio/sound_track_loader.h"
 #include "ui/document/project_session.h"
 #include "ui/main_window.h"
 #include "ui/timeline/timeline_dock.h"
+#include "ui/workflow/variation_track_dock.h"
+#include "ui/workflow/workflow_controller.h"
 
 using namespace chaoreo;
 using namespace chaoreo::testing;  // the editor harness
@@ -98,12 +103,43 @@ class SoundTrackEditorTest : public QObject {
     if (QMediaDevices::audioOutputs().isEmpty())
       QVERIFY2(said.contains("No audio output"), qPrintable(said));
 
-    // Scrub in the tick rows.
+    // Scrub in the tick rows. Snippets of the music are heard while dragging (here, what
+    // would go to the sound card is recorded: this machine has none): the first drag starts
+    // decoding the song, and once it is there each move plays the sound at the playhead, at
+    // most one 80 ms snippet per 80 ms.
+    struct Heard {
+      std::size_t samples;
+      int rate;
+      double soundSeconds;
+    };
+    std::vector<Heard> heard;
+    ruler->scrubPlayer()->play = [&heard](std::vector<float> samples, int rate, double t) {
+      heard.push_back({samples.size(), rate, t});
+    };
     const int tickY = 30;
     QTest::mousePress(ruler, Qt::LeftButton, {}, at(ruler->xForFrame(100), tickY));
     QTest::mouseMove(ruler, at(ruler->xForFrame(400), tickY));
     QTest::mouseRelease(ruler, Qt::LeftButton, {}, at(ruler->xForFrame(400), tickY));
     QVERIFY(std::abs(document->currentFrame() - 400) <= 1);
+    ruler->scrubPlayer()->decoded()->waitUntilDecoded();
+    QVERIFY(ruler->scrubPlayer()->decoded()->audio());
+    heard.clear();
+    QTest::mousePress(ruler, Qt::LeftButton, {}, at(ruler->xForFrame(200), tickY));
+    for (const int frame : {210, 220, 230}) {  // fast: within one snippet's time
+      QTest::mouseMove(ruler, at(ruler->xForFrame(frame), tickY));
+    }
+    QTest::qWait(100);
+    QTest::mouseMove(ruler, at(ruler->xForFrame(300), tickY));
+    QTest::qWait(100);
+    QTest::mouseMove(ruler, at(ruler->xForFrame(300), tickY));  // held still: silence
+    QTest::mouseRelease(ruler, Qt::LeftButton, {}, at(ruler->xForFrame(300), tickY));
+    // Two; a loaded machine may deliver the fast moves further apart.
+    QVERIFY2(heard.size() >= 2 && heard.size() <= 5, qPrintable(QString::number(heard.size())));
+    QCOMPARE(heard.front().soundSeconds,
+             ruler->frameAtX(ruler->xForFrame(200)) * document->frameTime());
+    QCOMPARE(heard.back().soundSeconds,
+             ruler->frameAtX(ruler->xForFrame(300)) * document->frameTime());
+    for (const Heard& h : heard) QCOMPARE(h.samples, static_cast<std::size_t>(0.08 * h.rate));
 
     // Drag the first "1" to frame 600 (5 s): the music slides under the dance.
     const int one = document->soundTrack()->saved.oneBeat;
@@ -135,6 +171,26 @@ class SoundTrackEditorTest : public QObject {
     window.actions().addMarker->trigger();
     QCOMPARE(document->markers().size(), std::size_t{1});
     QCOMPARE(document->markers().front().frame, beatFrame);
+
+    // Named by a double-click on its flag: one undo step, the name drawn in the flag.
+    QStringList asked;
+    ruler->askMarkerName = [&asked](const QString&, const QString& current) {
+      asked << current;
+      return std::optional<QString>(" turn ");
+    };
+    const int stepsBeforeName = document->undoStack()->count();
+    const QPoint flag = ruler->markerFlag(0).center().toPoint();
+    QCOMPARE(ruler->markerAt(flag), 0);
+    QTest::mouseDClick(ruler, Qt::LeftButton, {}, flag);
+    QCOMPARE(asked, QStringList{"M1"});
+    QCOMPARE(document->markers().front().label, QString("turn"));  // trimmed
+    QCOMPARE(document->markers().front().frame, beatFrame);
+    QCOMPARE(document->undoStack()->count(), stepsBeforeName + 1);
+    QVERIFY(ruler->markerFlag(0).width() > ruler->fontMetrics().horizontalAdvance("turn"));
+    document->undoStack()->undo();
+    QCOMPARE(document->markers().front().label, QString("M1"));
+    document->undoStack()->redo();
+    QCOMPARE(document->markers().front().label, QString("turn"));
 
     // So does the in point.
     window.actions().setInPoint->trigger();
@@ -183,6 +239,131 @@ class SoundTrackEditorTest : public QObject {
     reopened.soundLoader()->waitUntilIdle();
     QVERIFY(reopened.document()->soundTrack()->waveform);
     QVERIFY(!reopened.document()->isModified());  // the waveform arriving is not an edit
+    // The named marker, on its beat.
+    const std::vector<TimelineMarker> named = {{beatFrame, "turn"}};
+    QVERIFY2(reopened.document()->markers() == named, "the reopened clip lost its named marker");
+  }
+
+  // A variation made off the music: its selected transitions moved onto the beats, as one
+  // undo step; every one moved lands on a beat frame, and the dance keeps its length.
+  void snapSelectedTransitionsToBeats() {
+    MainWindow window(MainWindow::Options{.useSettings = false});
+    QVERIFY(showEditor(window));
+    openClip(window);
+    Document* document = window.document();
+    // 15 s of clicks at 150 bpm (a beat every 48 frames of the take's 120), longer than the
+    // take's 10 s.
+    const test::SynthTrack music =
+        test::synthesizeTrack({.name = "click", .bpm = 150, .seconds = 15});
+    const fs::path song = test::writeSoundFile(fs::path(dir_.path().toStdString()) / "fast.wav",
+                                               SF_FORMAT_WAV | SF_FORMAT_PCM_16,
+                                               music.spec.sampleRate, 1, music.samples);
+    window.soundLoader()->open(QString::fromStdString(song.string()));
+    window.soundLoader()->waitUntilIdle();
+    QVERIFY(document->soundTrack() && document->soundTrack()->saved.beats.size() > 20);
+    QAction* snap = window.variationTrackDock()->snapToBeats();
+    QVERIFY(!snap->isEnabled());  // no variation yet
+
+    QVERIFY(window.workflow()->generateVariation());
+    window.workflow()->waitForTask();
+    QCOMPARE(document->variationCount(), 1);
+    const ProjectVariation before = document->variation(0).variation;
+    const int n = static_cast<int>(before.order.size());
+    const std::vector<BeatFrame> beats =
+        beatFrames(document->soundTrack()->beatGrid(), document->frameTime(), n);
+    std::set<int> beatSet;
+    for (const BeatFrame& b : beats) beatSet.insert(b.frame);
+    const int period = beats.at(beats.size() / 2 + 1).frame - beats.at(beats.size() / 2).frame;
+    QVERIFY(period >= 45 && period <= 51);
+    // Selected: the transitions off the beat whose nearest beat lies between their
+    // neighbours and is no other selected one's (the attractor also cuts a few frames apart,
+    // where no beat fits between two cuts, and two seams cannot share a beat).
+    const auto& t = before.transitions;
+    std::vector<std::pair<int, int>> candidates;  // (position in the list, nearest beat)
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const int previous = k == 0 ? 0 : t[k - 1].index;
+      const int next = k + 1 == t.size() ? n : t[k + 1].index;
+      const int i = t[k].index;
+      const auto above = beatSet.lower_bound(i);
+      int nearest = above == beatSet.end() ? -1 : *above;
+      if (above != beatSet.begin() && (nearest < 0 || i - *std::prev(above) < nearest - i))
+        nearest = *std::prev(above);
+      if (nearest != i && nearest > previous && nearest < next &&
+          std::abs(nearest - i) <= period / 2 + 1)
+        candidates.emplace_back(static_cast<int>(k), nearest);
+    }
+    std::vector<int> selected;  // positions in the transition list
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const bool shared =
+          (c > 0 && candidates[c - 1].second == candidates[c].second) ||
+          (c + 1 < candidates.size() && candidates[c + 1].second == candidates[c].second);
+      if (!shared) selected.push_back(candidates[c].first);
+    }
+    QVERIFY2(selected.size() >= 3, qPrintable(QString("%1 selected").arg(selected.size())));
+    std::vector<int> frames;
+    for (int k : selected) frames.push_back(t[static_cast<std::size_t>(k)].index);
+    document->setSelectedTransitions(frames);
+    QVERIFY(snap->isEnabled());
+
+    QString said;
+    connect(window.workflow(), &WorkflowController::statusMessage, this,
+            [&said](const QString& m) { said = m; });
+    const int steps = document->undoStack()->count();
+    snap->trigger();
+    QCOMPARE(document->undoStack()->count(), steps + 1);
+    QVERIFY2(said.startsWith(QString("%1 transitions moved onto beats").arg(selected.size())),
+             qPrintable(said));
+    const ProjectVariation& after = document->variation(0).variation;
+    QCOMPARE(after.order.size(), before.order.size());
+    QCOMPARE(after.transitions.size(), before.transitions.size());
+    // Each selected one on a beat, within half a beat of where it was; the others where they
+    // were. The jump keeps its source frames' gap (from and to shift together).
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const ProjectTransition& was = t[k];
+      const ProjectTransition& now = after.transitions[k];
+      const bool chosen =
+          std::find(selected.begin(), selected.end(), static_cast<int>(k)) != selected.end();
+      if (!chosen) {
+        QCOMPARE(now.index, was.index);
+        continue;
+      }
+      QVERIFY2(beatSet.count(now.index), qPrintable(QString("frame %1").arg(now.index)));
+      QVERIFY(std::abs(now.index - was.index) <= period / 2 + 1);
+      QCOMPARE(now.to - now.from, was.to - was.from);
+    }
+    // The moved seams stay selected; the dance shown plays the new order where it changed
+    // (a joint's rotation is its source frame's, whatever the floor placement).
+    QCOMPARE(document->selectedTransitions().size(), selected.size());
+    const auto shown = document->clip(document->shownVariationClip()).clip;
+    const auto source = document->sourceClip(after.sourceClip);
+    int changed = 0;
+    for (const int k : selected) {
+      const int a = t[static_cast<std::size_t>(k)].index;
+      const int b = after.transitions[static_cast<std::size_t>(k)].index;
+      for (int f = std::min(a, b); f < std::max(a, b); ++f) {
+        QVERIFY(after.order[f] != before.order[f]);
+        QVERIFY(shown->motion.rotation(1, f).isApprox(source->motion.rotation(1, after.order[f])));
+        ++changed;
+      }
+    }
+    QVERIFY(changed > 0);
+
+    // Undo puts the attractor's cuts back.
+    const std::vector<int> snappedOrder = after.order;
+    document->undoStack()->undo();
+    QCOMPARE(document->variation(0).variation.order, before.order);
+    QCOMPARE(document->variation(0).variation.transitions, before.transitions);
+    document->undoStack()->redo();
+    QCOMPARE(document->variation(0).variation.order, snappedOrder);
+
+    // Saved and reopened, the dance keeps its cuts on the beat.
+    const QString projectPath = dir_.filePath("snapped.chaoreo");
+    QVERIFY(window.project()->save(projectPath));
+    MainWindow reopened(MainWindow::Options{.useSettings = false});
+    reopened.show();
+    QVERIFY(reopened.project()->open(projectPath));
+    QCOMPARE(reopened.document()->variationCount(), 1);
+    QCOMPARE(reopened.document()->variation(0).variation.order, snappedOrder);
   }
 
   void aFileThatIsNotSoundSaysSoAndChangesNothing() {

@@ -1,10 +1,11 @@
 // The project's sound track through the editor's load and save (ui/document/project_session):
 // an editor save keeps it, a moved project finds it, a missing file leaves the project open
-// with its beats and says which file. The clip's markers and play range survive save and
-// reopen too.
+// with its beats and says which file, and the file can be found again from the timeline once
+// the project is open. The clip's markers and play range survive save and reopen too.
 #include <QTemporaryDir>
 #include <QTest>
 #include <filesystem>
+#include <fstream>
 
 #include "core/io/bvh_import.h"
 #include "core/project/project_file.h"
@@ -12,8 +13,10 @@
 #include "tests/support/sound_files.h"
 #include "tests/support/synthetic_music.h"
 #include "tests/ui/gui_test_main.h"
+#include "ui/audio/sound_track_loader.h"
 #include "ui/document/document.h"
 #include "ui/document/project_session.h"
+#include "ui/timeline/timeline_ruler.h"
 
 using namespace chaoreo;
 namespace fs = std::filesystem;
@@ -195,6 +198,73 @@ class SoundTrackSessionTest : public QObject {
     QVERIFY(document.soundTrack());
     QCOMPARE(document.soundTrack()->saved.path, folder / "music" / "renamed.wav");
     QVERIFY(document.isModified());  // the new path is not saved yet
+  }
+
+  // Opened silent (the question at open ignored), the track is found later from the timeline:
+  // a double-click on the waveform row asks where the file is, in the nearest folder that
+  // still exists; the beats, offset and "1" stay (unlike Open Sound Track, which finds the
+  // beats again), the waveform follows, and undo points back at the missing file.
+  void aMissingFileCanBeFoundAfterOpening() {
+    QTemporaryDir dir;
+    const fs::path folder = dir.path().toStdString();
+    const ProjectSoundTrack written = writeProject(folder, folder / "dance.chaoreo");
+    fs::create_directories(folder / "music");
+    const fs::path moved = folder / "music" / "renamed.wav";
+    fs::rename(folder / "song.wav", moved);
+
+    Document document;
+    ProjectSession session(&document, nullptr);
+    session.setAutosaveInterval(0);
+    SoundTrackLoader loader(&document, nullptr);
+    QStringList errors;
+    answerPrompts(session, {}, &errors);
+    QVERIFY(session.open(QString::fromStdString((folder / "dance.chaoreo").string())));
+    QVERIFY(document.soundTrack() && !document.soundTrack()->waveform);
+    QVERIFY(!document.isModified());
+
+    TimelineRuler ruler(&document);
+    ruler.resize(1000, ruler.minimumSizeHint().height());
+    ruler.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&ruler));
+    QStringList asked;
+    ruler.askSoundTrackFile = [&](const QString& missing, const QString& startIn) {
+      asked << missing << startIn;
+      return QString::fromStdString(moved.string());
+    };
+    QStringList reports;
+    ruler.reportRelocation = [&reports](bool ok, const QString& message) {
+      reports << QString(ok ? "ok: " : "refused: ") + message;
+    };
+    QVERIFY(!ruler.waveArea().isEmpty());
+    QTest::mouseDClick(&ruler, Qt::LeftButton, {}, ruler.waveArea().center());
+    QCOMPARE(asked, (QStringList{QString::fromStdString(written.path.string()),
+                                 QString::fromStdString(folder.string())}));
+    QCOMPARE(reports.size(), 1);
+    QVERIFY2(reports.first().startsWith("ok: "), qPrintable(reports.first()));
+    const ProjectSoundTrack& now = document.soundTrack()->saved;
+    QCOMPARE(now.path, moved);
+    QCOMPARE(now.beats, written.beats);
+    QCOMPARE(now.offsetSeconds, written.offsetSeconds);
+    QCOMPARE(now.oneBeat, written.oneBeat);
+    QCOMPARE(document.undoStack()->count(), 1);
+    QVERIFY(document.isModified());
+    loader.waitUntilIdle();
+    QVERIFY(document.soundTrack()->waveform);
+
+    // Not sound: refused, nothing changes.
+    const fs::path text = folder / "notes.wav";
+    { std::ofstream(text) << "not samples\n"; }
+    document.undoStack()->undo();
+    QCOMPARE(document.soundTrack()->saved.path, written.path);
+    ruler.askSoundTrackFile = [&](const QString&, const QString&) {
+      return QString::fromStdString(text.string());
+    };
+    ruler.findMissingSoundTrack();
+    QCOMPARE(reports.size(), 2);
+    QVERIFY2(reports.last().startsWith("refused: ") && reports.last().contains("notes.wav"),
+             qPrintable(reports.last()));
+    QCOMPARE(document.soundTrack()->saved.path, written.path);
+    QCOMPARE(document.undoStack()->index(), 0);
   }
 };
 

@@ -280,6 +280,13 @@ void Document::removeMarker(int position) {
   emit markersChanged();
 }
 
+void Document::renameMarker(int position, QString label) {
+  Entry* entry = activeEntry();
+  if (!entry || position < 0 || position >= static_cast<int>(entry->markers.size())) return;
+  entry->markers[static_cast<std::size_t>(position)].label = std::move(label);
+  emit markersChanged();
+}
+
 // --- model and parameters ---------------------------------------------------------------
 
 void Document::setModel(std::shared_ptr<const GrammarModel> model) {
@@ -368,6 +375,23 @@ int Document::shownVariationClip() const {
     if (entries_[i].derived) return i;
   }
   return -1;
+}
+
+void Document::setVariationOrder(int variation, std::vector<int> order,
+                                 std::vector<ProjectTransition> transitions) {
+  DocumentVariation& entry = variations_.at(variation);
+  if (order.size() != entry.data.variation.order.size()) {
+    throw std::invalid_argument("a variation's new order must keep its length");
+  }
+  // Into a copy first: a replay that throws (an order entry off the source) changes nothing.
+  DocumentVariation changed = entry;
+  changed.data.variation.order = std::move(order);
+  changed.data.variation.transitions = std::move(transitions);
+  replay(changed);
+  entry = std::move(changed);
+  emit variationChanged(variation);
+  // Fills previewed for the old seams would be spliced where the seams no longer are.
+  if (variation == activeVariation_ && !previews_.empty()) setPreviews({});
 }
 
 int Document::insertFill(int variation, ProjectFill fill) {

@@ -115,6 +115,9 @@ class Document : public QObject {
   // Markers stay sorted by frame; returns the position the marker was inserted at.
   int insertMarker(TimelineMarker marker);
   void removeMarker(int position);
+  // Gives the marker at `position` a new name (its frame and place stay); a bad position is
+  // ignored.
+  void renameMarker(int position, QString label);
 
   // --- sound track (one per project; docs/music.md) ---
   // Null for a silent project.
@@ -163,6 +166,12 @@ class Document : public QObject {
   // The derived clip that shows the active variation, -1 before the first one is shown.
   int shownVariationClip() const;
 
+  // Replaces a variation's order and its scored transitions (transitions moved onto beats),
+  // keeping its length, fills and trajectories; the variation is replayed. Requires a valid
+  // index and an order of the same length.
+  void setVariationOrder(int variation, std::vector<int> order,
+                         std::vector<ProjectTransition> transitions);
+
   // --- fills of one variation (positions into its sorted fill list) ---
   int insertFill(int variation, ProjectFill fill);  // returns the position
   ProjectFill removeFill(int variation, int position);
@@ -203,7 +212,7 @@ class Document : public QObject {
   void modelChanged();
   void variationParametersChanged();
   void variationsChanged();          // inserted or removed
-  void variationChanged(int index);  // its fills changed
+  void variationChanged(int index);  // its fills or its order changed
   void activeVariationChanged(int index);
   void selectionChanged();
   void previewChanged();

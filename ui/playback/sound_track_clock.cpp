@@ -2,11 +2,14 @@
 
 #include <QAudioDevice>
 #include <QAudioOutput>
+#include <QAudioSink>
 #include <QMediaDevices>
 #include <QMediaPlayer>
 #include <QUrl>
 #include <algorithm>
 
+#include "ui/audio/decoded_sound_track.h"
+#include "ui/audio/stretched_sound_stream.h"
 #include "ui/document/document.h"
 
 namespace chaoreo {
@@ -16,7 +19,7 @@ constexpr double kMaxInterpolation = 0.05;
 }  // namespace
 
 SoundTrackClock::SoundTrackClock(Document* document, QObject* parent)
-    : QObject(parent), document_(document) {
+    : QObject(parent), document_(document), decoded_(new DecodedSoundTrack(document, this)) {
   connect(document_, &Document::soundTrackChanged, this, &SoundTrackClock::loadSource);
 }
 
@@ -42,7 +45,26 @@ void SoundTrackClock::loadSource() {
   player_->setSource(QUrl::fromLocalFile(QString::fromStdString(path.string())));
 }
 
+bool SoundTrackClock::startStretched(double soundSeconds, double speed) {
+  decoded_->request();  // in the background; this start plays on the player meanwhile
+  const auto audio = decoded_->audio();
+  if (!audio) return false;
+  stretched_ = new StretchedSoundStream(audio, soundSeconds, speed, this);
+  sink_ = new QAudioSink(QMediaDevices::defaultAudioOutput(), stretched_->format(), this);
+  sink_->start(stretched_);
+  return true;
+}
+
+void SoundTrackClock::stopStretched() {
+  if (sink_) sink_->stop();
+  delete sink_;
+  delete stretched_;
+  sink_ = nullptr;
+  stretched_ = nullptr;
+}
+
 void SoundTrackClock::start(double seconds, double speed) {
+  stopStretched();
   speed_ = speed;
   wall_.start(seconds, speed);
   followsSound_ = false;
@@ -79,6 +101,17 @@ void SoundTrackClock::start(double seconds, double speed) {
     player_->pause();
     return;  // the dance plays where the music is silent: the wall clock carries it
   }
+  if (speed != 1.0 && startStretched(soundSeconds, speed)) {
+    player_->pause();
+    followsSound_ = true;
+    return;
+  }
+  if (speed != 1.0 && !saidPitchMoves_) {
+    saidPitchMoves_ = true;
+    emit statusMessage(tr("Preparing the music for %1x with its pitch kept; until then its "
+                          "pitch moves with the speed")
+                           .arg(speed));
+  }
   player_->setPlaybackRate(speed);
   player_->setPosition(static_cast<qint64>(soundSeconds * 1000.0));
   player_->play();
@@ -88,11 +121,14 @@ void SoundTrackClock::start(double seconds, double speed) {
 
 void SoundTrackClock::stop() {
   wall_.stop();
+  stopStretched();
   if (player_) player_->pause();
   followsSound_ = false;
 }
 
 double SoundTrackClock::seconds() const {
+  if (followsSound_ && stretched_ && sink_->state() != QAudio::StoppedState)
+    return stretched_->soundSecondsAtProcessed(sink_->processedUSecs()) - offset_;
   if (!followsSound_ || player_->playbackState() != QMediaPlayer::PlayingState)
     return wall_.seconds();
   const double position = static_cast<double>(player_->position()) / 1000.0;

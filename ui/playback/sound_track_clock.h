@@ -6,6 +6,11 @@
 // the dance time falls outside the music (before it starts, after it ends), it runs on the
 // wall clock instead; the first time that happens for want of a device it says so once
 // (statusMessage).
+//
+// At a speed other than 1x the pitch is kept: the song is decoded (once, in the background,
+// DecodedSoundTrack), stretched by Rubber Band as a QAudioSink pulls it
+// (StretchedSoundStream), and the dance follows the sink's processed time. Until the decode
+// is there, the player plays at the rate (the pitch moves with it) and says so once.
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -14,11 +19,14 @@
 #include "ui/playback/playback_clock.h"
 
 class QAudioOutput;
+class QAudioSink;
 class QMediaPlayer;
 
 namespace chaoreo {
 
+class DecodedSoundTrack;
 class Document;
+class StretchedSoundStream;
 
 class SoundTrackClock : public QObject, public PlaybackClock {
   Q_OBJECT
@@ -32,6 +40,8 @@ class SoundTrackClock : public QObject, public PlaybackClock {
   bool hasAudioDevice() const;
   // The last start() plays the sound and follows it (not the wall clock).
   bool followsSound() const { return followsSound_; }
+  // ... through the pitch-keeping stretch (a speed other than 1x), not the player.
+  bool keepsPitch() const { return stretched_ != nullptr; }
 
   void start(double seconds, double speed) override;
   void stop() override;
@@ -42,6 +52,9 @@ class SoundTrackClock : public QObject, public PlaybackClock {
 
  private:
   void loadSource();
+  // Plays through the stretch when the song is decoded; false leaves it to the player.
+  bool startStretched(double soundSeconds, double speed);
+  void stopStretched();
 
   Document* document_;
   mutable bool deviceChecked_ = false;
@@ -57,6 +70,10 @@ class SoundTrackClock : public QObject, public PlaybackClock {
   mutable QElapsedTimer sinceReport_;
   double speed_ = 1.0;
   double offset_ = 0.0;
+  DecodedSoundTrack* decoded_;
+  QAudioSink* sink_ = nullptr;
+  StretchedSoundStream* stretched_ = nullptr;
+  bool saidPitchMoves_ = false;
 };
 
 }  // namespace chaoreo

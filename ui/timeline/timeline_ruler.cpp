@@ -1,17 +1,25 @@
 #include "ui/timeline/timeline_ruler.h"
 
 #include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QInputDialog>
 #include <QMenu>
+#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <QToolTip>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "ui/audio/missing_sound_track.h"
+#include "ui/audio/scrub_player.h"
+#include "ui/audio/sound_track_loader.h"
 #include "ui/commands/add_remove_marker_command.h"
 #include "ui/commands/change_play_range_command.h"
+#include "ui/commands/rename_marker_command.h"
 #include "ui/commands/set_sound_track_timing_command.h"
 
 namespace chaoreo {
@@ -42,7 +50,7 @@ int niceFrameStep(double pixelsPerFrame, double minPixels) {
 }  // namespace
 
 TimelineRuler::TimelineRuler(Document* document, QWidget* parent)
-    : QWidget(parent), document_(document) {
+    : QWidget(parent), document_(document), scrub_(new ScrubPlayer(document, this)) {
   setMouseTracking(false);
   setAttribute(Qt::WA_OpaquePaintEvent);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
@@ -57,9 +65,26 @@ TimelineRuler::TimelineRuler(Document* document, QWidget* parent)
     setFixedHeight(minimumSizeHint().height());
     update();
   });
+  askMarkerName = [this](const QString& title, const QString& current) -> std::optional<QString> {
+    bool ok = false;
+    const QString name =
+        QInputDialog::getText(this, title, tr("Marker name:"), QLineEdit::Normal, current, &ok);
+    return ok ? std::optional<QString>(name) : std::nullopt;
+  };
+  askSoundTrackFile = [this](const QString& missing, const QString& folder) {
+    return QFileDialog::getOpenFileName(this, tr("Where Is %1?").arg(QFileInfo(missing).fileName()),
+                                        folder, SoundTrackLoader::fileFilter());
+  };
+  reportRelocation = [this](bool relocated, const QString& message) {
+    if (!relocated || message.contains(tr(", but "))) {
+      QMessageBox::warning(this, tr("Relocate Sound Track"), message);
+    } else {
+      QToolTip::showText(mapToGlobal(waveArea().center()), message, this);
+    }
+  };
   setToolTip(
       tr("Drag to scrub. Drag the triangles to set the in/out range.\n"
-         "Right-click to add markers or set the range."));
+         "Double-click a marker to name it; right-click to add markers or set the range."));
 }
 
 QSize TimelineRuler::sizeHint() const {
@@ -130,7 +155,6 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
     return;
   }
   painter.setRenderHint(QPainter::Antialiasing);
-  const int wave = waveHeight();
   const QRect ticks = tickArea();
 
   // The in/out range: shaded, with triangular handles in the top strip.
@@ -159,11 +183,10 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
     const bool missing = !track->waveform && !std::filesystem::is_regular_file(track->saved.path);
     const QString note =
         missing
-            ? tr("%1 is missing: counts kept, no sound")
+            ? tr("%1 is missing: counts kept, no sound. Double-click to find it.")
                   .arg(QString::fromStdString(track->saved.path.string()))
             : tr("reading %1…").arg(QString::fromStdString(track->saved.path.filename().string()));
-    paintWaveform(painter, QRect(0, ticks.bottom() + 1, width(), wave), track->waveform.get(),
-                  track->beatGrid(), scale(),
+    paintWaveform(painter, waveArea(), track->waveform.get(), track->beatGrid(), scale(),
                   (document_->frameCount() - 1) * document_->frameTime(), note);
   }
   if (showCounts_) paintCounts(painter, QRect(0, height() - kCountRow, width(), kCountRow));
@@ -277,21 +300,25 @@ void TimelineRuler::paintCounts(QPainter& painter, const QRect& area) {
   paintCountRow(painter, area, countTicks(), countLabels());
 }
 
-void TimelineRuler::paintMarkers(QPainter& painter, const QRect& area) {
+QRectF TimelineRuler::markerFlag(int position) const {
+  const TimelineMarker& marker = document_->markers().at(static_cast<std::size_t>(position));
   const QFontMetrics metrics(font());
-  for (const TimelineMarker& marker : document_->markers()) {
-    const double x = xForFrame(marker.frame);
+  const double top = tickArea().top() + metrics.height() * 2 + 6;
+  return {xForFrame(marker.frame), top, metrics.horizontalAdvance(marker.label) + 10.0,
+          metrics.height() + 2.0};
+}
+
+void TimelineRuler::paintMarkers(QPainter& painter, const QRect& area) {
+  const auto& markers = document_->markers();
+  for (std::size_t i = 0; i < markers.size(); ++i) {
+    const QRectF flag = markerFlag(static_cast<int>(i));
     painter.setPen(QPen(kMarker, 1.5));
-    painter.drawLine(QPointF(x, area.top() + metrics.height() * 2 + 6), QPointF(x, area.bottom()));
-    QPainterPath flag;
-    const double top = area.top() + metrics.height() * 2 + 6;
-    flag.addRoundedRect(
-        QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2), 2, 2);
-    painter.fillPath(flag, kMarker);
+    painter.drawLine(QPointF(flag.left(), flag.top()), QPointF(flag.left(), area.bottom()));
+    QPainterPath path;
+    path.addRoundedRect(flag, 2, 2);
+    painter.fillPath(path, kMarker);
     painter.setPen(QColor(30, 30, 30));
-    painter.drawText(
-        QRectF(x, top, metrics.horizontalAdvance(marker.label) + 10, metrics.height() + 2),
-        Qt::AlignCenter, marker.label);
+    painter.drawText(flag, Qt::AlignCenter, markers[i].label);
   }
 }
 
@@ -301,6 +328,26 @@ int TimelineRuler::markerNear(double x) const {
     if (std::abs(xForFrame(markers[i].frame) - x) <= 5) return static_cast<int>(i);
   }
   return -1;
+}
+
+int TimelineRuler::markerAt(QPointF point) const {
+  // The last drawn flag is on top: searched first.
+  for (int i = static_cast<int>(document_->markers().size()) - 1; i >= 0; --i) {
+    if (markerFlag(i).adjusted(-3, 0, 0, 0).contains(point)) return i;
+  }
+  return markerNear(point.x());
+}
+
+void TimelineRuler::renameMarker(int position) {
+  if (position < 0 || position >= static_cast<int>(document_->markers().size())) return;
+  const QString current = document_->markers()[static_cast<std::size_t>(position)].label;
+  const std::optional<QString> name =
+      askMarkerName ? askMarkerName(tr("Rename Marker"), current) : std::nullopt;
+  if (!name) return;
+  const QString trimmed = name->trimmed();
+  // An empty name would leave a flag with nothing to read: kept as it was.
+  if (trimmed.isEmpty() || trimmed == current) return;
+  document_->undoStack()->push(new RenameMarkerCommand(document_, position, trimmed));
 }
 
 void TimelineRuler::dragRangeTo(double x, bool open) {
@@ -337,12 +384,17 @@ void TimelineRuler::mousePressEvent(QMouseEvent* event) {
   } else {
     drag_ = Drag::Scrub;
     document_->setCurrentFrame(frameAtX(x));
+    scrub_->beginDrag();
+    scrub_->dragTo(document_->currentFrame());
   }
 }
 
 void TimelineRuler::mouseMoveEvent(QMouseEvent* event) {
   const double x = event->position().x();
-  if (drag_ == Drag::Scrub) document_->setCurrentFrame(frameAtX(x));
+  if (drag_ == Drag::Scrub) {
+    document_->setCurrentFrame(frameAtX(x));
+    scrub_->dragTo(document_->currentFrame());
+  }
   if (drag_ == Drag::InPoint || drag_ == Drag::OutPoint) dragRangeTo(x, true);
   if (drag_ == Drag::CountOne) dragCountOneTo(x, true);
 }
@@ -350,23 +402,53 @@ void TimelineRuler::mouseMoveEvent(QMouseEvent* event) {
 void TimelineRuler::mouseReleaseEvent(QMouseEvent* event) {
   if (drag_ == Drag::InPoint || drag_ == Drag::OutPoint) dragRangeTo(event->position().x(), false);
   if (drag_ == Drag::CountOne) dragCountOneTo(event->position().x(), false);
+  if (drag_ == Drag::Scrub) scrub_->endDrag();
   drag_ = Drag::None;
   grabbedBeat_ = -1;
+}
+
+void TimelineRuler::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  if (const int marker = markerAt(event->position()); marker >= 0) {
+    renameMarker(marker);
+  } else if (waveArea().contains(event->position().toPoint()) &&
+             missingSoundTrackFile(*document_)) {
+    findMissingSoundTrack();
+  }
+}
+
+QRect TimelineRuler::waveArea() const {
+  return QRect(0, tickArea().bottom() + 1, width(), waveHeight());
+}
+
+void TimelineRuler::findMissingSoundTrack() {
+  const auto missing = missingSoundTrackFile(*document_);
+  if (!missing || !askSoundTrackFile) return;
+  const QString path =
+      askSoundTrackFile(QString::fromStdString(missing->string()), searchFolderFor(*missing));
+  if (path.isEmpty()) return;
+  const SoundTrackRelocation result = relocateSoundTrackFile(*document_, path);
+  if (reportRelocation) reportRelocation(result.relocated, result.message);
 }
 
 void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
   if (document_->frameCount() == 0) return;
   const int frame = frameAtX(event->pos().x());
-  const int marker = markerNear(event->pos().x());
+  const int marker = markerAt(event->pos());
   const int snapped = snappedFrame(frame);
   QMenu menu(this);
   menu.addAction(tr("Add Marker at Frame %1…").arg(snapped), this, [this, snapped] {
-    bool ok = false;
-    const QString label = QInputDialog::getText(this, tr("Add Marker"), tr("Marker name:"),
-                                                QLineEdit::Normal, tr("Marker"), &ok);
-    if (ok) document_->undoStack()->push(new AddRemoveMarkerCommand(document_, {snapped, label}));
+    const std::optional<QString> label =
+        askMarkerName ? askMarkerName(tr("Add Marker"), tr("Marker")) : std::nullopt;
+    if (label && !label->trimmed().isEmpty()) {
+      document_->undoStack()->push(
+          new AddRemoveMarkerCommand(document_, {snapped, label->trimmed()}));
+    }
   });
   if (marker >= 0) {
+    menu.addAction(tr("Rename Marker \"%1\"…")
+                       .arg(document_->markers()[static_cast<std::size_t>(marker)].label),
+                   this, [this, marker] { renameMarker(marker); });
     menu.addAction(tr("Remove Marker \"%1\"")
                        .arg(document_->markers()[static_cast<std::size_t>(marker)].label),
                    this, [this, marker] {
@@ -389,6 +471,11 @@ void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
   });
   if (const SoundTrack* track = document_->soundTrack()) {
     menu.addSeparator();
+    if (const auto missing = missingSoundTrackFile(*document_)) {
+      menu.addAction(tr("Find Missing Sound Track \"%1\"…")
+                         .arg(QString::fromStdString(missing->filename().string())),
+                     this, [this] { findMissingSoundTrack(); });
+    }
     const BeatGrid grid = track->beatGrid();
     if (const auto beat = grid.nearestBeat(frame * document_->frameTime(), 1.0)) {
       menu.addAction(tr("Make This Beat the \"1\""), this, [this, beat, grid] {

@@ -4,16 +4,20 @@
 // ticks and the counts are its beats (counts 1-8 from the "1"); without one, "1 2 3 ... 8" at a
 // typed tempo from the in point. Drag anywhere to scrub; drag the in/out handles to change the
 // range, or a count "1" to slide the music against the dance (one undo step per drag);
-// right-click for markers and in/out points (snapped to the nearest beat) and which beat is the
-// "1".
+// double-click a marker to name it; right-click for markers and in/out points (snapped to the
+// nearest beat) and which beat is the "1".
 
 #include <QWidget>
+#include <functional>
+#include <optional>
 
 #include "ui/document/document.h"
 #include "ui/timeline/ruler_labels.h"
 #include "ui/timeline/sound_track_lane.h"
 
 namespace chaoreo {
+
+class ScrubPlayer;
 
 class TimelineRuler : public QWidget {
   Q_OBJECT
@@ -37,6 +41,29 @@ class TimelineRuler : public QWidget {
   // numbers and seconds under the major ticks, and the dance counts when shown.
   std::vector<RulerLabel> frameLabels() const;
   std::vector<RulerLabel> countLabels() const;
+  // The flag a marker's name is drawn in (its left edge on the marker's frame), and the marker
+  // under a point (its flag or its line), -1 none.
+  QRectF markerFlag(int position) const;
+  int markerAt(QPointF point) const;
+
+  // Asks the user for a marker's name, given the current one; nullopt when cancelled. A
+  // QInputDialog unless replaced (tests answer it).
+  std::function<std::optional<QString>(const QString& title, const QString& current)> askMarkerName;
+  // Asks for a new name of the marker at `position` and renames it (one undo step).
+  void renameMarker(int position);
+
+  // Where the missing sound track's file is now ("" cancelled): a file dialog unless replaced.
+  std::function<QString(const QString& missing, const QString& folder)> askSoundTrackFile;
+  // Tells the user how a relocation went (a message box for a refusal or a length mismatch,
+  // a tooltip otherwise) unless replaced.
+  std::function<void(bool relocated, const QString& message)> reportRelocation;
+  // With the track's file missing: asks where it went and points the track there, its beats,
+  // offset and "1" kept (one undo step; double-click the waveform row, or right-click).
+  void findMissingSoundTrack();
+  // The waveform row's rectangle (empty without a sound track).
+  QRect waveArea() const;
+  // Plays short snippets of the music while the playhead is dragged here.
+  ScrubPlayer* scrubPlayer() const { return scrub_; }
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -55,6 +82,7 @@ class TimelineRuler : public QWidget {
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
   void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
@@ -81,6 +109,7 @@ class TimelineRuler : public QWidget {
   bool snapToBeats_ = true;
   double tempo_ = 120.0;
   int grabbedBeat_ = -1;  // the "1" being dragged
+  ScrubPlayer* scrub_;
 };
 
 }  // namespace chaoreo

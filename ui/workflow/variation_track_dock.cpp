@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 
 #include "ui/document/document.h"
+#include "ui/workflow/transition_beat_snap.h"
 #include "ui/workflow/variation_track.h"
 #include "ui/workflow/workflow_controller.h"
 
@@ -13,7 +14,7 @@ namespace chaoreo {
 
 VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* controller,
                                        QWidget* parent)
-    : QDockWidget(tr("Variation Track"), parent) {
+    : QDockWidget(tr("Variation Track"), parent), document_(document), controller_(controller) {
   setObjectName("VariationTrackDock");
   auto* body = new QWidget(this);
   auto* column = new QVBoxLayout(body);
@@ -24,7 +25,17 @@ VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* c
   auto* row = new QHBoxLayout;
   row->setSpacing(2);
   const WorkflowActions& a = controller->actions();
-  for (QAction* action : {a.selectJarring, a.smooth, a.acceptFills, a.rejectFills}) {
+  snapToBeats_ = new QAction(tr("Snap to Beats"), this);
+  snapToBeats_->setObjectName("SnapTransitionsToBeats");
+  snapToBeats_->setToolTip(
+      tr("Move the selected transitions to the nearest beat of the sound track (at most one "
+         "beat; never into a fill or onto the next transition)"));
+  connect(snapToBeats_, &QAction::triggered, this, [this] {
+    TransitionBeatSnap snap = snapSelectedTransitionsToBeats(*document_);
+    if (snap.command) document_->undoStack()->push(snap.command.release());
+    emit controller_->statusMessage(snap.summary);
+  });
+  for (QAction* action : {a.selectJarring, a.smooth, a.acceptFills, a.rejectFills, snapToBeats_}) {
     auto* button = new QToolButton(body);
     button->setDefaultAction(action);
     button->setToolButtonStyle(Qt::ToolButtonTextOnly);
@@ -43,6 +54,8 @@ VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* c
   column->addLayout(row);
   track_ = new VariationTrack(document, body);
   track_->setObjectName("VariationTrack");
+  track_->addAction(snapToBeats_);
+  track_->setContextMenuPolicy(Qt::ActionsContextMenu);
   column->addWidget(track_, 1);
   setWidget(body);
 
@@ -56,6 +69,11 @@ VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* c
   connect(document, &Document::activeVariationChanged, this, showLegend);
   connect(document, &Document::variationChanged, this, showLegend);
   connect(document, &Document::variationParametersChanged, this, showLegend);
+  updateSnapToBeats();
+  connect(document, &Document::activeVariationChanged, this,
+          &VariationTrackDock::updateSnapToBeats);
+  connect(document, &Document::selectionChanged, this, &VariationTrackDock::updateSnapToBeats);
+  connect(document, &Document::soundTrackChanged, this, &VariationTrackDock::updateSnapToBeats);
 
   auto follow = [document, this] {
     if (document->activeClipIndex() == document->shownVariationClip()) {
@@ -70,6 +88,13 @@ VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* c
     }
     document->setCurrentFrame(frame);
   });
+}
+
+void VariationTrackDock::updateSnapToBeats() {
+  const SoundTrack* track = document_->soundTrack();
+  snapToBeats_->setEnabled(document_->activeVariation() >= 0 && track &&
+                           !track->saved.beats.empty() &&
+                           !document_->selectedTransitions().empty());
 }
 
 }  // namespace chaoreo
