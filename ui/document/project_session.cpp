@@ -341,8 +341,8 @@ QString ProjectSession::locateSoundTrack(Project& project, bool& relocated) {
   const QString file = QString::fromStdString(missing->string());
   const QString where = prompts_.locateSoundTrack ? prompts_.locateSoundTrack(*missing) : QString();
   if (where.isEmpty()) {
-    return tr("Its sound track %1 is missing; the counts are kept (File > Open Sound Track "
-              "points to the file).")
+    return tr("Its sound track %1 is missing; the counts are kept (double-click the "
+              "timeline's waveform row to find the file).")
         .arg(file);
   }
   try {
