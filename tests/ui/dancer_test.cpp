@@ -74,6 +74,7 @@ class DancerTest : public QObject {
       window.show();
       QVERIFY(openAndWait(window, {salsaTake("60_01_scaled.bvh"), salsaTake("61_01_scaled.bvh")}));
       Document* document = window.document();
+      document->setActiveClip(0);
       DancerRow* row = window.inspector()->dancerRow();
       QVERIFY(row->isEnabled());
       QCOMPARE(row->nameField()->placeholderText(), QString("60_01_scaled"));
@@ -88,11 +89,12 @@ class DancerTest : public QObject {
       const int paints = window.viewer()->paintCount();
       row->chooseColor(QColor("#20c0c0"));
       QCOMPARE(document->dancer(0).color, std::string("#20c0c0"));
-      // The viewer redraws by itself, and his body is drawn in his colour.
+      // The viewer redraws by itself, and his body is drawn in his colour (a body is ~2500
+      // sampled pixels at this size; some grid and trail pixels were near cyan before).
       QVERIFY(QTest::qWaitFor([&] { return window.viewer()->paintCount() > paints; }, 5000));
       const int cyanAfter = pixelsOfHue(window.viewer()->grabFramebuffer(), 180.0);
       QVERIFY2(
-          cyanBefore < 20 && cyanAfter > 200,
+          cyanAfter - cyanBefore > 1000,
           qPrintable(QString("cyan pixels %1 before, %2 after").arg(cyanBefore).arg(cyanAfter)));
       QCOMPARE(document->undoStack()->count(), steps + 2);
       typeName(row->nameField(), "Carlos");  // the same name again: no edit

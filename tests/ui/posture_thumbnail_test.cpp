@@ -60,7 +60,7 @@ class PostureThumbnailTest : public QObject {
   // seventh of the picture; framed on the limb they fill most of each view.
   void aLimbFillsItsViewsFromTheFrontAndTheSide() {
     const Clip clip = loadBvh(testing::corpusFile("cmu-salsa-beemsoft/60_01_scaled.bvh"));
-    const int forearm = jointNamed(clip.skeleton, "LeftForeArm");
+    const int forearm = jointNamed(clip.skeleton, "lForeArm");
     QVERIFY(forearm >= 0);
     // Bent 80 degrees about an axis across the body: seen from the front and the side.
     const Eigen::Quaterniond bend(
