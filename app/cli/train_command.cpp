@@ -1,5 +1,8 @@
-// chaoreo-cli train FILES... -o MODEL [--error-deg D] [--max-states K] [--seed S] [--mask J,...]
-// [--json]: learns a grammar (docs/grammar.md) from BVH clips sharing one skeleton.
+// chaoreo-cli train FILES|FOLDERS... [--recursive] -o MODEL [--error-deg D] [--max-states K]
+// [--seed S] [--mask J,...] [--sample-frames N] [--json]: learns a grammar (docs/grammar.md)
+// from BVH clips sharing one skeleton, read one at a time (a library of any size trains in
+// bounded memory; TrainingJob). Clips of another skeleton and files that cannot be read are
+// left out and listed at the end.
 
 #include <fmt/format.h>
 
@@ -9,6 +12,8 @@
 
 #include "app/cli/cli_checks.h"
 #include "app/cli/commands.h"
+#include "app/cli/train_progress.h"
+#include "core/grammar/clip_file_source.h"
 #include "core/grammar/corpus.h"
 #include "core/grammar/model_file.h"
 #include "core/grammar/training_job.h"
@@ -22,6 +27,8 @@ namespace {
 
 struct TrainArgs {
   std::vector<std::string> files;
+  bool recursive = false;
+  std::string progress = "auto";
   std::string output;
   TrainingOptions options;
   std::string selfLoops = "counted";
@@ -32,7 +39,16 @@ struct TrainArgs {
   PositionOption positions;
 };
 
-nlohmann::json report(const GrammarModel& model, double seconds, long long frames) {
+nlohmann::json skippedJson(const std::vector<SkippedClip>& skipped) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const SkippedClip& s : skipped) list.push_back({{"clip", s.clip}, {"reason", s.reason}});
+  return list;
+}
+
+nlohmann::json report(const TrainingResult& result) {
+  const GrammarModel& model = result.model;
+  const double seconds = result.seconds;
+  const long long frames = result.frames;
   nlohmann::json joints = nlohmann::json::array();
   long long states = 0;
   long long samples = 0;
@@ -69,6 +85,8 @@ nlohmann::json report(const GrammarModel& model, double seconds, long long frame
           {"totals",
            {{"clips", model.settings().sourceFiles.size()},
             {"frames", frames},
+            {"sampled_frames", result.sampledFrames},
+            {"streamed", result.streamed},
             {"modelled_joints", model.mask().modelledCount()},
             {"moving_joints", moving},
             {"states", states},
@@ -76,6 +94,8 @@ nlohmann::json report(const GrammarModel& model, double seconds, long long frame
             {"edges", model.edgeCount()},
             {"joint_samples", samples},
             {"worst_moving_p95_error_deg", worstMovingP95}}},
+          {"other_skeleton", skippedJson(result.otherSkeleton)},
+          {"unreadable", skippedJson(result.unreadable)},
           {"seconds", seconds},
           {"joint_samples_per_second", seconds > 0 ? static_cast<double>(samples) / seconds : 0.0}};
 }
@@ -104,8 +124,31 @@ void printHuman(const nlohmann::json& r, const std::string& output) {
              r["seconds"].get<double>(), r["joint_samples_per_second"].get<double>(), output);
 }
 
+// The clips left out, at the end where a user looks (stderr: stdout may be JSON).
+void printSkipped(const TrainingResult& result) {
+  for (const SkippedClip& s : result.otherSkeleton)
+    std::cerr << "skipped (another skeleton): " << s.clip << ": " << s.reason << "\n";
+  for (const SkippedClip& s : result.unreadable) std::cerr << "skipped (unreadable): " << s.reason << "\n";
+  if (!result.otherSkeleton.empty() || !result.unreadable.empty()) {
+    std::cerr << fmt::format("trained on {} clips; {} of another skeleton, {} unreadable left out\n",
+                             result.model.settings().sourceFiles.size(), result.otherSkeleton.size(),
+                             result.unreadable.size());
+  }
+}
+
 void run(TrainArgs& args) {
-  std::vector<std::filesystem::path> inputs(args.files.begin(), args.files.end());
+  std::vector<std::filesystem::path> given(args.files.begin(), args.files.end());
+  for (const std::filesystem::path& path : given) {
+    std::error_code error;
+    if (!std::filesystem::is_directory(path, error)) requireBvhInput(path, "train");
+  }
+  std::vector<std::filesystem::path> files = collectBvhFiles(given, args.recursive);
+  if (files.empty()) {
+    throw FileError(args.files.front(), 0,
+                    args.recursive ? "no .bvh files in the folder or its subfolders"
+                                   : "no .bvh files in the folder (--recursive looks in subfolders)");
+  }
+  std::vector<std::filesystem::path> inputs = files;
   if (!args.vocabularyIn.empty()) inputs.emplace_back(args.vocabularyIn);
   std::vector<std::filesystem::path> outputs{args.output};
   if (!args.vocabularyOut.empty()) outputs.emplace_back(args.vocabularyOut);
@@ -114,29 +157,36 @@ void run(TrainArgs& args) {
   args.options.transitions.selfLoops = *policy;  // CLI11 checked membership
   if (!args.vocabularyIn.empty())
     args.options.fixedVocabularies = loadVocabularies(args.vocabularyIn);
-  std::vector<Clip> clips;
   BvhImportOptions import;
   import.positionConvention = args.positions.convention();
-  for (const std::string& path : args.files) {
-    requireBvhInput(path, "train");
-    clips.push_back(loadBvh(path, import));
-    printWarnings(clips.back());
-    // As vary: a clip without frames has nothing to learn from (and would train a model
-    // whose states come from the other clips only, silently).
-    if (clips.back().motion.frameCount() < 1)
-      throw std::runtime_error(path + ": the clip has no frames");
+  const ClipFileSource source(std::move(files), import);
+  TrainProgress bar(progressStyle(args.progress, args.json));
+  TrainingJob job{nullptr, args.options, {}, &source};
+  job.onClip = [&bar](const ClipProgress& progress) {
+    if (progress.clip && !progress.clip->warnings.empty()) {
+      bar.clearLine();
+      printWarnings(*progress.clip);
+    }
+    bar.update(progress);
+  };
+  TrainingResult result;
+  try {
+    result = job.run();
+  } catch (...) {
+    bar.finish();
+    throw;
   }
-  const Corpus corpus(std::move(clips));
-  TrainingJob job{&corpus, args.options, {}};
-  const TrainingResult result = job.run();
+  bar.finish();
   saveGrammarModel(args.output, result.model);
   if (!args.vocabularyOut.empty())
     saveVocabularies(args.vocabularyOut, vocabulariesOf(result.model));
-  const nlohmann::json r = report(result.model, result.seconds, corpus.frameCount());
+  const nlohmann::json r = report(result);
   if (args.json)
     std::cout << r.dump(2) << "\n";
   else
     printHuman(r, args.output);
+  std::cout.flush();
+  printSkipped(result);
 }
 
 }  // namespace
@@ -146,7 +196,11 @@ void addTrainCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "train",
       "Learn a grammar (vocabularies, transition graphs, influence diagram) from BVH clips");
-  cmd->add_option("files", args->files, "BVH clips sharing one skeleton")->required();
+  cmd->add_option("files", args->files,
+                  "BVH clips, or folders of them; clips of another skeleton than the first "
+                  "readable one are left out")
+      ->required();
+  cmd->add_flag("--recursive,-r", args->recursive, "Also read the folders' subfolders");
   cmd->add_option("-o,--output", args->output, "Model file to write")->required();
   cmd->add_option("--error-deg", args->options.vocabulary.errorBoundDeg,
                   "Geodesic error bound per joint for --coverage of the samples, degrees")
@@ -190,6 +244,15 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--vocabulary", args->vocabularyIn,
                   "Vocabulary JSON whose joints replace the learned ones");
   cmd->add_option("--save-vocabulary", args->vocabularyOut, "Also write the vocabularies as JSON");
+  cmd->add_option("--sample-frames", args->options.sampleFrames,
+                  "Learn the vocabularies from a seeded sample of at most this many frames "
+                  "(a larger corpus is then read twice; memory ~ frames x joints x 32 bytes)")
+      ->capture_default_str()
+      ->check(CLI::Range(1LL, 100'000'000LL));
+  cmd->add_option("--progress", args->progress,
+                  "auto (a bar on a terminal, else lines unless --json) | bar | lines | none")
+      ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
+      ->capture_default_str();
   cmd->add_flag("--json", args->json, "Print JSON (docs/cli.md)");
   cmd->add_flag("--force", args->force, "Write the outputs even when one is an input file");
   args->positions.addTo(*cmd);

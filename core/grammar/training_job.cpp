@@ -2,130 +2,43 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <exception>
+#include <memory>
 #include <mutex>
-#include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 
-#include "core/grammar/kinematic_bridges.h"
-#include "core/grammar/rotation_distance.h"
+#include "core/grammar/clip_pass.h"
+#include "core/grammar/corpus_tally.h"
+#include "core/grammar/joint_training.h"
+#include "core/grammar/posture_sample.h"
 
 namespace chaoreo {
 
 namespace {
 
-// SplitMix64 finaliser: decorrelates the per-joint seeds derived from one user seed.
-std::uint64_t mixSeed(std::uint64_t seed, int joint) {
-  std::uint64_t z = seed + 0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(joint + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-// Sign-invariant mean: principal eigenvector of sum q q^T.
-Eigen::Quaterniond meanRotation(std::span<const Eigen::Quaterniond> samples) {
-  Eigen::Matrix4d scatter = Eigen::Matrix4d::Zero();
-  for (const Eigen::Quaterniond& q : samples)
-    scatter.noalias() += q.coeffs() * q.coeffs().transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> solver(scatter);
-  Eigen::Quaterniond mean;
-  mean.coeffs() = solver.eigenvectors().col(3);
-  return canonicalQuaternion(mean);
-}
-
-struct JointOutcome {
-  Vocabulary vocabulary;
-  TransitionGraph graph;
-  std::vector<std::vector<int>> states;  // per clip
-  JointTrainingStats stats;
+// What the first pass learns about the corpus: its skeleton (the first readable clip's), the
+// joints modelled, the clips taken and the posture sample.
+struct CorpusScan {
+  std::optional<Skeleton> skeleton;
+  JointMask mask;
+  InfluenceTopology topology;
+  std::vector<int> modelled;  // skeleton joints, ascending
+  std::unique_ptr<PostureSample> sample;
+  std::vector<bool> usable;  // per clip
+  std::size_t usableCount = 0;
+  std::vector<std::string> sourceFiles;
+  std::vector<SkippedClip> otherSkeleton;
+  std::vector<SkippedClip> unreadable;
 };
 
-JointOutcome trainJoint(const Corpus& corpus, int joint, const TrainingOptions& options,
-                        const Progress& progress) {
-  std::vector<Eigen::Quaterniond> samples;
-  samples.reserve(static_cast<std::size_t>(corpus.frameCount()));
-  for (const Clip& clip : corpus.clips()) {
-    for (const Eigen::Quaterniond& q : clip.motion.rotations(joint))
-      samples.push_back(q.normalized());
-  }
-  JointOutcome out;
-  out.stats.samples = static_cast<long long>(samples.size());
-  const std::string& name = corpus.skeleton().joints[joint].name;
-  // Whether the joint moves is a fact of the corpus, whoever made the vocabulary: a fixed
-  // vocabulary (every joint's, after a rename in the vocabulary editor) used to leave every
-  // static joint "moving" (the Grammar summary went from 17 to 43 moving joints).
-  std::optional<Eigen::Quaterniond> staticAt;  // the one orientation of a static joint
-  if (samples.empty()) {
-    staticAt = Eigen::Quaterniond::Identity();
-  } else {
-    const Eigen::Quaterniond mean = meanRotation(samples);
-    double widest = 0;
-    for (const Eigen::Quaterniond& q : samples) widest = std::max(widest, geodesicAngle(mean, q));
-    if (widest * 180.0 / std::numbers::pi <= options.staticThresholdDeg) staticAt = mean;
-  }
-  if (const auto fixed = options.fixedVocabularies.find(name);
-      fixed != options.fixedVocabularies.end()) {
-    out.vocabulary = fixed->second;
-    // A static joint given several states (an imported library) is searched like any other.
-    out.stats.isStatic = staticAt.has_value() && out.vocabulary.size() == 1;
-  } else if (staticAt) {
-    out.vocabulary = Vocabulary({*staticAt});
-    out.stats.isStatic = true;
-  } else {
-    VocabularyLearningOptions learning = options.vocabulary;
-    learning.seed = mixSeed(options.vocabulary.seed, joint);
-    out.vocabulary = VocabularyLearner{samples, learning, &progress}.run();
-  }
-  progress.check();
-  // Snap every frame once: the states feed the graph and the influence tables, the angles
-  // the quantization error.
-  std::vector<double> angles;
-  angles.reserve(samples.size());
-  std::size_t next = 0;
-  for (const Clip& clip : corpus.clips()) {
-    std::vector<int>& sequence = out.states.emplace_back();
-    sequence.reserve(static_cast<std::size_t>(clip.motion.frameCount()));
-    for (int f = 0; f < clip.motion.frameCount(); ++f) {
-      const Snap snap = out.vocabulary.snap(samples[next++]);
-      sequence.push_back(snap.state);
-      angles.push_back(snap.angle);
-    }
-  }
-  if (!angles.empty()) {
-    double sum = 0;
-    for (double a : angles) sum += a;
-    const auto rank =
-        static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(angles.size()))) - 1;
-    std::nth_element(angles.begin(), angles.begin() + static_cast<std::ptrdiff_t>(rank),
-                     angles.end());
-    constexpr double kDeg = 180.0 / std::numbers::pi;
-    out.stats.error.samples = static_cast<long long>(angles.size());
-    out.stats.error.meanDeg = sum / static_cast<double>(angles.size()) * kDeg;
-    out.stats.error.p95Deg = angles[rank] * kDeg;
-    out.stats.error.maxDeg = *std::max_element(angles.begin(), angles.end()) * kDeg;
-  }
-  const std::vector<std::vector<int>> bridges =
-      options.transitions.bridgeMass > 0.0
-          ? kinematicBridges(out.vocabulary, options.transitions.bridgeNearest)
-          : std::vector<std::vector<int>>{};
-  out.graph = TransitionGraph::fromSequences(out.vocabulary.size(), out.states, options.transitions,
-                                             bridges);
-  return out;
-}
-
-}  // namespace
-
-TrainingResult TrainingJob::run() const {
-  const auto start = std::chrono::steady_clock::now();
-  if (!corpus) throw std::invalid_argument("training needs a corpus");
-  const Skeleton& skeleton = corpus->skeleton();
+// Checks the options against the corpus's skeleton, as soon as it is known (the first
+// readable clip): a bad mask or vocabulary name is reported before a long read, not after.
+void adoptSkeleton(CorpusScan& scan, const Skeleton& skeleton, const TrainingOptions& options) {
   const JointMask mask = JointMask::excluding(skeleton, options.maskedJoints);
   if (!mask.isModelled(0)) throw std::invalid_argument("the root joint cannot be masked out");
   for (const auto& [name, vocabulary] : options.fixedVocabularies) {
@@ -137,36 +50,38 @@ TrainingResult TrainingJob::run() const {
     if (vocabulary.empty())
       throw std::invalid_argument(fmt::format("empty vocabulary for '{}'", name));
   }
-  if (!(options.staticThresholdDeg >= 0)) {
-    throw std::invalid_argument("static threshold must be >= 0 degrees");
-  }
-  const InfluenceTopology topology = options.topology.parent.empty()
-                                         ? InfluenceTopology::fromSkeleton(skeleton, mask)
-                                         : options.topology;
-  topology.validate(skeleton, mask);
-
-  std::vector<int> work;
+  scan.topology = options.topology.parent.empty() ? InfluenceTopology::fromSkeleton(skeleton, mask)
+                                                  : options.topology;
+  scan.topology.validate(skeleton, mask);
+  scan.mask = mask;
+  scan.skeleton = skeleton;
   for (int j = 0; j < skeleton.jointCount(); ++j) {
-    if (mask.isModelled(j)) work.push_back(j);
+    if (mask.isModelled(j)) scan.modelled.push_back(j);
   }
-  const int n = skeleton.jointCount();
-  std::vector<JointOutcome> outcomes(n);
-  std::atomic<std::size_t> nextJob{0};
+  scan.sample = std::make_unique<PostureSample>(scan.modelled, options.sampleFrames,
+                                                mixSeed(options.vocabulary.seed, -1));
+}
+
+std::string noClipMessage(const CorpusScan& scan, std::size_t clipCount) {
+  std::string message = fmt::format("no clip to train on (of {})", clipCount);
+  for (const SkippedClip& s : scan.unreadable) message += fmt::format("\n  {}", s.reason);
+  return message;
+}
+
+// Runs `task(i)` for i in [0, count) on `threads` threads (the caller's included); the first
+// exception stops the others and is rethrown.
+void parallelFor(int threads, std::size_t count, const std::function<void(std::size_t)>& task) {
+  std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr firstError;
-  std::mutex mutex;  // guards firstError, done and progress reports
-  std::size_t done = 0;
+  std::mutex mutex;
   const auto worker = [&] {
     for (;;) {
       if (failed.load()) return;
-      const std::size_t i = nextJob.fetch_add(1);
-      if (i >= work.size()) return;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= count) return;
       try {
-        outcomes[work[i]] = trainJoint(*corpus, work[i], options, progress);
-        const std::lock_guard lock(mutex);
-        ++done;
-        progress.report(0.9 * static_cast<double>(done) / static_cast<double>(work.size()),
-                        "vocabulary");
+        task(i);
       } catch (...) {
         const std::lock_guard lock(mutex);
         if (!firstError) firstError = std::current_exception();
@@ -175,57 +90,180 @@ TrainingResult TrainingJob::run() const {
       }
     }
   };
-  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = std::clamp(options.threads > 0 ? options.threads : static_cast<int>(hardware),
-                                 1, std::max(1, static_cast<int>(work.size())));
-  progress.report(0.0, "vocabulary");
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();  // the calling thread works too
+  worker();
   for (std::thread& t : pool) t.join();
   if (firstError) std::rethrow_exception(firstError);
+}
+
+}  // namespace
+
+TrainingResult TrainingJob::run() const {
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<ClipSpanSource> inMemory;
+  if (corpus) inMemory.emplace(corpus->clips());
+  const ClipSource* clips = corpus ? &*inMemory : source;
+  if (!clips) throw std::invalid_argument("training needs a corpus");
+  if (!(options.staticThresholdDeg >= 0)) {
+    throw std::invalid_argument("static threshold must be >= 0 degrees");
+  }
+  if (options.sampleFrames < 1) throw std::invalid_argument("the sample needs at least one frame");
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = std::max(1, options.threads > 0 ? options.threads : static_cast<int>(hardware));
+  const std::size_t clipCount = clips->clipCount();
+
+  // Pass 1, in clip order: the skeleton, the clips taken, the posture sample.
+  CorpusScan scan;
+  scan.usable.assign(clipCount, false);
+  std::size_t done = 0;
+  long long frames = 0;
+  progress.report(0.0, "reading");
+  ClipPass sampling;
+  sampling.source = clips;
+  sampling.threads = threads;
+  sampling.order = ClipOrder::InOrder;
+  sampling.use = [&](std::size_t i, const Clip* clip, const std::string& problem, int) {
+    progress.check();
+    ++done;
+    if (!clip) {
+      scan.unreadable.push_back({clips->clipLabel(i), problem});
+    } else if (!scan.skeleton && clip->skeleton.jointCount() == 0) {
+      scan.unreadable.push_back({clips->clipLabel(i), "the clip has no joints"});
+    } else {
+      if (!scan.skeleton) adoptSkeleton(scan, clip->skeleton, options);
+      std::optional<std::string> difference = firstDifference(*scan.skeleton, clip->skeleton);
+      if (!difference && clip->motion.jointCount() != scan.skeleton->jointCount()) {
+        difference = fmt::format("motion has {} joints, skeleton {}", clip->motion.jointCount(),
+                                 scan.skeleton->jointCount());
+      }
+      if (difference) {
+        scan.otherSkeleton.push_back({clips->clipLabel(i), *difference});
+      } else {
+        scan.usable[i] = true;
+        ++scan.usableCount;
+        scan.sourceFiles.push_back(clips->clipLabel(i));
+        scan.sample->add(*clip);
+        frames += clip->motion.frameCount();
+      }
+    }
+    if (onClip) onClip(ClipProgress{1, done, clipCount, frames, i, clip});
+    progress.report(0.3 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, clipCount)),
+                    "reading");
+  };
+  sampling.run();
+  if (scan.usableCount == 0) throw std::runtime_error(noClipMessage(scan, clipCount));
+  const Skeleton& skeleton = *scan.skeleton;
+  const PostureSample& sample = *scan.sample;
+  const bool complete = sample.complete();
+
+  // The vocabularies, joint by joint (and, for a complete sample, the graphs).
+  const int n = skeleton.jointCount();
+  std::vector<JointOutcome> outcomes(n);
+  std::mutex mutex;  // guards jointsDone and progress reports
+  std::size_t jointsDone = 0;
+  const double vocabularyEnd = complete ? 0.9 : 0.6;
+  progress.report(0.3, "vocabulary");
+  parallelFor(std::min<int>(threads, std::max<int>(1, static_cast<int>(scan.modelled.size()))),
+              scan.modelled.size(), [&](std::size_t slot) {
+                const int j = scan.modelled[slot];
+                outcomes[j] = JointTraining{j,
+                                            skeleton.joints[j].name,
+                                            sample.samples(slot),
+                                            sample.clipFrames(),
+                                            complete,
+                                            frames,
+                                            &options,
+                                            &progress}
+                                  .run();
+                const std::lock_guard lock(mutex);
+                ++jointsDone;
+                progress.report(0.3 + (vocabularyEnd - 0.3) * static_cast<double>(jointsDone) /
+                                          static_cast<double>(scan.modelled.size()),
+                                "vocabulary");
+              });
   progress.check();
 
-  progress.report(0.9, "influence");
-  std::vector<std::vector<std::vector<int>>> states(n);
   std::vector<int> stateCounts(n, 0);
   std::vector<Vocabulary> vocabularies(n);
   std::vector<TransitionGraph> graphs(n);
   std::vector<JointTrainingStats> stats(n);
+  std::vector<std::vector<std::vector<int>>> states(n);
   for (int j = 0; j < n; ++j) {
-    states[j] = std::move(outcomes[j].states);
     stateCounts[j] = outcomes[j].vocabulary.size();
     vocabularies[j] = std::move(outcomes[j].vocabulary);
     graphs[j] = std::move(outcomes[j].graph);
     stats[j] = outcomes[j].stats;
+    states[j] = std::move(outcomes[j].states);
   }
-  InfluenceDiagram diagram = InfluenceDiagram::fromStates(topology, states, stateCounts);
+  InfluenceDiagram diagram;
+  if (complete) {
+    progress.report(0.9, "influence");
+    diagram = InfluenceDiagram::fromStates(scan.topology, states, stateCounts);
+  } else {
+    // Pass 2, clips in any order: every frame snapped and counted.
+    std::size_t counted = 0;
+    long long countedFrames = 0;
+    progress.report(0.6, "counting");
+    CorpusTallyJob tallying;
+    tallying.source = clips;
+    tallying.usable = scan.usable;
+    tallying.vocabularies = &vocabularies;
+    tallying.topology = &scan.topology;
+    tallying.selfLoops = options.transitions.selfLoops;
+    tallying.threads = threads;
+    tallying.progress = &progress;
+    tallying.onClip = [&](std::size_t index, int clipFrames, const std::string& problem) {
+      ++counted;
+      if (clipFrames < 0) {
+        scan.unreadable.push_back({clips->clipLabel(index), "on the second reading: " + problem});
+      } else {
+        countedFrames += clipFrames;
+      }
+      if (onClip) onClip(ClipProgress{2, counted, scan.usableCount, countedFrames, index, nullptr});
+      progress.report(0.6 + 0.35 * static_cast<double>(counted) / static_cast<double>(scan.usableCount),
+                      "counting");
+    };
+    const CorpusTally tally = tallying.run();
+    progress.report(0.95, "influence");
+    std::vector<std::vector<InfluenceDiagram::CountEntry>> influence(n);
+    for (int j : scan.modelled) {
+      graphs[j] = TransitionGraph::fromCounts(stateCounts[j], transitionCounts(tally.transitions[j]),
+                                              options.transitions, outcomes[j].bridges);
+      if (scan.topology.parent[j] >= 0) influence[j] = influenceCounts(tally.influence[j]);
+    }
+    diagram = InfluenceDiagram::fromCounts(scan.topology, influence, stateCounts);
+  }
 
   TrainingSettings settings;
   settings.vocabulary = options.vocabulary;
   settings.transitions = options.transitions;
   settings.staticThresholdDeg = options.staticThresholdDeg;
-  for (const Clip& clip : corpus->clips()) {
-    settings.sourceFiles.push_back(clip.sourcePath.empty() ? clip.name : clip.sourcePath);
-  }
+  settings.sourceFiles = std::move(scan.sourceFiles);
   std::vector<LostLabel> lostLabels;
   for (const auto& [name, labelled] : options.carriedLabels) {
     const std::optional<int> joint = skeleton.findJoint(name);
-    if (joint && mask.isModelled(*joint) && options.fixedVocabularies.count(name) == 0) {
+    if (joint && scan.mask.isModelled(*joint) && options.fixedVocabularies.count(name) == 0) {
       for (LostLabel& lost :
            carryLabels(name, labelled, vocabularies[*joint], options.vocabulary.errorBoundDeg)) {
         lostLabels.push_back(std::move(lost));
       }
-    } else if (!joint || !mask.isModelled(*joint)) {
+    } else if (!joint || !scan.mask.isModelled(*joint)) {
       Vocabulary none;  // the joint is not modelled any more: every label is lost
       for (LostLabel& lost : carryLabels(name, labelled, none, 0.0)) {
         lostLabels.push_back(std::move(lost));
       }
     }
   }
-  TrainingResult result{GrammarModel(skeleton, mask, std::move(vocabularies), std::move(graphs),
-                                     std::move(diagram), std::move(stats), std::move(settings)),
-                        0.0, std::move(lostLabels)};
+  TrainingResult result;
+  result.model = GrammarModel(skeleton, scan.mask, std::move(vocabularies), std::move(graphs),
+                              std::move(diagram), std::move(stats), std::move(settings));
+  result.lostLabels = std::move(lostLabels);
+  result.frames = frames;
+  result.sampledFrames = sample.size();
+  result.streamed = !complete;
+  result.otherSkeleton = std::move(scan.otherSkeleton);
+  result.unreadable = std::move(scan.unreadable);
   progress.report(1.0, "done");
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
