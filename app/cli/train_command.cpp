@@ -128,11 +128,13 @@ void printHuman(const nlohmann::json& r, const std::string& output) {
 void printSkipped(const TrainingResult& result) {
   for (const SkippedClip& s : result.otherSkeleton)
     std::cerr << "skipped (another skeleton): " << s.clip << ": " << s.reason << "\n";
-  for (const SkippedClip& s : result.unreadable) std::cerr << "skipped (unreadable): " << s.reason << "\n";
+  for (const SkippedClip& s : result.unreadable)
+    std::cerr << "skipped (unreadable): " << s.reason << "\n";
   if (!result.otherSkeleton.empty() || !result.unreadable.empty()) {
-    std::cerr << fmt::format("trained on {} clips; {} of another skeleton, {} unreadable left out\n",
-                             result.model.settings().sourceFiles.size(), result.otherSkeleton.size(),
-                             result.unreadable.size());
+    std::cerr << fmt::format(
+        "trained on {} clips; {} of another skeleton, {} unreadable left out\n",
+        result.model.settings().sourceFiles.size(), result.otherSkeleton.size(),
+        result.unreadable.size());
   }
 }
 
@@ -145,8 +147,9 @@ void run(TrainArgs& args) {
   std::vector<std::filesystem::path> files = collectBvhFiles(given, args.recursive);
   if (files.empty()) {
     throw FileError(args.files.front(), 0,
-                    args.recursive ? "no .bvh files in the folder or its subfolders"
-                                   : "no .bvh files in the folder (--recursive looks in subfolders)");
+                    args.recursive
+                        ? "no .bvh files in the folder or its subfolders"
+                        : "no .bvh files in the folder (--recursive looks in subfolders)");
   }
   std::vector<std::filesystem::path> inputs = files;
   if (!args.vocabularyIn.empty()) inputs.emplace_back(args.vocabularyIn);

@@ -34,7 +34,7 @@ ProgressStyle progressStyle(const std::string& option, bool json) {
   if (option == "lines") return ProgressStyle::Lines;
   if (option == "none") return ProgressStyle::None;
   if (isatty(STDERR_FILENO)) return ProgressStyle::Bar;
-  return json ? ProgressStyle::None : ProgressStyle::Lines;
+  return json ? ProgressStyle::None : ProgressStyle::SlowLines;
 }
 
 void TrainProgress::update(const ClipProgress& progress) {
@@ -54,7 +54,7 @@ void TrainProgress::update(const ClipProgress& progress) {
   if (!passDone && sinceDraw < every) return;
   // A quick pass (a few clips) needs no line in a log: only the summary says it happened.
   const double inPass = std::chrono::duration<double>(now - passStart_).count();
-  if (style_ == ProgressStyle::Lines && passDone && !linesShown_ && inPass < 2.0) return;
+  if (style_ == ProgressStyle::SlowLines && passDone && !linesShown_ && inPass < 2.0) return;
   lastDraw_ = now;
   draw(progress, passDone);
 }

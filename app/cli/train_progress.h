@@ -11,7 +11,9 @@
 
 namespace chaoreo::cli {
 
-enum class ProgressStyle { Bar, Lines, None };
+// Lines: a line every 5 s and at the end of each pass. SlowLines (a log, by default): the
+// same, except that a pass over within 2 s prints nothing (the summary says it happened).
+enum class ProgressStyle { Bar, Lines, SlowLines, None };
 
 class TrainProgress {
  public:

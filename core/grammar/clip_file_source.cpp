@@ -15,7 +15,8 @@ void ClipFileSource::withClip(std::size_t index,
   const Clip clip = loadBvh(path, options_);
   // A clip without frames has nothing to learn from: as vary, it is refused, never counted
   // silently as part of the corpus.
-  if (clip.motion.frameCount() < 1) throw std::runtime_error(path.string() + ": the clip has no frames");
+  if (clip.motion.frameCount() < 1)
+    throw std::runtime_error(path.string() + ": the clip has no frames");
   use(clip);
 }
 
@@ -47,7 +48,8 @@ std::vector<std::filesystem::path> collectBvhFiles(const std::vector<std::filesy
   for (const std::filesystem::path& input : inputs) {
     std::error_code error;
     const std::filesystem::file_status status = std::filesystem::status(input, error);
-    if (error || !std::filesystem::exists(status)) throw FileError(input.string(), 0, "no such file");
+    if (error || !std::filesystem::exists(status))
+      throw FileError(input.string(), 0, "no such file");
     if (!std::filesystem::is_directory(status)) {
       found.push_back(input);
       continue;

@@ -28,7 +28,9 @@ class PostureSample {
 
   long long capacity() const { return capacity_; }
   long long framesSeen() const { return seen_; }
-  long long size() const { return static_cast<long long>(samples_.empty() ? 0 : samples_[0].size()); }
+  long long size() const {
+    return static_cast<long long>(samples_.empty() ? 0 : samples_[0].size());
+  }
   // Whether every frame offered is held (in stream order).
   bool complete() const { return seen_ <= capacity_; }
   // The normalised rotations of joints[slot], one per sampled frame.

@@ -110,7 +110,8 @@ TrainingResult TrainingJob::run() const {
   }
   if (options.sampleFrames < 1) throw std::invalid_argument("the sample needs at least one frame");
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const int threads = std::max(1, options.threads > 0 ? options.threads : static_cast<int>(hardware));
+  const int threads =
+      std::max(1, options.threads > 0 ? options.threads : static_cast<int>(hardware));
   const std::size_t clipCount = clips->clipCount();
 
   // Pass 1, in clip order: the skeleton, the clips taken, the posture sample.
@@ -148,8 +149,9 @@ TrainingResult TrainingJob::run() const {
       }
     }
     if (onClip) onClip(ClipProgress{1, done, clipCount, frames, i, clip});
-    progress.report(0.3 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, clipCount)),
-                    "reading");
+    progress.report(
+        0.3 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, clipCount)),
+        "reading");
   };
   sampling.run();
   if (scan.usableCount == 0) throw std::runtime_error(noClipMessage(scan, clipCount));
@@ -164,24 +166,27 @@ TrainingResult TrainingJob::run() const {
   std::size_t jointsDone = 0;
   const double vocabularyEnd = complete ? 0.9 : 0.6;
   progress.report(0.3, "vocabulary");
-  parallelFor(std::min<int>(threads, std::max<int>(1, static_cast<int>(scan.modelled.size()))),
-              scan.modelled.size(), [&](std::size_t slot) {
-                const int j = scan.modelled[slot];
-                outcomes[j] = JointTraining{j,
-                                            skeleton.joints[j].name,
-                                            sample.samples(slot),
-                                            sample.clipFrames(),
-                                            complete,
-                                            frames,
-                                            &options,
-                                            &progress}
-                                  .run();
-                const std::lock_guard lock(mutex);
-                ++jointsDone;
-                progress.report(0.3 + (vocabularyEnd - 0.3) * static_cast<double>(jointsDone) /
-                                          static_cast<double>(scan.modelled.size()),
-                                "vocabulary");
-              });
+  parallelFor(
+      std::min<int>(threads, std::max<int>(1, static_cast<int>(scan.modelled.size()))),
+      scan.modelled.size(), [&](std::size_t slot) {
+        const int j = scan.modelled[slot];
+        outcomes[j] = JointTraining{j,
+                                    skeleton.joints[j].name,
+                                    sample.samples(slot),
+                                    sample.clipFrames(),
+                                    complete,
+                                    frames,
+                                    &options,
+                                    &progress}
+                          .run();
+        const std::lock_guard lock(mutex);
+        ++jointsDone;
+        // Clamped: 0.3 + 0.6 rounds above the 0.9 the next stage starts from.
+        progress.report(
+            std::min(vocabularyEnd, 0.3 + (vocabularyEnd - 0.3) * static_cast<double>(jointsDone) /
+                                              static_cast<double>(scan.modelled.size())),
+            "vocabulary");
+      });
   progress.check();
 
   std::vector<int> stateCounts(n, 0);
@@ -221,15 +226,17 @@ TrainingResult TrainingJob::run() const {
         countedFrames += clipFrames;
       }
       if (onClip) onClip(ClipProgress{2, counted, scan.usableCount, countedFrames, index, nullptr});
-      progress.report(0.6 + 0.35 * static_cast<double>(counted) / static_cast<double>(scan.usableCount),
+      progress.report(std::min(0.95, 0.6 + 0.35 * static_cast<double>(counted) /
+                                               static_cast<double>(scan.usableCount)),
                       "counting");
     };
     const CorpusTally tally = tallying.run();
     progress.report(0.95, "influence");
     std::vector<std::vector<InfluenceDiagram::CountEntry>> influence(n);
     for (int j : scan.modelled) {
-      graphs[j] = TransitionGraph::fromCounts(stateCounts[j], transitionCounts(tally.transitions[j]),
-                                              options.transitions, outcomes[j].bridges);
+      graphs[j] =
+          TransitionGraph::fromCounts(stateCounts[j], transitionCounts(tally.transitions[j]),
+                                      options.transitions, outcomes[j].bridges);
       if (scan.topology.parent[j] >= 0) influence[j] = influenceCounts(tally.influence[j]);
     }
     diagram = InfluenceDiagram::fromCounts(scan.topology, influence, stateCounts);

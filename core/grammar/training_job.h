@@ -55,11 +55,11 @@ struct SkippedClip {
 
 struct TrainingResult {
   GrammarModel model;
-  double seconds = 0;                 // wall time of run()
-  std::vector<LostLabel> lostLabels;  // of options.carriedLabels, by joint name
-  long long frames = 0;               // of the clips trained on
-  long long sampledFrames = 0;        // frames the vocabularies were learned from
-  bool streamed = false;              // the corpus did not fit the sample: read twice
+  double seconds = 0;                      // wall time of run()
+  std::vector<LostLabel> lostLabels;       // of options.carriedLabels, by joint name
+  long long frames = 0;                    // of the clips trained on
+  long long sampledFrames = 0;             // frames the vocabularies were learned from
+  bool streamed = false;                   // the corpus did not fit the sample: read twice
   std::vector<SkippedClip> otherSkeleton;  // unlike the first readable clip's skeleton
   std::vector<SkippedClip> unreadable;     // could not be read: the problem, file and line
 };
@@ -85,7 +85,7 @@ struct TrainingJob {
   const Corpus* corpus = nullptr;  // clips in memory, or (when null) `source`
   TrainingOptions options;
   Progress progress;
-  const ClipSource* source = nullptr;  // clips read when needed
+  const ClipSource* source = nullptr;                         // clips read when needed
   std::function<void(const ClipProgress&)> onClip = nullptr;  // may be null; one call at a time
 
   TrainingResult run() const;

@@ -11,3 +11,7 @@ endforeach()
 if(TARGET bench_bvh_parse)
   target_link_libraries(bench_bvh_parse PRIVATE assimp::assimp)
 endif()
+# Not a benchmark: writes the synthetic 100-hour library of scripts/hundred_hour_training.sh.
+add_executable(make_hundred_hour_corpus hundred_hour_corpus.cpp)
+target_link_libraries(make_hundred_hour_corpus PRIVATE chaoreo_core chaoreo_test_support
+                      chaoreo_warnings)

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -96,14 +97,28 @@ TEST_F(GrammarCliTest, TrainPrintsPerJointFiguresAndGraphExportsThem) {
   EXPECT_NE(missing.out.find("NoSuchJoint"), std::string::npos) << missing.out;
 }
 
-TEST_F(GrammarCliTest, TrainRejectsMixedSkeletonsAndGraphRejectsNonModels) {
+TEST_F(GrammarCliTest, TrainLeavesOutOtherSkeletonsListsThemAndGraphRejectsNonModels) {
   const std::string modern =
       chaoreo::testing::corpusFile("cmu-modern-dance-iclone/005_16.bvh").string();
+  // Clips of another skeleton than the first readable one are left out and listed (a
+  // library mixes takes); the model is the first skeleton's.
   const CliResult mixed = runCli("train " + salsa("60_10_scaled.bvh") + " " + modern + " -o " +
-                                 (dir_ / "x.model").string());
-  EXPECT_EQ(mixed.status, 1);
-  EXPECT_NE(mixed.out.find("different skeleton"), std::string::npos) << mixed.out;
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "x.model"));
+                                 (dir_ / "x.model").string() + " --max-states 40");
+  EXPECT_EQ(mixed.status, 0) << mixed.out;
+  EXPECT_NE(mixed.out.find("skipped (another skeleton): " + modern + ": "), std::string::npos)
+      << mixed.out;
+  EXPECT_NE(mixed.out.find("trained on 1 clips; 1 of another skeleton"), std::string::npos)
+      << mixed.out;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "x.model"));
+  // Nothing of the first skeleton left to train on is an error that lists every problem.
+  const std::string notBvh = (dir_ / "x.model").string();
+  std::filesystem::copy_file(notBvh, dir_ / "m.bvh");
+  const CliResult none =
+      runCli("train " + (dir_ / "m.bvh").string() + " -o " + (dir_ / "y.model").string());
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.out.find("no clip to train on"), std::string::npos) << none.out;
+  EXPECT_NE(none.out.find((dir_ / "m.bvh").string() + ":1: "), std::string::npos) << none.out;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "y.model"));
   const CliResult bogus = runCli("graph " + modern + " --joint Hips");
   EXPECT_EQ(bogus.status, 1);
   EXPECT_NE(bogus.out.find("not a Chaoreo grammar model"), std::string::npos) << bogus.out;
@@ -113,6 +128,39 @@ TEST_F(GrammarCliTest, TrainRejectsMixedSkeletonsAndGraphRejectsNonModels) {
   EXPECT_NE(huge.status, 0);
   EXPECT_NE(huge.out.find("--max-states"), std::string::npos) << huge.out;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "huge.model"));
+}
+
+// A library: folders (their subfolders with --recursive), read clip by clip; in a log a
+// progress line per pass, JSON saying what was sampled and skipped.
+TEST_F(GrammarCliTest, TrainReadsFoldersRecursivelyAndReportsProgressLines) {
+  std::filesystem::create_directories(dir_ / "lib" / "couple");
+  std::filesystem::copy_file(salsa("60_10_scaled.bvh"), dir_ / "lib" / "60_10.bvh");
+  std::filesystem::copy_file(salsa("61_10_scaled.bvh"), dir_ / "lib" / "couple" / "61_10.bvh");
+  std::ofstream(dir_ / "lib" / "couple" / "broken.bvh") << "HIERARCHY\nROOT\n";
+  const std::string lib = (dir_ / "lib").string();
+  const CliResult flat = runCli("train " + lib + " -o " + (dir_ / "flat.model").string() +
+                                " --max-states 40 --json --progress none");
+  ASSERT_EQ(flat.status, 0) << flat.out;
+  EXPECT_EQ(nlohmann::json::parse(flat.out)["totals"]["clips"].get<int>(), 1);
+  const CliResult deep =
+      runCli("train " + lib + " --recursive -o " + (dir_ / "deep.model").string() +
+             " --max-states 40 --sample-frames 1000 --progress lines");
+  ASSERT_EQ(deep.status, 0) << deep.out;
+  EXPECT_NE(deep.out.find("100% sampling 3/3 clips"), std::string::npos) << deep.out;
+  EXPECT_NE(deep.out.find("100% counting 2/2 clips"), std::string::npos) << deep.out;
+  EXPECT_NE(deep.out.find(
+                "skipped (unreadable): " + (dir_ / "lib" / "couple" / "broken.bvh").string() + ":"),
+            std::string::npos)
+      << deep.out;
+  EXPECT_NE(deep.out.find("total: 2 clips"), std::string::npos) << deep.out;
+  const CliResult empty = runCli("train " + (dir_ / "lib" / "couple").string() + " -o " +
+                                 (dir_ / "e.model").string() + " --progress none");
+  EXPECT_EQ(empty.status, 0) << empty.out;  // 61_10 and the broken file
+  std::filesystem::create_directories(dir_ / "nothing");
+  const CliResult nothing =
+      runCli("train " + (dir_ / "nothing").string() + " -o " + (dir_ / "n.model").string());
+  EXPECT_EQ(nothing.status, 1);
+  EXPECT_NE(nothing.out.find("no .bvh files in the folder"), std::string::npos) << nothing.out;
 }
 
 }  // namespace

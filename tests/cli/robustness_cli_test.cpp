@@ -333,10 +333,16 @@ TEST_F(RobustnessCli, TrainRefusesAClipWithoutFramesAsVaryDoes) {
   CommandResult r = cli("vary " + q(empty) + " -o " + q(dir_ / "v.bvh"));
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("no frames"));
+  // train leaves a file it cannot learn from out of a library and says so (issue 17); alone,
+  // it is an error.
   r = cli("train " + q(simple_) + " " + q(empty) + " -o " + q(dir_ / "m.model"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_THAT(r.err,
+              HasSubstr("skipped (unreadable): " + empty.string() + ": the clip has no frames"));
+  r = cli("train " + q(empty) + " -o " + q(dir_ / "e.model"));
   EXPECT_EQ(r.exitCode, 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr(empty.string() + ": the clip has no frames"));
-  EXPECT_FALSE(fs::exists(dir_ / "m.model"));
+  EXPECT_FALSE(fs::exists(dir_ / "e.model"));
 }
 
 TEST_F(RobustnessCli, SmoothRefusesAnEmptySelectionAndASidecarMissingItsJumps) {
@@ -377,6 +383,7 @@ TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
         "fk " + path + " --frame 0",
         "export " + path + " -o " + q(dir_ / "o.glb"),
         "vary " + path + " -o " + q(dir_ / "o.bvh"),
+        // train reads a folder's clips (issue 17); this one has none.
         "train " + path + " -o " + q(dir_ / "o.model"),
         "graph " + path + " --joint Hips",
         "smooth " + path + " --model " + path + " -o " + q(dir_ / "o.bvh"),
@@ -385,7 +392,8 @@ TEST_F(RobustnessCli, AMissingPathOrADirectoryIsBadInputExitOne) {
       const CommandResult r = cli(command);
       EXPECT_EQ(r.exitCode, 1) << command << ": " << r.err;
       EXPECT_THAT(r.err,
-                  ::testing::AnyOf(HasSubstr("no such file"), HasSubstr("not a regular file")))
+                  ::testing::AnyOf(HasSubstr("no such file"), HasSubstr("not a regular file"),
+                                   HasSubstr("no .bvh files in the folder")))
           << command;
     }
   }

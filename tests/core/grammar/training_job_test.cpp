@@ -151,7 +151,7 @@ TEST(TrainingJobTest, ReportsProgressAndHonoursCancellation) {
   TrainingJob{&corpus, {}, progress}.run();
   ASSERT_FALSE(fractions.empty());
   EXPECT_DOUBLE_EQ(fractions.back(), 1.0);
-  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end())) << ::testing::PrintToString(fractions);
 
   std::atomic<bool> cancel{true};
   Progress cancelled;
