@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/io/bvh_reader.h"
 #include "core/io/file_error.h"
 
 namespace chaoreo {
@@ -21,6 +22,48 @@ void ClipFileSource::withClip(std::size_t index,
 }
 
 namespace {
+
+// A parsed BVH document whose frames become quaternions only when the sample takes them.
+class BvhReading final : public ClipReading {
+ public:
+  BvhReading(const std::filesystem::path& path, BvhDocument doc, const BvhImportOptions& options)
+      : path_(path), doc_(std::move(doc)), options_(options) {
+    // The convention is the whole file's, so that a few frames convert as they would in it.
+    if (!options_.positionConvention)
+      options_.positionConvention = detectPositionConvention(doc_).convention;
+  }
+  const Skeleton& skeleton() const override { return doc_.skeleton; }
+  int frameCount() const override { return doc_.frameCount; }
+  const std::vector<std::string>& warnings() const override { return doc_.warnings; }
+  const Clip* whole() const override { return nullptr; }
+  Clip frames(std::span<const int> which) const override {
+    Clip clip;
+    if (static_cast<int>(which.size()) == doc_.frameCount) {
+      clip = clipFromBvh(doc_, options_);
+    } else {
+      BvhDocument rows;
+      rows.skeleton = doc_.skeleton;
+      rows.frameTime = doc_.frameTime;
+      rows.warnings = doc_.warnings;
+      rows.frameCount = static_cast<int>(which.size());
+      const auto stride = static_cast<std::size_t>(doc_.skeleton.channelCount());
+      rows.values.reserve(which.size() * stride);
+      for (const int f : which) {
+        const auto begin = doc_.values.begin() + static_cast<std::ptrdiff_t>(f * stride);
+        rows.values.insert(rows.values.end(), begin, begin + static_cast<std::ptrdiff_t>(stride));
+      }
+      clip = clipFromBvh(rows, options_);
+    }
+    clip.name = path_.stem().string();
+    clip.sourcePath = path_.string();
+    return clip;
+  }
+
+ private:
+  const std::filesystem::path& path_;
+  BvhDocument doc_;
+  BvhImportOptions options_;
+};
 
 bool isBvh(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
@@ -68,6 +111,14 @@ std::vector<std::filesystem::path> collectBvhFiles(const std::vector<std::filesy
     }
   }
   return found;
+}
+
+void ClipFileSource::withReading(std::size_t index,
+                                 const std::function<void(const ClipReading&)>& use) const {
+  const std::filesystem::path& path = files_.at(index);
+  BvhDocument doc = readBvhDocument(path);
+  if (doc.frameCount < 1) throw std::runtime_error(path.string() + ": the clip has no frames");
+  use(BvhReading(path, std::move(doc), options_));
 }
 
 }  // namespace chaoreo

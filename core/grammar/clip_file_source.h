@@ -5,12 +5,13 @@
 #include <filesystem>
 #include <vector>
 
+#include "core/grammar/clip_reading.h"
 #include "core/grammar/clip_source.h"
 #include "core/io/bvh_import.h"
 
 namespace chaoreo {
 
-class ClipFileSource final : public ClipSource {
+class ClipFileSource final : public ClipSource, public ClipReadingSource {
  public:
   explicit ClipFileSource(std::vector<std::filesystem::path> files, BvhImportOptions options = {})
       : files_(std::move(files)), options_(options) {}
@@ -19,6 +20,9 @@ class ClipFileSource final : public ClipSource {
   // Throws FileError for a file that cannot be read or parsed, std::runtime_error
   // ("PATH: the clip has no frames") for one with nothing to learn from.
   void withClip(std::size_t index, const std::function<void(const Clip&)>& use) const override;
+  // The channel values parsed; frames converted only when asked for (same errors).
+  void withReading(std::size_t index,
+                   const std::function<void(const ClipReading&)>& use) const override;
 
  private:
   std::vector<std::filesystem::path> files_;

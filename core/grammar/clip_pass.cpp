@@ -18,6 +18,7 @@ void ClipPass::run() const {
   bool stop = false;
   std::exception_ptr firstError;
   const bool inOrder = order == ClipOrder::InOrder;
+  const auto* readings = inOrder ? dynamic_cast<const ClipReadingSource*>(source) : nullptr;
 
   const auto fail = [&](std::exception_ptr error) {
     {
@@ -40,7 +41,7 @@ void ClipPass::run() const {
     turnChanged.notify_all();
   };
   // Hands clip i over (in its turn when in order); false when the pass is stopping.
-  const auto deliver = [&](std::size_t i, const Clip* clip, const std::string& problem,
+  const auto deliver = [&](std::size_t i, const ClipReading* clip, const std::string& problem,
                            int worker) {
     if (inOrder && !waitTurn(i)) return false;
     bool ok = true;
@@ -68,10 +69,18 @@ void ClipPass::run() const {
       bool delivered = false;
       bool ok = true;
       try {
-        source->withClip(i, [&](const Clip& clip) {
-          delivered = true;
-          ok = deliver(i, &clip, {}, worker);
-        });
+        if (readings) {
+          readings->withReading(i, [&](const ClipReading& reading) {
+            delivered = true;
+            ok = deliver(i, &reading, {}, worker);
+          });
+        } else {
+          source->withClip(i, [&](const Clip& clip) {
+            delivered = true;
+            const WholeClipReading reading(clip);
+            ok = deliver(i, &reading, {}, worker);
+          });
+        }
       } catch (const std::exception& e) {
         if (!delivered) ok = deliver(i, nullptr, e.what(), worker);
       } catch (...) {

@@ -37,8 +37,10 @@ CorpusTally CorpusTallyJob::run() const {
   pass.threads = workers;
   pass.order = ClipOrder::AsRead;
   pass.only = usable;
-  pass.use = [&](std::size_t index, const Clip* clip, const std::string& problem, int worker) {
+  pass.use = [&](std::size_t index, const ClipReading* reading, const std::string& problem,
+                 int worker) {
     if (progress) progress->check();
+    const Clip* clip = reading ? reading->whole() : nullptr;  // AsRead: whole clips
     if (!clip) {
       const std::lock_guard lock(reportMutex);
       if (onClip) onClip(index, -1, problem);

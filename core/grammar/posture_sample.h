@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "core/grammar/clip_reading.h"
 #include "core/motion/motion.h"
 
 namespace chaoreo {
@@ -25,6 +26,8 @@ class PostureSample {
   // Offers every frame of `clip`, in order; the same clips in the same order with the same
   // seed give the same sample.
   void add(const Clip& clip);
+  // The same, converting only the frames the sample takes when the reading is not a whole clip.
+  void add(const ClipReading& reading);
 
   long long capacity() const { return capacity_; }
   long long framesSeen() const { return seen_; }
@@ -47,6 +50,8 @@ class PostureSample {
   std::vector<std::vector<Eigen::Quaterniond>> samples_;  // per slot
   std::vector<int> clipFrames_;
   std::vector<std::pair<long long, int>> replacements_;  // scratch: (slot index, clip frame)
+  std::vector<int> taken_;                               // scratch: frames to convert
+  std::vector<int> rowOf_;                               // scratch: clip frame -> converted row
 };
 
 }  // namespace chaoreo

@@ -124,18 +124,19 @@ TrainingResult TrainingJob::run() const {
   sampling.source = clips;
   sampling.threads = threads;
   sampling.order = ClipOrder::InOrder;
-  sampling.use = [&](std::size_t i, const Clip* clip, const std::string& problem, int) {
+  sampling.use = [&](std::size_t i, const ClipReading* reading, const std::string& problem, int) {
     progress.check();
     ++done;
-    if (!clip) {
+    const Clip* whole = reading ? reading->whole() : nullptr;
+    if (!reading) {
       scan.unreadable.push_back({clips->clipLabel(i), problem});
-    } else if (!scan.skeleton && clip->skeleton.jointCount() == 0) {
+    } else if (!scan.skeleton && reading->skeleton().jointCount() == 0) {
       scan.unreadable.push_back({clips->clipLabel(i), "the clip has no joints"});
     } else {
-      if (!scan.skeleton) adoptSkeleton(scan, clip->skeleton, options);
-      std::optional<std::string> difference = firstDifference(*scan.skeleton, clip->skeleton);
-      if (!difference && clip->motion.jointCount() != scan.skeleton->jointCount()) {
-        difference = fmt::format("motion has {} joints, skeleton {}", clip->motion.jointCount(),
+      if (!scan.skeleton) adoptSkeleton(scan, reading->skeleton(), options);
+      std::optional<std::string> difference = firstDifference(*scan.skeleton, reading->skeleton());
+      if (!difference && whole && whole->motion.jointCount() != scan.skeleton->jointCount()) {
+        difference = fmt::format("motion has {} joints, skeleton {}", whole->motion.jointCount(),
                                  scan.skeleton->jointCount());
       }
       if (difference) {
@@ -144,11 +145,20 @@ TrainingResult TrainingJob::run() const {
         scan.usable[i] = true;
         ++scan.usableCount;
         scan.sourceFiles.push_back(clips->clipLabel(i));
-        scan.sample->add(*clip);
-        frames += clip->motion.frameCount();
+        scan.sample->add(*reading);
+        frames += reading->frameCount();
       }
     }
-    if (onClip) onClip(ClipProgress{1, done, clipCount, frames, i, clip});
+    if (onClip) {
+      // An unconverted reading: a frameless clip carries its warnings to the caller.
+      Clip notes;
+      if (reading && !whole) {
+        notes.sourcePath = clips->clipLabel(i);
+        notes.warnings = reading->warnings();
+      }
+      onClip(ClipProgress{1, done, clipCount, frames, i,
+                          whole ? whole : (reading ? &notes : nullptr)});
+    }
     progress.report(
         0.3 * static_cast<double>(done) / static_cast<double>(std::max<std::size_t>(1, clipCount)),
         "reading");

@@ -156,17 +156,15 @@ bool WorkflowController::runTraining(TrainingOptions options, const QString& com
            tr("Mark the clips of one dance genre as training corpus in the corpus browser."));
     return false;
   }
-  // The open clips themselves, not copies: training reads them one at a time through the
-  // same code as `chaoreo-cli train` (a library larger than the sample is read twice).
-  std::vector<std::shared_ptr<const Clip>> shared;
-  for (int i : clips) shared.push_back(document_->clip(i).clip);
-  auto corpusClips = std::make_shared<SharedClipSource>(std::move(shared));
+  auto corpusClips = std::make_shared<std::vector<Clip>>();
+  for (int i : clips) corpusClips->push_back(*document_->clip(i).clip);
   auto result = std::make_shared<std::shared_ptr<GrammarModel>>();
   auto lostLabels = std::make_shared<std::vector<LostLabel>>();
   task_ = std::make_unique<BackgroundTask>(
       window_, tr("Training the grammar on %n clip(s)", nullptr, static_cast<int>(clips.size())),
       [corpusClips, result, lostLabels, options](const Progress& progress) {
-        TrainingJob job{nullptr, options, progress, corpusClips.get()};
+        const Corpus corpus(std::move(*corpusClips));
+        TrainingJob job{&corpus, options, progress};
         TrainingResult trained = job.run();
         *lostLabels = std::move(trained.lostLabels);
         *result = std::make_shared<GrammarModel>(std::move(trained.model));
