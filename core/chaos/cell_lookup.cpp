@@ -46,8 +46,9 @@ struct PointCloud {
 
 // Nearest reference point. The k-d tree (nanoflann) defines the answer, ties included (the
 // first point of its traversal); queries with a hint go through a grid first, which answers
-// only when one point alone is nearest (point_grid.h), then a linear scan with the same rule,
-// so the tree is built only for a query without a hint or for a tie.
+// only when one point alone is nearest (point_grid.h), then (a few times per lookup, as each
+// costs a pass over every point) a linear scan with the same rule, so the tree is built only
+// for a query without a hint, a tie, or a sequence of poor hints.
 template <int Dim>
 class NearestTree {
  public:
@@ -67,10 +68,14 @@ class NearestTree {
     return static_cast<int>(index);
   }
 
-  // nearest(q), given a point `hint` likely to be near q.
-  int nearest(const Point& q, int hint) const {
+  // nearest(q), given a point `hint` likely to be near q; `scansLeft` linear scans may be
+  // spent before the tree is asked instead.
+  int nearest(const Point& q, int hint, int& scansLeft) const {
     if (const auto found = grid_.uniqueNearest(q, hint)) return *found;
-    if (const auto found = uniqueNearestByScan(q)) return *found;
+    if (scansLeft > 0) {
+      --scansLeft;
+      if (const auto found = uniqueNearestByScan(q)) return *found;
+    }
     return nearest(q);
   }
 
@@ -180,18 +185,21 @@ std::vector<int> CellLocator::cellsOf(std::span<const Eigen::Vector3d> samples) 
   std::vector<int> cells;
   cells.reserve(samples.size());
   // A variation's samples follow a trajectory close to the reference one, so the cell after
-  // the previous sample's is usually this sample's or near it: a hint for the tree search
-  // (the same answers as cellOf, found visiting far fewer leaves).
+  // the previous sample's is usually this sample's or near it: the hint that lets the grid
+  // answer (the same answers as cellOf).
   const int last = static_cast<int>(impl_->reference.size()) - 1;
   int hint = 0;
+  // A scan is ~8 instructions per reference point, the tree's build ~1,300: 64 scans cost
+  // less than half a build, and bound the scans' quadratic cost when hints keep failing.
+  int scansLeft = 64;
   for (const auto& s : samples) {
     int cell = 0;
     switch (impl_->mapping) {
       case CellMapping::Nearest3d:
-        cell = impl_->tree3->nearest(s, hint);
+        cell = impl_->tree3->nearest(s, hint, scansLeft);
         break;
       case CellMapping::Nearest2d:
-        cell = impl_->tree2->nearest(project(s, impl_->projection), hint);
+        cell = impl_->tree2->nearest(project(s, impl_->projection), hint, scansLeft);
         break;
       case CellMapping::Dabby:
         cell = cellOf(s);
