@@ -66,30 +66,73 @@ void multiplyByAxisRotation(double& w, double (&v)[3], double s, double co) {
   v[D] = vd;
 }
 
+constexpr double kHalfDegToRad = M_PI / 360.0;
+
+// One Euler channel's factor applied to (w, v). A zero angle (common: fingers, toes, unused
+// channels) is the identity factor, skipped. Always inlined, so that (w, v) stay in registers
+// across a joint's channels (GCC keeps the calls otherwise, with v in memory).
+template <int A>
+[[gnu::always_inline]] inline void applyChannel(double& w, double (&v)[3], double angle) {
+  if (angle == 0.0) return;
+  const double half = angle * kHalfDegToRad;
+  multiplyByAxisRotation<A>(w, v, std::sin(half), std::cos(half));
+}
+
 // The joint's rotation at one frame: the product of its Euler channels in file order.
-// A zero angle (common: fingers, toes, unused channels) is the identity factor, skipped.
 Eigen::Quaterniond rotationFromChannels(const JointColumns& c, const double* row) {
-  constexpr double kHalfDegToRad = M_PI / 360.0;
   double w = 1.0, v[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < c.rotationCount; ++k) {
     const RotationChannel channel = c.rotations[k];
     const double angle = row[channel.column];
-    if (angle == 0.0) continue;
-    const double half = angle * kHalfDegToRad;
-    const double s = std::sin(half), co = std::cos(half);
     switch (channel.axis) {
       case 0:
-        multiplyByAxisRotation<0>(w, v, s, co);
+        applyChannel<0>(w, v, angle);
         break;
       case 1:
-        multiplyByAxisRotation<1>(w, v, s, co);
+        applyChannel<1>(w, v, angle);
         break;
       default:
-        multiplyByAxisRotation<2>(w, v, s, co);
+        applyChannel<2>(w, v, angle);
         break;
     }
   }
   return Eigen::Quaterniond(w, v[0], v[1], v[2]);
+}
+
+// rotationFromChannels for a joint with three rotation channels about axes A0, A1, A2 (a
+// permutation: a joint cannot list a channel twice), with the loop and the axis switch
+// resolved at compile time. Same factors in the same order, so the same bits.
+template <int A0, int A1, int A2>
+Eigen::Quaterniond rotationFromThreeChannels(const JointColumns& c, const double* row) {
+  double w = 1.0, v[3] = {0.0, 0.0, 0.0};
+  applyChannel<A0>(w, v, row[c.rotations[0].column]);
+  applyChannel<A1>(w, v, row[c.rotations[1].column]);
+  applyChannel<A2>(w, v, row[c.rotations[2].column]);
+  return Eigen::Quaterniond(w, v[0], v[1], v[2]);
+}
+
+using RotationFunction = Eigen::Quaterniond (*)(const JointColumns&, const double*);
+
+// The fastest rotationFromChannels for the joint's channels.
+RotationFunction rotationFunctionFor(const JointColumns& c) {
+  if (c.rotationCount != 3) return rotationFromChannels;
+  const int order = c.rotations[0].axis * 9 + c.rotations[1].axis * 3 + c.rotations[2].axis;
+  switch (order) {
+    case 0 * 9 + 1 * 3 + 2:
+      return rotationFromThreeChannels<0, 1, 2>;
+    case 0 * 9 + 2 * 3 + 1:
+      return rotationFromThreeChannels<0, 2, 1>;
+    case 1 * 9 + 0 * 3 + 2:
+      return rotationFromThreeChannels<1, 0, 2>;
+    case 1 * 9 + 2 * 3 + 0:
+      return rotationFromThreeChannels<1, 2, 0>;
+    case 2 * 9 + 0 * 3 + 1:
+      return rotationFromThreeChannels<2, 0, 1>;
+    case 2 * 9 + 1 * 3 + 0:
+      return rotationFromThreeChannels<2, 1, 0>;
+    default:
+      return rotationFromChannels;
+  }
 }
 
 }  // namespace
@@ -153,10 +196,12 @@ Clip clipFromBvh(const BvhDocument& doc, const BvhImportOptions& options) {
   // Frame by frame, so each row of values is read once while it is in cache (joint by joint
   // walked the 3 MB of values once per joint); each joint's track is written sequentially.
   std::vector<Eigen::Quaterniond*> rotationTracks(joints);
+  std::vector<RotationFunction> rotationFunctions(joints);
   std::vector<Eigen::Vector3d*> translationTracks(joints, nullptr);
   std::vector<Eigen::Vector3d> offsets(joints, Eigen::Vector3d::Zero());
   for (int j = 0; j < joints; ++j) {
     rotationTracks[j] = motion.rotations(j).data();
+    rotationFunctions[j] = rotationFunctionFor(columns[j]);
     if (motion.hasTranslation(j)) {
       translationTracks[j] = motion.translations(j).data();
       // Replace: axes without a channel are 0, as in Blender's importer (bvh_loc - rest_head).
@@ -168,7 +213,7 @@ Clip clipFromBvh(const BvhDocument& doc, const BvhImportOptions& options) {
     for (int j = 0; j < joints; ++j) {
       const JointColumns& c = columns[j];
       Eigen::Quaterniond* track = rotationTracks[j];
-      const Eigen::Quaterniond q = rotationFromChannels(c, row);
+      const Eigen::Quaterniond q = rotationFunctions[j](c, row);
       track[f] = (f > 0 && track[f - 1].dot(q) < 0.0) ? Eigen::Quaterniond(-q.coeffs()) : q;
       if (translationTracks[j]) {
         translationTracks[j][f] = offsets[j] + positionChannels(c, row, Eigen::Vector3d::Zero());
