@@ -27,5 +27,7 @@ run "+ likelihood cost" --likelihood-weight 0.1
 run "+ influence-diagram cost" --coordination-weight 0.3
 run "+ straight-path cost" --straight-weight 1
 run "short turns only" --short-turns
+run "+ foot lock" --foot-lock
 run "no foot pinning" --plant-tolerance 0
+run "+ foot lock, fill speed 1.0" --foot-lock --foot-lock-fill-speed 1
 run "one time warp" --warps 1

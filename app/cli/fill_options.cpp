@@ -64,6 +64,16 @@ void FillOptions::addTo(CLI::App& command) {
       .add_option("--root-travel-gain", exemplar.rootTravelGain,
                   "Root translation: 0 = LERP, 1 = the walk's own travel")
       ->capture_default_str();
+  command.add_flag("--foot-lock,!--no-foot-lock", exemplar.footLock.enabled,
+                   "Hold planted feet still through the fill by leg IK (docs/search.md)");
+  command
+      .add_option("--foot-lock-fill-speed", exemplar.footLock.fillSpeed,
+                  "A low fill foot faster than this (body heights/s) is swinging, not planted")
+      ->capture_default_str();
+  command
+      .add_option("--foot-lock-height", exemplar.footLock.contactHeight,
+                  "A foot this close to the floor (body heights) may be planted")
+      ->capture_default_str();
 }
 
 }  // namespace chaoreo::cli

@@ -513,7 +513,9 @@ ExemplarFillResult fillGapFromExemplars(const GrammarModel& model, const Exempla
     }
   }
   applyContinuousSeams(motion, gap, options.seams);
-  if (options.plantTolerance > 0.0) {
+  if (options.footLock.enabled) {
+    lockPlantedFeet(model.skeleton(), motion, gap, options.footLock);
+  } else if (options.plantTolerance > 0.0) {
     pinPlantedFeet(model.skeleton(), motion, gap,
                    options.plantTolerance * model.skeleton().restHeight());
   }

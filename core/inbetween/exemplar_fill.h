@@ -13,6 +13,7 @@
 #include "core/grammar/grammar_model.h"
 #include "core/inbetween/continuous_seams.h"
 #include "core/inbetween/exemplar_library.h"
+#include "core/inbetween/foot_lock.h"
 #include "core/inbetween/gap.h"
 #include "core/motion/motion.h"
 
@@ -55,7 +56,10 @@ struct ExemplarFillOptions {
   // bent onto the target).
   double rootTravelGain = 0.5;
   SeamOptions seams{};
-  // Pin ankles planted at both ends (pinPlantedFeet), fraction of rest height; <= 0 = off.
+  // Planted feet held still through the fill (foot_lock.h). With the lock off, ankles planted
+  // at both ends are pinned (pinPlantedFeet) within plantTolerance (fraction of rest height;
+  // <= 0 = off).
+  FootLockOptions footLock{};
   double plantTolerance = 0.03;
 };
 

@@ -52,6 +52,7 @@ TEST(ExemplarFill, RebuildsAGapCutFromTheCorpusItself) {
   options.detailGain = options.rootGain = options.rootTravelGain = 1.0;
   options.seams.halfLifeSeconds = 0.0;
   options.plantTolerance = 0.0;
+  options.footLock.enabled = false;
   const Motion& truth = g.training[0].motion;
   Motion motion = truth;
   const Gap gap{.before = 400, .after = 431};
@@ -102,6 +103,7 @@ TEST(ExemplarFill, RootYawGainZeroKeepsTheLinesHeadingButNotItsTilt) {
     options.rootYawGain = yaw;
     options.seams.halfLifeSeconds = 0.0;  // seams add their own offset to the root
     options.plantTolerance = 0.0;
+    options.footLock.enabled = false;
     Motion motion = g.training[1].motion;
     fillGapFromExemplars(g.model, g.library, motion, gap, options);
     const auto r = motion.rotations(0);
