@@ -9,6 +9,7 @@ enum class CommandId : int {
   ChangePlayRange = 1,          // a play-range handle being dragged
   EditVariationParameters = 2,  // one Variation-panel field being spun
   SetSoundTrackTiming = 3,      // the count "1" being dragged along the timeline
+  SetSmoothingChoice = 4,       // the fill length being spun
 };
 
 }  // namespace chaoreo

@@ -57,6 +57,7 @@ void Document::clear() {
   setSoundTrack(std::nullopt);
   restoreVariations({}, -1, {});
   setModel(nullptr);
+  setSmoothingChoice({});
   emit compareClipChanged(-1);
   emit activeClipChanged(-1);
   emit playRangeChanged(FrameRange{});
@@ -298,6 +299,12 @@ void Document::setVariationParameters(const VariationParameters& parameters) {
   if (parameters == parameters_) return;
   parameters_ = parameters;
   emit variationParametersChanged();
+}
+
+void Document::setSmoothingChoice(const SmoothingChoice& choice) {
+  if (choice == smoothing_) return;
+  smoothing_ = choice;
+  emit smoothingChoiceChanged();
 }
 
 std::string Document::nextVariationName(const std::string& clipName) {

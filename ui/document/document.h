@@ -146,6 +146,11 @@ class Document : public QObject {
   // --- variation parameters: what the next Generate uses (the Variation panel edits them) ---
   const VariationParameters& variationParameters() const { return parameters_; }
   void setVariationParameters(const VariationParameters& parameters);
+  // --- smoothing choice: the fill length and mode the next Smooth uses (the track's controls
+  // edit it, SetSmoothingChoiceCommand; saved in the project) ---
+  const SmoothingChoice& smoothingChoice() const { return smoothing_; }
+  void setSmoothingChoice(const SmoothingChoice& choice);
+
   // "variation N of <clip>", N counting every variation made in this editor.
   std::string nextVariationName(const std::string& clipName);
 
@@ -211,6 +216,7 @@ class Document : public QObject {
   void markersChanged();
   void modelChanged();
   void variationParametersChanged();
+  void smoothingChoiceChanged();
   void variationsChanged();          // inserted or removed
   void variationChanged(int index);  // its fills or its order changed
   void activeVariationChanged(int index);
@@ -245,6 +251,7 @@ class Document : public QObject {
   QString modelPath_;
   TrainingOptions trainingOptions_;
   VariationParameters parameters_;
+  SmoothingChoice smoothing_;
   int variationsMade_ = 0;
   // Variations.
   std::vector<DocumentVariation> variations_;

@@ -159,6 +159,7 @@ Project ProjectSession::capture() const {
   view.selectedTransitions = document_->selectedTransitions();
   view.editor["showingVariation"] =
       document_->activeClipIndex() >= 0 && document_->isDerived(document_->activeClipIndex());
+  view.editor["smoothing"] = smoothingChoiceToJson(document_->smoothingChoice());
   if (editorView_.capture) view.editor.update(editorView_.capture());
   return project;
 }
@@ -266,6 +267,19 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
   training.vocabulary.seed = project.training.seed;
   training.maskedJoints = project.training.maskedJoints;
   document_->setTrainingOptions(training);
+  // The smoothing controls (absent from projects made before them: the defaults). A choice
+  // that cannot be read is said and replaced by the defaults; the rest of the project opens.
+  SmoothingChoice smoothing;
+  if (auto saved = project.view.editor.find("smoothing"); saved != project.view.editor.end()) {
+    try {
+      smoothing = smoothingChoiceFromJson(*saved, "view.editor.smoothing");
+    } catch (const std::invalid_argument& e) {
+      error(tr("Smoothing Settings Not Read"),
+            tr("%1: %2; smoothing with the natural length, keeping the dance's length.")
+                .arg(QFileInfo(path).fileName(), QString::fromUtf8(e.what())));
+    }
+  }
+  document_->setSmoothingChoice(smoothing);
   const ViewState& view = project.view;
   if (view.activeClip >= 0) document_->setActiveClip(view.activeClip);
   document_->restoreVariations(std::move(variations), view.activeVariation,

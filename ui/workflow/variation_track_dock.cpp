@@ -6,6 +6,7 @@
 #include <QVBoxLayout>
 
 #include "ui/document/document.h"
+#include "ui/workflow/smoothing_controls.h"
 #include "ui/workflow/transition_beat_snap.h"
 #include "ui/workflow/variation_track.h"
 #include "ui/workflow/workflow_controller.h"
@@ -40,6 +41,12 @@ VariationTrackDock::VariationTrackDock(Document* document, WorkflowController* c
     button->setDefaultAction(action);
     button->setToolButtonStyle(Qt::ToolButtonTextOnly);
     row->addWidget(button);
+    // What Smooth fills with sits next to it, before Accept and Reject.
+    if (action == a.smooth) {
+      auto* controls = new SmoothingControls(document, body);
+      controls->setObjectName("SmoothingControls");
+      row->addWidget(controls);
+    }
   }
   row->addSpacing(12);
   legend_ = new QLabel(body);

@@ -305,15 +305,37 @@ bool WorkflowController::startSmoothing() {
     QStringList failures;
     int covered = 0;  // transitions inside another fill's window: smoothed by it
   };
-  auto outcome = std::make_shared<Outcome>();
-  std::shared_ptr<const GrammarModel> model = document_->sharedModel();
-  std::shared_ptr<const Clip> played = document_->playedVariation(active);
-  // The same core path as chaoreo-cli smooth, with its defaults (keep the length, the natural
-  // fill length but at least 1/3 s).
+  // The same core path as chaoreo-cli smooth, with the fill length and mode of the smoothing
+  // controls (the project's SmoothingChoice; by default keep the length, the natural fill
+  // length but at least 1/3 s). Counts become seconds at the music's tempo.
   SmoothingOptions options;
+  const SmoothingChoice& choice = document_->smoothingChoice();
+  const SoundTrack* sound = document_->soundTrack();
+  const std::optional<FillLength> length = choice.fillLength(sound ? sound->saved.tempoBpm : 0.0);
+  if (!length) {
+    report(tr("Cannot Smooth"),
+           tr("A fill length in counts needs the music's tempo: add a sound track with a "
+              "tempo, or choose the length in frames or seconds."));
+    return false;
+  }
+  options.mode = choice.mode;
+  options.length = *length;
   options.carryFloor = variation.parameters.placement == "travel";
   const std::shared_ptr<const Clip> source = document_->sourceClip(variation.sourceClip);
   if (source) options.rootStepLimit = largestRootStep(source->motion);
+  auto outcome = std::make_shared<Outcome>();
+  std::shared_ptr<const GrammarModel> model = document_->sharedModel();
+  // smoothTransitions reads the variation at the unfilled order's frames: accepted inserts
+  // are left out of it (they would move every later frame) and their floor shift is added to
+  // the new fills after them below, as spliceFills adds it to the frames around them.
+  std::shared_ptr<const Clip> played = document_->playedVariation(active);
+  const bool hasInserts = std::any_of(variation.fills.begin(), variation.fills.end(),
+                                      [](const ProjectFill& f) { return f.inserts(); });
+  if (hasInserts && source) {
+    ProjectVariation keepLengthOnly = variation;
+    std::erase_if(keepLengthOnly.fills, [](const ProjectFill& f) { return f.inserts(); });
+    played = std::make_shared<const Clip>(playVariation(*source, keepLengthOnly));
+  }
   // The exemplar fill reads the clips the grammar was trained on, as chaoreo-cli smooth does
   // (smoothing_exemplars.h): the open capture clips, and those of its source files that are
   // not open read from disk, so that the fill does not depend on which takes are open.
@@ -338,7 +360,15 @@ bool WorkflowController::startSmoothing() {
         for (SmoothedTransition& s : smoothTransitions(*model, *played, transitions, options, {},
                                                        progress, accepted, otherCuts)) {
           if (s.result) {
-            outcome->fills.push_back(std::move(s.result->fill));
+            ProjectFill& fill = s.result->fill;
+            Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+            for (const ProjectFill& a : accepted)
+              if (a.inserts() && a.begin <= fill.begin) shift += a.shift;
+            if (!shift.isZero()) {
+              for (auto& frame : fill.translations)
+                if (!frame.empty()) frame[0] += shift;
+            }
+            outcome->fills.push_back(std::move(fill));
           } else if (s.coveredBy >= 0) {
             ++outcome->covered;  // not a failure: that fill replaced its frames
           } else {
