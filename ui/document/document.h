@@ -21,6 +21,7 @@
 #include "core/grammar/grammar_model.h"
 #include "core/grammar/training_job.h"
 #include "core/project/project.h"
+#include "core/variation/smoothing_choice.h"
 #include "core/variation/variation_generation.h"
 #include "ui/document/loaded_clip.h"
 #include "ui/document/sound_track.h"

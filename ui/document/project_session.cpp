@@ -15,6 +15,7 @@
 #include "core/io/file_error.h"
 #include "core/project/project_file.h"
 #include "core/project/sound_track_relocation.h"
+#include "core/variation/smoothing_choice.h"
 #include "ui/document/document.h"
 #include "ui/document/modal_job.h"
 
