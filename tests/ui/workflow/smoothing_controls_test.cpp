@@ -108,6 +108,7 @@ class SmoothingControlsTest : public QObject {
       stack->undo();
       QCOMPARE(document->smoothingChoice().mode, SmoothingMode::KeepLength);
       QCOMPARE(c.mode->currentText(), QString("keep length"));
+      document->setSelectedTransitions({cut});  // Accept cleared the selection
       QVERIFY(window.workflow()->startSmoothing());
       window.workflow()->waitForTask();
       QCOMPARE(document->previews().size(), std::size_t{1});
