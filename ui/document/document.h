@@ -21,6 +21,7 @@
 #include "core/grammar/grammar_model.h"
 #include "core/grammar/training_job.h"
 #include "core/project/project.h"
+#include "core/variation/smoothing_choice.h"
 #include "core/variation/variation_generation.h"
 #include "ui/document/loaded_clip.h"
 #include "ui/document/sound_track.h"
@@ -160,6 +161,11 @@ class Document : public QObject {
   // --- variation parameters: what the next Generate uses (the Variation panel edits them) ---
   const VariationParameters& variationParameters() const { return parameters_; }
   void setVariationParameters(const VariationParameters& parameters);
+  // --- smoothing choice: the fill length and mode the next Smooth uses (the track's controls
+  // edit it, SetSmoothingChoiceCommand; saved in the project) ---
+  const SmoothingChoice& smoothingChoice() const { return smoothing_; }
+  void setSmoothingChoice(const SmoothingChoice& choice);
+
   // "variation N of <clip>", N counting every variation made in this editor.
   std::string nextVariationName(const std::string& clipName);
 
@@ -228,6 +234,7 @@ class Document : public QObject {
   void markersChanged();
   void modelChanged();
   void variationParametersChanged();
+  void smoothingChoiceChanged();
   void variationsChanged();          // inserted or removed
   void variationChanged(int index);  // its fills or its order changed
   void activeVariationChanged(int index);
@@ -263,6 +270,7 @@ class Document : public QObject {
   QString modelPath_;
   TrainingOptions trainingOptions_;
   VariationParameters parameters_;
+  SmoothingChoice smoothing_;
   int variationsMade_ = 0;
   // Variations.
   std::vector<DocumentVariation> variations_;
