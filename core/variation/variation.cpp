@@ -90,8 +90,8 @@ Clip playOrder(const Clip& source, const std::vector<int>& order, Placement plac
   return out;
 }
 
-std::vector<ConsecutiveRun> consecutiveRuns(const std::vector<int>& order) {
-  std::vector<ConsecutiveRun> runs;
+std::vector<FrameSpan> consecutiveRuns(const std::vector<int>& order) {
+  std::vector<FrameSpan> runs;
   const int n = static_cast<int>(order.size());
   int begin = 0;
   for (int i = 1; i <= n; ++i) {

@@ -19,6 +19,7 @@
 #include "core/chaos/chaotic_system.h"
 #include "core/chaos/trajectory.h"
 #include "core/motion/motion.h"
+#include "core/util/frame_span.h"
 #include "core/variation/abrupt_transition.h"
 #include "core/variation/run_placement.h"
 
@@ -61,12 +62,9 @@ Variation makeVariation(const Clip& clip, const VariationSettings& settings);
 Clip playOrder(const Clip& source, const std::vector<int>& order,
                Placement placement = Placement::Travel);
 
-// Output frames [begin, end) whose source frames run consecutively (order[i] = order[i-1] + 1
-// inside): the coherent subsequences between abrupt transitions.
-struct ConsecutiveRun {
-  int begin = 0;
-  int end = 0;
-};
-std::vector<ConsecutiveRun> consecutiveRuns(const std::vector<int>& order);
+// The output frames whose source frames run consecutively (order[i] = order[i-1] + 1 inside),
+// each as a half-open FrameSpan: the coherent subsequences between abrupt transitions, in
+// output order, covering every output frame once.
+std::vector<FrameSpan> consecutiveRuns(const std::vector<int>& order);
 
 }  // namespace chaoreo

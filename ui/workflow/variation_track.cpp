@@ -200,7 +200,7 @@ void VariationTrack::paintEvent(QPaintEvent*) {
   p.setClipRect(QRectF(left - 1, 0, right - left + 2, height()));  // the runs end a frame on
 
   // Runs of consecutive source frames, alternating shades so every run is visible.
-  const std::vector<ConsecutiveRun> runs = consecutiveRuns(v.order);
+  const std::vector<FrameSpan> runs = consecutiveRuns(v.order);
   for (std::size_t r = 0; r < runs.size(); ++r) {
     const QRectF run(xOfFrame(runs[r].begin), bar.top(),
                      xOfFrame(runs[r].end) - xOfFrame(runs[r].begin), bar.height());

@@ -20,9 +20,18 @@ std::vector<int> identity(int n) {
 int framesInRunsOfAtLeast(const std::vector<int>& order, int minimum) {
   int frames = 0;
   for (const auto& run : consecutiveRuns(order)) {
-    if (run.end - run.begin >= minimum) frames += run.end - run.begin;
+    if (run.length() >= minimum) frames += run.length();
   }
   return frames;
+}
+
+// The runs are FrameSpans of output frames: a new one starts at every jump, backwards,
+// forwards or onto the same frame, and an empty order has none.
+TEST(Variation, ConsecutiveRunsSplitAtEveryJump) {
+  const std::vector<FrameSpan> expected = {{0, 3}, {3, 5}, {5, 6}, {6, 7}, {7, 9}};
+  EXPECT_EQ(consecutiveRuns({3, 4, 5, 0, 1, 9, 9, 2, 3}), expected);
+  EXPECT_EQ(consecutiveRuns({7}), (std::vector<FrameSpan>{{0, 1}}));
+  EXPECT_TRUE(consecutiveRuns({}).empty());
 }
 
 TEST(Variation, ZeroPerturbationReproducesTheOrderForEveryMapping) {
@@ -45,7 +54,7 @@ TEST(Variation, SmallPerturbationKeepsMostFramesInConsecutiveRuns) {
   VariationSettings settings;
   settings.perturbation = {0.01, 0.0, 0.0};
   const Variation v = variationOrder(1000, settings);
-  const std::vector<ConsecutiveRun> runs = consecutiveRuns(v.order);
+  const std::vector<FrameSpan> runs = consecutiveRuns(v.order);
   // A real variation: the order changes, in several places ...
   EXPECT_NE(v.order, identity(1000));
   EXPECT_GE(runs.size(), 5u);
