@@ -47,13 +47,13 @@ void MainWindow::connectActions() {
         &document_, {frame, tr("M%1").arg(document_.markers().size() + 1)}));
   });
   connect(a.setInPoint, &QAction::triggered, this, [this] {
-    const FrameRange range = document_.playRange();
+    const PlayRange range = document_.playRange();
     const int frame = docks_.timeline->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(
         new ChangePlayRangeCommand(&document_, {frame, std::max(frame, range.out)}));
   });
   connect(a.setOutPoint, &QAction::triggered, this, [this] {
-    const FrameRange range = document_.playRange();
+    const PlayRange range = document_.playRange();
     const int frame = docks_.timeline->ruler()->snappedFrame(document_.currentFrame());
     document_.undoStack()->push(
         new ChangePlayRangeCommand(&document_, {std::min(frame, range.in), frame}));

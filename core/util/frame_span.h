@@ -2,7 +2,7 @@
 // Frames [begin, end) of a clip, 0-based and half-open: the one way core names a run of
 // frames (an export's range, a variation's consecutive run, a fill). `end - begin` frames;
 // empty when end <= begin. The editor's timeline shows an inclusive in/out range instead
-// (FrameRange), converted only through playedSpan() and playRangeOf() (ui/document/play_range.h).
+// (PlayRange), converted only through playedSpan() and playRangeOf() (ui/document/play_range.h).
 // A gap to fill (core/inbetween/gap.h) is named by its known frames around it, not a span.
 
 namespace chaoreo {

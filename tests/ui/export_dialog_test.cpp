@@ -30,7 +30,7 @@ class ExportDialogTest : public QObject {
 
  private:
   static ExportDialog::ClipFacts facts(const QString& folder) {
-    return {"take", 200, 120.0, FrameRange{20, 79}, folder};
+    return {"take", 200, 120.0, PlayRange{20, 79}, folder};
   }
 
  private slots:

@@ -107,7 +107,7 @@ class SoundTrackSessionTest : public QObject {
     QVERIFY(session.open(QString::fromStdString((folder / "dance.chaoreo").string())));
     QVERIFY2(errors.isEmpty(), qPrintable(errors.join('\n')));
     QVERIFY(document.markers().empty());
-    QCOMPARE(document.playRange(), (FrameRange{0, document.frameCount() - 1}));
+    QCOMPARE(document.playRange(), (PlayRange{0, document.frameCount() - 1}));
     QVERIFY(document.frameCount() > 200);
     document.insertMarker({150, "dip"});
     document.insertMarker({12, "turn"});
@@ -127,7 +127,7 @@ class SoundTrackSessionTest : public QObject {
     QVERIFY2(errors.isEmpty(), qPrintable(errors.join('\n')));
     const std::vector<TimelineMarker> expected = {{12, "turn"}, {150, "dip"}};
     QVERIFY2(again.markers() == expected, "the reopened clip lost its markers");
-    QCOMPARE(again.playRange(), (FrameRange{40, 190}));
+    QCOMPARE(again.playRange(), (PlayRange{40, 190}));
     QVERIFY(!again.isModified());
   }
 

@@ -37,7 +37,7 @@ VideoExportRequest request(const LoadedClip& clip, const QString& path) {
   r.frameTime = clip.clip->motion.frameTime();
   r.choice.size = QSize(320, 180);
   r.choice.framesPerSecond = 24.0;
-  r.choice.range = FrameRange{120, 239};  // 1 s at 120 fps
+  r.choice.range = PlayRange{120, 239};  // 1 s at 120 fps
   r.path = path;
   return r;
 }
@@ -51,11 +51,11 @@ class VideoExportTest : public QObject {
   void dialogOffersSizesRatesAndRangesAndRefusesWhatCannotBeEncoded() {
     QTemporaryDir dir;
     VideoExportDialog dialog(
-        {"take", 1200, 120.0, FrameRange{100, 339}, QSize(961, 601), dir.path(), {}});
+        {"take", 1200, 120.0, PlayRange{100, 339}, QSize(961, 601), dir.path(), {}});
     VideoExportChoice c = dialog.choice();
     QCOMPARE(c.size, QSize(1280, 720));
     QCOMPARE(c.framesPerSecond, 30.0);
-    QCOMPARE(c.range, (FrameRange{100, 339}));  // the in/out range, when there is one
+    QCOMPARE(c.range, (PlayRange{100, 339}));  // the in/out range, when there is one
     QVERIFY(dialog.problem().isEmpty());
     QCOMPARE(dialog.path(), QDir(dir.path()).filePath("take.mp4"));
 
@@ -74,7 +74,7 @@ class VideoExportTest : public QObject {
     width->setValue(640);
     QVERIFY(exportButton->isEnabled());
     dialog.findChild<QRadioButton*>("videoWholeClip")->setChecked(true);
-    QCOMPARE(dialog.choice().range, (FrameRange{0, 1199}));
+    QCOMPARE(dialog.choice().range, (PlayRange{0, 1199}));
     dialog.setPath(dir.filePath("take.avi"));
     QVERIFY(dialog.problem().contains(".mp4"));
     dialog.setPath(dir.filePath("missing/take.mp4"));
@@ -135,7 +135,7 @@ class VideoExportTest : public QObject {
     const LoadedClip clip = salsa();
     document.addClip(clip);
     document.setSoundTrack(track);
-    const VideoSound sound = videoSoundOf(document, FrameRange{120, 239});
+    const VideoSound sound = videoSoundOf(document, PlayRange{120, 239});
     QCOMPARE(sound.file, QString::fromStdString(track.saved.path.string()));
     QCOMPARE(sound.startSeconds, 0.25 + 120 * document.frameTime());  // 120 fps: 1.25 s
 
@@ -157,7 +157,7 @@ class VideoExportTest : public QObject {
     QVERIFY2(info.contains("codec_name=aac"), qPrintable(info));
 
     std::filesystem::remove(track.saved.path);
-    QVERIFY(videoSoundOf(document, FrameRange{0, 10}).file.isEmpty());
+    QVERIFY(videoSoundOf(document, PlayRange{0, 10}).file.isEmpty());
   }
 
   void cancelLeavesTheOldFileAndNoTemporary() {
@@ -170,7 +170,7 @@ class VideoExportTest : public QObject {
       old.write("an older video");
     }
     VideoExportRequest r = request(clip, path);
-    r.choice.range = FrameRange{0, 1100};  // long enough to be cancelled part way
+    r.choice.range = PlayRange{0, 1100};  // long enough to be cancelled part way
     VideoExportTask task(nullptr, r);
     connect(&task, &VideoExportTask::progressed, &task, [&task](int rendered, int) {
       if (rendered > 0) task.cancel();

@@ -4,7 +4,7 @@
 
 namespace chaoreo {
 
-ChangePlayRangeCommand::ChangePlayRangeCommand(Document* document, FrameRange range, bool open)
+ChangePlayRangeCommand::ChangePlayRangeCommand(Document* document, PlayRange range, bool open)
     : document_(document),
       clipIndex_(document->activeClipIndex()),
       before_(document->playRange()),

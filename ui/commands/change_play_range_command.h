@@ -12,7 +12,7 @@ namespace chaoreo {
 class ChangePlayRangeCommand : public QUndoCommand {
  public:
   // `open`: part of a drag still in progress, so the next change merges into this one.
-  ChangePlayRangeCommand(Document* document, FrameRange range, bool open = false);
+  ChangePlayRangeCommand(Document* document, PlayRange range, bool open = false);
 
   void redo() override;
   void undo() override;
@@ -22,8 +22,8 @@ class ChangePlayRangeCommand : public QUndoCommand {
  private:
   Document* document_;
   int clipIndex_;
-  FrameRange before_;
-  FrameRange after_;
+  PlayRange before_;
+  PlayRange after_;
   bool open_;
 };
 

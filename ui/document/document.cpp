@@ -59,7 +59,7 @@ void Document::clear() {
   setModel(nullptr);
   emit compareClipChanged(-1);
   emit activeClipChanged(-1);
-  emit playRangeChanged(FrameRange{});
+  emit playRangeChanged(PlayRange{});
   emit markersChanged();
   emit currentFrameChanged(0);
 }
@@ -221,12 +221,12 @@ void Document::setCurrentFrame(int frame) {
   emit currentFrameChanged(frame);
 }
 
-FrameRange Document::playRange() const {
+PlayRange Document::playRange() const {
   const Entry* entry = activeEntry();
-  return entry ? entry->range : FrameRange{};
+  return entry ? entry->range : PlayRange{};
 }
 
-void Document::setPlayRange(FrameRange range) {
+void Document::setPlayRange(PlayRange range) {
   Entry* entry = activeEntry();
   if (!entry) return;
   const int last = std::max(frameCount() - 1, 0);
@@ -243,7 +243,7 @@ const std::vector<TimelineMarker>& Document::markers() const {
   return entry ? entry->markers : none;
 }
 
-void Document::restoreClipTimeline(int index, FrameRange range,
+void Document::restoreClipTimeline(int index, PlayRange range,
                                    std::vector<TimelineMarker> markers) {
   if (index < 0 || index >= clipCount()) return;
   Entry& entry = entries_[index];

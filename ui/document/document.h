@@ -23,6 +23,7 @@
 #include "core/project/project.h"
 #include "core/variation/variation_generation.h"
 #include "ui/document/loaded_clip.h"
+#include "ui/document/play_range.h"
 #include "ui/document/sound_track.h"
 #include "ui/document/timeline_marker.h"
 
@@ -70,13 +71,13 @@ class Document : public QObject {
   bool isTraining(int index) const { return entries_.at(index).training; }
   void setTraining(int index, bool training);
   // A clip's timeline edits whether it is shown or not (a project's save and open).
-  FrameRange clipPlayRange(int index) const { return entries_.at(index).range; }
+  PlayRange clipPlayRange(int index) const { return entries_.at(index).range; }
   const std::vector<TimelineMarker>& clipMarkers(int index) const {
     return entries_.at(index).markers;
   }
   // Replaces a clip's play range (clamped into the clip, in <= out) and markers (kept sorted by
   // frame); out-of-range indices are ignored. Not an edit: no undo command.
-  void restoreClipTimeline(int index, FrameRange range, std::vector<TimelineMarker> markers);
+  void restoreClipTimeline(int index, PlayRange range, std::vector<TimelineMarker> markers);
   // Appends a clip the editor made (the shown variation), not a capture file: never in the
   // training corpus and not saved as a project clip. Returns its index.
   int addDerivedClip(LoadedClip clip);
@@ -108,9 +109,9 @@ class Document : public QObject {
   int currentFrame() const { return frame_; }
   // Clamped into [0, frameCount()).
   void setCurrentFrame(int frame);
-  FrameRange playRange() const;
+  PlayRange playRange() const;
   // Clamped into the clip; in <= out.
-  void setPlayRange(FrameRange range);
+  void setPlayRange(PlayRange range);
   const std::vector<TimelineMarker>& markers() const;
   // Markers stay sorted by frame; returns the position the marker was inserted at.
   int insertMarker(TimelineMarker marker);
@@ -198,7 +199,7 @@ class Document : public QObject {
   void activeClipChanged(int index);
   void compareClipChanged(int index);
   void currentFrameChanged(int frame);
-  void playRangeChanged(chaoreo::FrameRange range);
+  void playRangeChanged(chaoreo::PlayRange range);
   void markersChanged();
   void modelChanged();
   void variationParametersChanged();
@@ -214,7 +215,7 @@ class Document : public QObject {
     LoadedClip loaded;
     bool training = true;  // clips opened into the corpus train the grammar unless unmarked
     bool derived = false;
-    FrameRange range;
+    PlayRange range;
     std::vector<TimelineMarker> markers;
     double headerFrameTime = 0.0;  // as the file said
     double captureFps = 0.0;       // 0: the header's

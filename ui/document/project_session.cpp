@@ -137,8 +137,8 @@ Project ProjectSession::capture() const {
     for (const TimelineMarker& m : document_->clipMarkers(i))
       saved.markers.push_back({std::clamp(m.frame, 0, last), m.label.toStdString()});
     // The whole clip is what a clip plays without in/out points: stored as none.
-    const FrameRange range = document_->clipPlayRange(i);
-    if (range != FrameRange{0, last}) saved.playRange = ProjectPlayRange{range.in, range.out};
+    const PlayRange range = document_->clipPlayRange(i);
+    if (range != PlayRange{0, last}) saved.playRange = ProjectPlayRange{range.in, range.out};
     project.clips.push_back(std::move(saved));
   }
   project.model.path = document_->modelPath().toStdString();
@@ -252,9 +252,9 @@ void ProjectSession::apply(const Project& project, const QString& path, bool mod
     std::vector<TimelineMarker> markers;
     for (const ProjectMarker& m : saved.markers)
       markers.push_back({m.frame, QString::fromStdString(m.name)});
-    const FrameRange whole{0, std::max(saved.frameCount - 1, 0)};
-    const FrameRange range =
-        saved.playRange ? FrameRange{saved.playRange->in, saved.playRange->out} : whole;
+    const PlayRange whole{0, std::max(saved.frameCount - 1, 0)};
+    const PlayRange range =
+        saved.playRange ? PlayRange{saved.playRange->in, saved.playRange->out} : whole;
     document_->restoreClipTimeline(index, range, std::move(markers));
   }
   if (project.soundTrack) document_->setSoundTrack(SoundTrack{*project.soundTrack, nullptr});

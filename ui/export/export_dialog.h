@@ -7,7 +7,7 @@
 #include <QString>
 
 #include "core/io/export_options.h"
-#include "ui/document/timeline_marker.h"
+#include "ui/document/play_range.h"
 
 class QCheckBox;
 class QComboBox;
@@ -28,8 +28,8 @@ class ExportDialog : public QDialog {
     QString name;
     int frameCount = 0;
     double framesPerSecond = 0.0;
-    FrameRange playRange;  // the timeline's in/out range, inclusive
-    QString folder;        // where the file dialog starts
+    PlayRange playRange;  // the timeline's in/out range, inclusive
+    QString folder;       // where the file dialog starts
   };
 
   ExportDialog(const ClipFacts& facts, QWidget* parent = nullptr);

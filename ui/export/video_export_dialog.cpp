@@ -168,7 +168,7 @@ VideoExportChoice VideoExportDialog::choice() const {
   VideoExportChoice c;
   c.size = QSize(width_->value(), height_->value());
   c.framesPerSecond = framesPerSecond_->value();
-  c.range = playRange_->isChecked() ? facts_.playRange : FrameRange{0, facts_.frameCount - 1};
+  c.range = playRange_->isChecked() ? facts_.playRange : PlayRange{0, facts_.frameCount - 1};
   c.frameDancers = frameDancers_->isChecked();
   c.followDancer = follow_->isChecked();
   c.quality = quality_->value();

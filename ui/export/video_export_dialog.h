@@ -7,7 +7,7 @@
 #include <QSize>
 #include <QString>
 
-#include "ui/document/timeline_marker.h"
+#include "ui/document/play_range.h"
 
 class QCheckBox;
 class QComboBox;
@@ -23,7 +23,7 @@ namespace chaoreo {
 struct VideoExportChoice {
   QSize size{1280, 720};
   double framesPerSecond = 30.0;
-  FrameRange range;          // frames of the shown clip, inclusive
+  PlayRange range;           // frames of the shown clip, inclusive
   bool frameDancers = true;  // frame them at the first frame; off: the view's camera as it is
   bool followDancer = true;
   int quality = 20;  // x264 CRF
@@ -37,10 +37,10 @@ class VideoExportDialog : public QDialog {
     QString name;
     int frameCount = 0;
     double framesPerSecond = 0.0;
-    FrameRange playRange;  // the timeline's in/out range, inclusive
-    QSize viewSize;        // the 3D view's size now (one of the size choices)
-    QString folder;        // where the file dialog starts
-    QString soundName;     // the project's sound track, empty when there is none
+    PlayRange playRange;  // the timeline's in/out range, inclusive
+    QSize viewSize;       // the 3D view's size now (one of the size choices)
+    QString folder;       // where the file dialog starts
+    QString soundName;    // the project's sound track, empty when there is none
   };
 
   VideoExportDialog(const ClipFacts& facts, QWidget* parent = nullptr);

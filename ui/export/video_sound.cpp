@@ -6,7 +6,7 @@
 
 namespace chaoreo {
 
-VideoSound videoSoundOf(const Document& document, FrameRange exported) {
+VideoSound videoSoundOf(const Document& document, PlayRange exported) {
   const SoundTrack* track = document.soundTrack();
   if (!track || !std::filesystem::is_regular_file(track->saved.path)) return {};
   return {QString::fromStdString(track->saved.path.string()),

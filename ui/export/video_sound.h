@@ -5,7 +5,7 @@
 
 #include <QString>
 
-#include "ui/document/timeline_marker.h"
+#include "ui/document/play_range.h"
 
 namespace chaoreo {
 
@@ -16,6 +16,6 @@ struct VideoSound {
   double startSeconds = 0.0;  // time in the sound at the first exported frame (may be < 0)
 };
 
-VideoSound videoSoundOf(const Document& document, FrameRange exported);
+VideoSound videoSoundOf(const Document& document, PlayRange exported);
 
 }  // namespace chaoreo

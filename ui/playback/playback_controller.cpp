@@ -19,7 +19,7 @@ PlaybackController::PlaybackController(Document* document, QObject* parent)
 
 void PlaybackController::play() {
   if (isPlaying() || document_->frameCount() == 0) return;
-  const FrameRange range = document_->playRange();
+  const PlayRange range = document_->playRange();
   // Pressing play at the out point starts again from the in point, as every player does.
   if (document_->currentFrame() >= range.out || document_->currentFrame() < range.in) {
     document_->setCurrentFrame(range.in);
@@ -94,7 +94,7 @@ void PlaybackController::onFrameChanged(int frame) {
 
 void PlaybackController::advance() {
   if (!isPlaying() || document_->frameCount() == 0) return;
-  const FrameRange range = document_->playRange();
+  const PlayRange range = document_->playRange();
   const double frameTime = document_->frameTime();
   double seconds = clock_->seconds();
   // The frame whose time has come (a hair of tolerance: a clock started at frame f reads f).

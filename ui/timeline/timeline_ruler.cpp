@@ -134,7 +134,7 @@ void TimelineRuler::paintEvent(QPaintEvent*) {
   const QRect ticks = tickArea();
 
   // The in/out range: shaded, with triangular handles in the top strip.
-  const FrameRange range = document_->playRange();
+  const PlayRange range = document_->playRange();
   const double inX = xForFrame(range.in);
   const double outX = xForFrame(range.out);
   painter.fillRect(QRectF(inX, 0, outX - inX, height()), kRangeFill);
@@ -304,7 +304,7 @@ int TimelineRuler::markerNear(double x) const {
 }
 
 void TimelineRuler::dragRangeTo(double x, bool open) {
-  FrameRange range = document_->playRange();
+  PlayRange range = document_->playRange();
   const int frame = frameAtX(x);
   if (drag_ == Drag::InPoint) range.in = std::min(frame, range.out);
   if (drag_ == Drag::OutPoint) range.out = std::max(frame, range.in);
@@ -325,7 +325,7 @@ void TimelineRuler::dragCountOneTo(double x, bool open) {
 void TimelineRuler::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton || document_->frameCount() == 0) return;
   const double x = event->position().x();
-  const FrameRange range = document_->playRange();
+  const PlayRange range = document_->playRange();
   const SoundTrack* track = document_->soundTrack();
   if (track && showCounts_ && event->position().y() >= height() - kCountRow &&
       (grabbedBeat_ = countOneNear(track->beatGrid(), scale(), x, 6.0)) >= 0) {
@@ -374,7 +374,7 @@ void TimelineRuler::contextMenuEvent(QContextMenuEvent* event) {
                    });
   }
   menu.addSeparator();
-  const FrameRange range = document_->playRange();
+  const PlayRange range = document_->playRange();
   menu.addAction(tr("Set In Point Here"), this, [this, snapped, range] {
     document_->undoStack()->push(
         new ChangePlayRangeCommand(document_, {snapped, std::max(snapped, range.out)}));
