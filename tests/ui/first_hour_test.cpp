@@ -23,6 +23,7 @@
 #include <QWheelEvent>
 
 #include "tests/support/corpus.h"
+#include "tests/ui/support/fill_fixture.h"
 #include "tests/ui/gui_test_main.h"
 #include "tests/ui/support/editor_harness.h"
 #include "ui/app/dark_theme.h"
@@ -88,16 +89,7 @@ void clickInNextMessageBox(const QString& text) {
 
 // A fill over frames [begin, begin + 3) of variation 0 holding the source's first posture.
 ProjectFill fillAt(const Clip& source, int begin) {
-  const Posture posture = source.motion.posture(source.skeleton, 0);
-  ProjectFill f;
-  f.transitionIndex = begin + 1;
-  f.begin = begin;
-  f.end = begin + 3;
-  for (int i = 0; i < 3; ++i) {
-    f.rotations.push_back(posture.rotations);
-    f.translations.push_back(posture.translations);
-  }
-  return f;
+  return testing::postureFill(source, begin);
 }
 
 // Each dock's name and minimum size: where the height goes when the window does not fit.

@@ -10,6 +10,7 @@
 
 #include "core/io/bvh_import.h"
 #include "tests/support/corpus.h"
+#include "tests/ui/support/fill_fixture.h"
 #include "ui/commands/generate_variation_command.h"
 #include "ui/document/document.h"
 #include "ui/playback/playback_controller.h"
@@ -19,22 +20,12 @@ namespace chaoreo {
 namespace {
 
 std::shared_ptr<const Clip> danceClip() {
-  static const auto clip = std::make_shared<const Clip>(
-      sliceClip(loadBvh(testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh")), 0, 240));
-  return clip;
+  return testing::shortDanceClip();
 }
 
+// A fill over frames [begin, begin + 3) holding source frame 0's posture three times.
 ProjectFill fillAt(int begin) {
-  const Posture posture = danceClip()->motion.posture(danceClip()->skeleton, 0);
-  ProjectFill f;
-  f.transitionIndex = begin + 1;
-  f.begin = begin;
-  f.end = begin + 3;
-  for (int i = 0; i < 3; ++i) {
-    f.rotations.push_back(posture.rotations);
-    f.translations.push_back(posture.translations);
-  }
-  return f;
+  return testing::postureFill(*danceClip(), begin);
 }
 
 }  // namespace

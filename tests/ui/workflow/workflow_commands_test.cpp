@@ -14,6 +14,7 @@
 #include "core/project/autosave.h"
 #include "core/project/project_file.h"
 #include "tests/support/corpus.h"
+#include "tests/ui/support/fill_fixture.h"
 #include "ui/commands/accept_fill_command.h"
 #include "ui/commands/generate_variation_command.h"
 #include "ui/document/document.h"
@@ -26,9 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::shared_ptr<const Clip> danceClip() {
-  static const auto clip = std::make_shared<const Clip>(
-      sliceClip(loadBvh(testing::corpusFile("cmu-modern-dance-iclone/005_02.bvh")), 0, 240));
-  return clip;
+  return testing::shortDanceClip();
 }
 
 LoadedClip danceLoaded() {
@@ -43,16 +42,7 @@ GeneratedVariation makeOne(const std::string& name, double perturbation = 0.5) {
 
 // A fill over frames [begin, begin + 3) holding source frame 0's posture three times.
 ProjectFill fillAt(int begin) {
-  const Posture posture = danceClip()->motion.posture(danceClip()->skeleton, 0);
-  ProjectFill f;
-  f.transitionIndex = begin + 1;
-  f.begin = begin;
-  f.end = begin + 3;
-  for (int i = 0; i < 3; ++i) {
-    f.rotations.push_back(posture.rotations);
-    f.translations.push_back(posture.translations);
-  }
-  return f;
+  return testing::postureFill(*danceClip(), begin);
 }
 
 bool sameRotation(const Clip& a, int frameA, const Clip& b, int frameB, int joint) {
