@@ -2,7 +2,9 @@
 
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QFontMetrics>
 #include <QLabel>
+#include <QStyle>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -68,9 +70,12 @@ GrammarDock::GrammarDock(Document* document, WorkflowController* controller, QWi
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   // The numbers take what their header and values need; the joint name takes the rest, so no
-  // column is cut off in a narrow dock (issue 18: the last one was, at 1366 px).
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  // column is cut off in a narrow dock (issue 18: the last one was, at 1366 px). Measured here
+  // rather than by ResizeToContents, which gave each number column ~105 px (room for a sort
+  // arrow in every header) and so scrolled the table sideways at 1366 px.
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  fitNumberColumns();
   table_->setSortingEnabled(true);
   layout->addWidget(table_);
   setWidget(body);
@@ -118,6 +123,7 @@ void GrammarDock::showModel() {
   table_->setSortingEnabled(true);
   // The richest vocabularies first; the one-state static joints sink to the end.
   table_->sortByColumn(1, Qt::DescendingOrder);
+  fitNumberColumns();
   const auto clips = static_cast<int>(model->settings().sourceFiles.size());
   summary_->setText(tr("%1, %8 frames · %2 modelled joints (%3 moving) · %4 postures · %5 moves · "
                        "the least exact joint is within %6° on 95% of frames (%7)")
@@ -129,6 +135,26 @@ void GrammarDock::showModel() {
                         .arg(worst, 0, 'f', 2)
                         .arg(QString::fromStdString(worstJoint))
                         .arg(frames));
+}
+
+void GrammarDock::fitNumberColumns() {
+  const QFontMetrics values(table_->font());
+  const QFontMetrics headers(table_->horizontalHeader()->font());
+  // Cell margins on both sides and one sort arrow (only the sorted column shows it).
+  const int room = 2 * table_->style()->pixelMetric(QStyle::PM_HeaderMargin, nullptr, table_) +
+                   table_->style()->pixelMetric(QStyle::PM_HeaderMarkSize, nullptr, table_) + 8;
+  for (int column = 1; column < table_->columnCount(); ++column) {
+    int width = 0;
+    if (const QTableWidgetItem* header = table_->horizontalHeaderItem(column)) {
+      for (const QString& line : header->text().split('\n'))
+        width = std::max(width, headers.horizontalAdvance(line));
+    }
+    for (int row = 0; row < table_->rowCount(); ++row) {
+      if (const QTableWidgetItem* item = table_->item(row, column))
+        width = std::max(width, values.horizontalAdvance(item->text()));
+    }
+    table_->setColumnWidth(column, width + room);
+  }
 }
 
 }  // namespace chaoreo

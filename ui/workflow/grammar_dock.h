@@ -24,6 +24,8 @@ class GrammarDock : public QDockWidget {
 
  private:
   void showModel();
+  // Sizes the number columns to their header lines and values (the joint takes the rest).
+  void fitNumberColumns();
 
   Document* document_;
   QLabel* summary_;
