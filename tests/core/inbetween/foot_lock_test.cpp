@@ -12,17 +12,10 @@ namespace chaoreo {
 namespace {
 
 using testing::oneLeg;
+using testing::bentLeg;
 using testing::rotationAbout;
 
 const FootLockOptions kOn{.enabled = true};
-
-Posture bentLeg(const Skeleton& s) {
-  Posture p = restPosture(s);
-  p.rotations[1] = rotationAbout(Eigen::Vector3d::UnitX(), -30.0);
-  p.rotations[2] = rotationAbout(Eigen::Vector3d::UnitX(), 50.0);
-  p.rotations[3] = rotationAbout(Eigen::Vector3d::UnitX(), -15.0);
-  return p;
-}
 
 Eigen::Vector3d ankle(const Skeleton& s, const Motion& m, int f) {
   return forwardKinematics(s, m.posture(s, f)).jointPositions[3];

@@ -9,15 +9,8 @@ namespace chaoreo {
 namespace {
 
 using testing::oneLeg;
+using testing::bentLeg;
 using testing::rotationAbout;
-
-Posture bentLeg(const Skeleton& s) {
-  Posture p = restPosture(s);
-  p.rotations[1] = rotationAbout(Eigen::Vector3d::UnitX(), -30.0);
-  p.rotations[2] = rotationAbout(Eigen::Vector3d::UnitX(), 50.0);
-  p.rotations[3] = rotationAbout(Eigen::Vector3d::UnitX(), -15.0);
-  return p;
-}
 
 TEST(LegIk, FindsTheLegByItsFootJoint) {
   const auto chains = findLegChains(oneLeg());

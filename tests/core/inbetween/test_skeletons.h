@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "core/motion/motion.h"
+#include "core/motion/posture.h"
 
 namespace chaoreo::testing {
 
@@ -32,6 +33,15 @@ inline Skeleton oneLeg() {
   add("lFoot", 2, Eigen::Vector3d(0, -0.5, 0));
   s.endSites.push_back({3, Eigen::Vector3d(0, 0, 0.1)});
   return s;
+}
+
+// oneLeg() with the knee bent: hip back 30 degrees, knee 50, ankle back 15 (about x).
+inline Posture bentLeg(const Skeleton& s) {
+  Posture p = restPosture(s);
+  p.rotations[1] = rotationAbout(Eigen::Vector3d::UnitX(), -30.0);
+  p.rotations[2] = rotationAbout(Eigen::Vector3d::UnitX(), 50.0);
+  p.rotations[3] = rotationAbout(Eigen::Vector3d::UnitX(), -15.0);
+  return p;
 }
 
 }  // namespace chaoreo::testing
