@@ -33,15 +33,15 @@ DancerRow::DancerRow(Document* document, QWidget* parent) : QWidget(parent), doc
   connect(name_, &QLineEdit::editingFinished, this, &DancerRow::editName);
   connect(color_, &QToolButton::clicked, this, &DancerRow::pickColor);
   connect(defaultColor_, &QToolButton::clicked, this, [this] { chooseColor(QColor()); });
-  connect(document_, &Document::activeClipChanged, this, &DancerRow::show);
+  connect(document_, &Document::activeClipChanged, this, &DancerRow::refresh);
   connect(document_, &Document::dancerChanged, this, [this](int index) {
-    if (index == document_->activeClipIndex()) show();
+    if (index == document_->activeClipIndex()) refresh();
   });
-  connect(document_, &Document::cleared, this, &DancerRow::show);
-  show();
+  connect(document_, &Document::cleared, this, &DancerRow::refresh);
+  refresh();
 }
 
-void DancerRow::show() {
+void DancerRow::refresh() {
   const int active = document_->activeClipIndex();
   const bool editable = active >= 0 && !document_->isDerived(active);
   setEnabled(editable);

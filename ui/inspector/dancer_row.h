@@ -1,6 +1,6 @@
 #pragma once
-// The Inspector's Dancer row: who dances the shown take — a name field (the caption and the
-// Corpus show it) and a colour swatch (the body is drawn in it). A variation has no dancer of
+// The Inspector's Dancer row: who dances the shown take — a name field (the viewer's caption
+// shows it) and a colour swatch (the body is drawn in it). A variation has no dancer of
 // its own: the row is disabled while one is shown (it is drawn in the colour of its place).
 
 #include <QColor>
@@ -26,7 +26,7 @@ class DancerRow : public QWidget {
   void chooseColor(const QColor& color);
 
  private:
-  void show();
+  void refresh();  // the shown take's dancer (not QWidget::show)
   void editName();
   void pickColor();
 
